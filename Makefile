@@ -1,0 +1,91 @@
+# shatter -- build, run, test, benchmark.
+#
+#   make                 build every problem, optimised (-O3 -march=native -DNDEBUG)
+#   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
+#   make build/sod       build one problem binary only; run it as build/sod key=value ...
+#   make test            unit, property and problem tests (a few minutes on 2 cores)
+#   make debug           the same binaries with assertions and sanitizers, in build-debug/
+#   make test-debug      the tests under the sanitizers
+#   make bench           work-precision tables and plots, particle-updates per second
+#   make stress          Courant sweep, perturbed lattices, the non-finite guard
+#   make deps            install missing Debian packages (as root), or print the command
+#
+# Dependencies (Debian packages): libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
+
+CXX      ?= g++
+STD      := -std=c++20
+WARN     := -Wall -Wextra -Wpedantic
+INCLUDE  := -Isrc -isystem /usr/include/eigen3
+OPT      := -O3 -march=native -DNDEBUG
+DEBUG    := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
+LIBS     := -lgsl -lgslcblas -lm
+TESTLIBS := -lgtest -lpthread
+
+PROBLEMS := sod sedov
+HEADERS  := $(wildcard src/*.hpp)
+TESTS    := $(wildcard tests/test_*.cpp)
+PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
+
+.PHONY: all deps test debug test-debug bench stress clean $(PROBLEMS)
+.DELETE_ON_ERROR:
+
+all: $(addprefix build/,$(PROBLEMS))
+
+# --- dependencies -------------------------------------------------------------
+build/.deps-ok: Makefile
+	@missing=""; \
+	for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "installing missing packages:$$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null || exit 1; \
+	  else \
+	    echo "missing Debian packages:$$missing"; \
+	    echo "run:  sudo apt-get install$$missing"; exit 1; \
+	  fi; \
+	fi
+	@mkdir -p build && touch $@
+
+deps: build/.deps-ok
+
+# --- problems -----------------------------------------------------------------
+build/%: problems/%.cpp $(HEADERS) build/.deps-ok
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $< -o $@ $(LIBS)
+
+build-debug/%: problems/%.cpp $(HEADERS) build/.deps-ok
+	@mkdir -p build-debug
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $< -o $@ $(LIBS)
+
+# make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png
+$(PROBLEMS): %: build/%
+	./build/$* out=output/$* $(ARGS)
+	gnuplot -e "dir='output/$*'" plots/$*.gp
+	@echo "plot: plots/$*.png"
+
+# --- tests --------------------------------------------------------------------
+build/tests: $(TESTS) tests/main.cpp $(HEADERS) build/.deps-ok
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(TESTS) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
+
+build-debug/tests: $(TESTS) tests/main.cpp $(HEADERS) build/.deps-ok
+	@mkdir -p build-debug
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TESTS) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
+
+test: build/tests all
+	./build/tests --bin=build
+
+debug: $(addprefix build-debug/,$(PROBLEMS)) build-debug/tests
+
+test-debug: debug
+	./build-debug/tests --bin=build-debug
+
+# --- benchmark and stress (minutes; not part of the tests) --------------------
+bench: all
+	bash tests/bench.sh
+
+stress: all
+	bash tests/stress.sh
+
+clean:
+	rm -rf build build-debug output

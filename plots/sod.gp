@@ -1,0 +1,23 @@
+# plots/sod.gp -- Sod tube: particles over the exact Riemann solution.
+# Usage: gnuplot -e "dir='output/sod'" plots/sod.gp     (make sod does this)
+if (!exists("dir")) dir = 'output/sod'
+if (!exists("png")) png = 'plots/sod.png'
+set terminal pngcairo size 1200,900 font ",11"
+set output png
+set multiplot layout 2,2 title "Sod shock tube at t = 0.2: SPH particles (points) and exact solution (line)"
+set xrange [0:1]
+set key top right
+set xlabel "x"
+set ylabel "density"
+plot dir.'/profile.dat' u 1:2 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
+     dir.'/exact.dat' u 1:2 w l lw 2 lc rgb "black" t "exact"
+set ylabel "velocity"
+plot dir.'/profile.dat' u 1:3 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
+     dir.'/exact.dat' u 1:3 w l lw 2 lc rgb "black" t "exact"
+set ylabel "pressure"
+plot dir.'/profile.dat' u 1:4 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
+     dir.'/exact.dat' u 1:4 w l lw 2 lc rgb "black" t "exact"
+set ylabel "specific internal energy"
+plot dir.'/profile.dat' u 1:5 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
+     dir.'/exact.dat' u 1:5 w l lw 2 lc rgb "black" t "exact"
+unset multiplot

@@ -1,0 +1,121 @@
+// diagnostics.hpp -- what a run reports about itself: conserved quantities, the
+// non-finite guard, and snapshots.
+//
+// Conserved quantities (SI): mass M [kg], momentum p [kg m/s] (3 components, unused ones
+//   0), angular momentum L about the origin [kg m^2/s] (z only in 2-D, none in 1-D),
+//   kinetic, internal and total energy [J] (per unit area in 1-D, per length in 2-D).
+// Guard: every particle field is checked after every step; the first NaN or inf stops
+//   the run with NonFiniteError naming particle id, field and time.
+// Snapshot: one row per particle, a `#` header with time, N and dimension, and a
+//   numbered column legend; written through AtomicFile.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+#include "io.hpp"
+#include "particles.hpp"
+
+namespace shatter {
+
+struct Conserved {
+    double time = 0.0, mass = 0.0;
+    Eigen::Vector3d momentum = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
+    double kinetic = 0.0, internal = 0.0;
+    double total() const { return kinetic + internal; }
+};
+
+template <class Scene>
+Conserved conserved_quantities(const Particles<Scene>& p, double time) {
+    constexpr int D = Scene::dim;
+    Conserved c;
+    c.time = time;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        c.mass += p.m[i];
+        c.momentum.head<D>() += p.m[i] * p.v[i];
+        c.angular += angular_momentum<D>(p.m[i], p.x[i], p.v[i]);
+        c.kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
+        c.internal += p.m[i] * p.u[i];
+    }
+    return c;
+}
+
+inline std::vector<std::string> conserved_columns() {
+    return {"time [s]", "mass [kg]", "p_x [kg m/s]", "p_y", "p_z", "L_x [kg m^2/s]", "L_y", "L_z",
+            "E_kin [J]", "E_int [J]", "E_tot [J]"};
+}
+
+inline std::string conserved_row(const Conserved& c) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "%.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e %.12e\n", c.time,
+                  c.mass, c.momentum[0], c.momentum[1], c.momentum[2], c.angular[0], c.angular[1],
+                  c.angular[2], c.kinetic, c.internal, c.total());
+    return line;
+}
+
+// Throws NonFiniteError at the first NaN/inf in any field, naming particle and field.
+template <class Scene>
+void check_finite(Particles<Scene>& p, double time, long step) {
+    const auto finite = [](const auto& value) {
+        if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
+            return std::isfinite(static_cast<double>(value));
+        } else {
+            return value.allFinite();
+        }
+    };
+    p.for_each_field([&](const char* name, const auto& field) {
+        for (std::size_t i = 0; i < field.size(); ++i) {
+            if (finite(field[i])) continue;
+            std::ostringstream s;
+            s.precision(10);
+            s << "non-finite " << name << " of particle id " << p.id[i] << " (slot " << i
+              << ", at x = " << p.x[i].transpose() << ") at time t = " << time << " (step "
+              << step << "); the run stops, the last good snapshot on disk is kept";
+            throw NonFiniteError(s.str());
+        }
+    });
+}
+
+template <class Scene>
+std::vector<std::string> snapshot_columns() {
+    constexpr int D = Scene::dim;
+    const char* axis[] = {"x", "y", "z"};
+    std::vector<std::string> names = {"id"};
+    for (int d = 0; d < D; ++d) names.push_back(std::string(axis[d]) + " [m]");
+    for (int d = 0; d < D; ++d) names.push_back(std::string("v_") + axis[d] + " [m/s]");
+    for (const char* n : {"m [kg]", "rho [kg/m^3]", "u [J/kg]", "P [Pa]", "cs [m/s]", "h [m]"}) {
+        names.push_back(n);
+    }
+    return names;
+}
+
+template <class Scene>
+void write_snapshot(const std::string& path, const Particles<Scene>& p, double time,
+                    const std::string& problem) {
+    constexpr int D = Scene::dim;
+    AtomicFile file(path);
+    auto& out = file.stream();
+    out << "# shatter snapshot of " << problem << "\n# time = " << time << " s\n# N = " << p.size()
+        << "\n# dim = " << D << "\n"
+        << column_legend(snapshot_columns<Scene>());
+    char buffer[64];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        std::string row = std::to_string(p.id[i]);
+        const auto put = [&](double value) {
+            std::snprintf(buffer, sizeof buffer, " %.10e", value);
+            row += buffer;
+        };
+        for (int d = 0; d < D; ++d) put(p.x[i][d]);
+        for (int d = 0; d < D; ++d) put(p.v[i][d]);
+        for (double value : {p.m[i], p.rho[i], p.u[i], p.P[i], p.cs[i], p.h[i]}) put(value);
+        out << row << '\n';
+    }
+    file.commit();
+}
+
+}  // namespace shatter

@@ -1,0 +1,146 @@
+// eos.hpp -- equations of state P(rho, u) and sound speeds c(rho, u).
+//
+// Interface of every EOS type (a scene names one: `using Eos = IdealGas;`):
+//   double pressure(double rho, double u) const;       // [Pa]
+//   double sound_speed(double rho, double u) const;    // [m/s]
+//   void   evaluate(double rho, double u, double& P, double& cs) const;  // both at once
+//   static constexpr const char* name;
+// Inputs: density rho [kg/m^3], specific internal energy u [J/kg].
+//
+// IdealGas:  P = (gamma - 1) rho u,  c = sqrt(gamma (gamma - 1) u).
+//   Parameter gamma > 1 [1]. A negative u gives a NaN sound speed, which the run's
+//   non-finite guard reports (the integrator must not silently clip it).
+//
+// Tillotson (Tillotson 1962; Melosh 1989 App. II; Benz & Asphaug 1999 eqs. 6-8):
+//   eta = rho/rho0, mu = eta - 1, z = rho0/rho - 1, omega = u/(E0 eta^2) + 1
+//   compressed   P_c = (a + b/omega) rho u + A mu + B mu^2
+//   expanded     P_e = a rho u + [b rho u/omega + A mu exp(-beta z)] exp(-alpha z^2)
+//   regions      rho >= rho0, or u <= Eiv              -> P_c (cold expanded: tension)
+//                rho <  rho0 and u >= Ecv               -> P_e
+//                rho <  rho0 and Eiv < u < Ecv          -> ((u-Eiv) P_e + (Ecv-u) P_c)/(Ecv-Eiv)
+//   The blend makes P continuous in u; at rho = rho0 (mu = z = 0) P_c = P_e, so P is
+//   continuous in rho as well.
+//   Sound speed from the thermodynamic identity (adiabatic: du = P/rho^2 drho)
+//       c^2 = dP/drho|_u + P/rho^2 dP/du|_rho,
+//   with the partial derivatives of each branch written out below, and floored at
+//   c_min = cs_floor_fraction * sqrt(A/rho0) (default 0.01), because c^2 -> 0 or < 0 in
+//   strongly expanded or tensile states where the formula stops being a wave speed; the
+//   floor keeps the artificial viscosity and the Courant step finite there.
+//   Valid for u >= 0; omega -> 0 (u -> -E0 eta^2) is outside the form.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "errors.hpp"
+#include "materials.hpp"
+
+namespace shatter {
+
+class IdealGas {
+public:
+    static constexpr const char* name = "ideal_gas";
+    explicit IdealGas(double gamma = 5.0 / 3.0) : gamma_(gamma) {
+        if (!(gamma > 1.0)) throw InputError("ideal gas needs gamma > 1");
+    }
+    double gamma() const { return gamma_; }
+    double pressure(double rho, double u) const { return (gamma_ - 1.0) * rho * u; }
+    double sound_speed(double, double u) const { return std::sqrt(gamma_ * (gamma_ - 1.0) * u); }
+    void evaluate(double rho, double u, double& P, double& cs) const {
+        P = pressure(rho, u);
+        cs = sound_speed(rho, u);
+    }
+    // u from P: for setting up a state given in pressure.
+    double internal_energy(double rho, double P) const { return P / ((gamma_ - 1.0) * rho); }
+
+private:
+    double gamma_;
+};
+
+class Tillotson {
+public:
+    static constexpr const char* name = "tillotson";
+    explicit Tillotson(const TillotsonMaterial& material, double cs_floor_fraction = 0.01)
+        : m_(material), cs_min_(cs_floor_fraction * std::sqrt(material.A / material.rho0)) {}
+
+    const TillotsonMaterial& material() const { return m_; }
+    double cs_min() const { return cs_min_; }
+
+    // Pressure and its partial derivatives at (rho, u): the one place the regions are chosen.
+    struct State {
+        double P, dP_drho, dP_du;
+    };
+    State state(double rho, double u) const {
+        if (rho >= m_.rho0 || u <= m_.Eiv) return compressed(rho, u);
+        if (u >= m_.Ecv) return expanded(rho, u);
+        const State c = compressed(rho, u), e = expanded(rho, u);
+        const double w = (u - m_.Eiv) / (m_.Ecv - m_.Eiv);  // weight of the expanded branch
+        return {w * e.P + (1.0 - w) * c.P, w * e.dP_drho + (1.0 - w) * c.dP_drho,
+                w * e.dP_du + (1.0 - w) * c.dP_du + (e.P - c.P) / (m_.Ecv - m_.Eiv)};
+    }
+
+    double pressure(double rho, double u) const { return state(rho, u).P; }
+    double sound_speed(double rho, double u) const {
+        return sound_speed_from(state(rho, u), rho);
+    }
+    void evaluate(double rho, double u, double& P, double& cs) const {
+        const State s = state(rho, u);
+        P = s.P;
+        cs = sound_speed_from(s, rho);
+    }
+    // The formula without the floor, for tests and for reading the EOS.
+    double sound_speed_squared_unfloored(double rho, double u) const {
+        const State s = state(rho, u);
+        return s.dP_drho + s.P / (rho * rho) * s.dP_du;
+    }
+
+    // Compressed (and cold expanded) branch P_c with its derivatives.
+    State compressed(double rho, double u) const {
+        const double eta = rho / m_.rho0, mu = eta - 1.0;
+        const double omega = u / (m_.E0 * eta * eta) + 1.0;
+        const double domega_du = 1.0 / (m_.E0 * eta * eta);
+        const double domega_drho = -2.0 * (omega - 1.0) / rho;
+        const double g = m_.a + m_.b / omega;  // Grueneisen-like factor
+        const double P = g * rho * u + m_.A * mu + m_.B * mu * mu;
+        const double dg_domega = -m_.b / (omega * omega);
+        const double dP_drho = g * u + dg_domega * domega_drho * rho * u +
+                               (m_.A + 2.0 * m_.B * mu) / m_.rho0;
+        const double dP_du = g * rho + dg_domega * domega_du * rho * u;
+        return {P, dP_drho, dP_du};
+    }
+
+    // Expanded (hot) branch P_e with its derivatives.
+    State expanded(double rho, double u) const {
+        const double eta = rho / m_.rho0, mu = eta - 1.0, z = 1.0 / eta - 1.0;
+        const double dz_drho = -m_.rho0 / (rho * rho);
+        const double omega = u / (m_.E0 * eta * eta) + 1.0;
+        const double domega_du = 1.0 / (m_.E0 * eta * eta);
+        const double domega_drho = -2.0 * (omega - 1.0) / rho;
+        const double decay_alpha = std::exp(-m_.alpha * z * z);
+        const double decay_beta = std::exp(-m_.beta * z);
+        const double thermal = m_.b * rho * u / omega;   // b rho u / omega
+        const double cold = m_.A * mu * decay_beta;      // A mu exp(-beta z)
+        const double bracket = thermal + cold;
+        const double P = m_.a * rho * u + bracket * decay_alpha;
+
+        const double dthermal_drho = m_.b * u / omega - thermal / omega * domega_drho;
+        const double dcold_drho = m_.A / m_.rho0 * decay_beta - m_.beta * dz_drho * cold;
+        const double ddecay_alpha_drho = -2.0 * m_.alpha * z * dz_drho * decay_alpha;
+        const double dP_drho = m_.a * u + (dthermal_drho + dcold_drho) * decay_alpha +
+                               bracket * ddecay_alpha_drho;
+        const double dthermal_du = m_.b * rho / omega - thermal / omega * domega_du;
+        const double dP_du = m_.a * rho + dthermal_du * decay_alpha;
+        return {P, dP_drho, dP_du};
+    }
+
+private:
+    double sound_speed_from(const State& s, double rho) const {
+        const double c2 = s.dP_drho + s.P / (rho * rho) * s.dP_du;
+        return std::max(std::sqrt(std::max(c2, 0.0)), cs_min_);
+    }
+
+    TillotsonMaterial m_;
+    double cs_min_;
+};
+
+}  // namespace shatter

@@ -1,0 +1,199 @@
+// hydro.hpp -- the SPH rates of change: continuity, momentum and energy equations
+// with Monaghan artificial viscosity (Benz & Asphaug 1994 sec. 2; Monaghan 1992).
+//
+// Kernel between i and j at the mean smoothing length hbar = (h_i + h_j)/2, so that
+// grad_i W_ij = -grad_j W_ji exactly and every pair term below acts equally and
+// oppositely: momentum and total energy are conserved to round-off by the pair sums.
+//   continuity   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij                  (1)
+//   momentum     dv_i/dt   = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij  (2)
+//   energy       du_i/dt   =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) (v_i - v_j) . grad_i W_ij  (3)
+//   viscosity    Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar   if v_ij . r_ij < 0,
+//                mu_ij = hbar v_ij . r_ij / (r_ij^2 + eta^2 hbar^2),  eta^2 = 0.01    (4)
+//   Balsara      Pi_ij *= (f_i + f_j)/2, f = |div v| / (|div v| + |curl v| + 1e-4 c/h)  (5)
+//   gradient     grad_i W_ij -> (c_i + c_j)/2 grad_i W_ij, optional ("normalised"), with
+//                c_i = D / sum_j (m_j/rho_j) r_ij |dW_ij/dr|                            (8)
+//                On any regular arrangement sum_j V_j (x_j - x_i) (x) grad_i W_ij is c_i^-1 I,
+//                not I: the plain SPH divergence of a linear field is off by a factor that
+//                depends on h/dx and does NOT fall with resolution (cubic spline, 1-D:
+//                +2.2% at h = 1.2 dx, -1.2% at 1.5 dx). The continuity equation integrates
+//                that bias (rho ~ rho_true^(1+eps)): in the Sod rarefaction the star density
+//                ends 3% low at every N. The scalar c_i (the isotropic form of the CSPM
+//                normalisation, Chen, Beraun & Carney 1999) removes it; symmetrised, every
+//                pair term stays antisymmetric and along r_ij, so momentum, angular momentum
+//                and energy are still conserved to round-off. Costs one extra pair pass.
+//   conductivity du_i/dt += sum_j (m_j/rhobar) alpha_u v_u (u_i - u_j) dW_ij/dr,
+//                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (7)
+//                A pairwise-antisymmetric diffusion of u that acts only where the pressure
+//                jumps: it removes the spurious pressure jump ("surface tension") that a
+//                contact discontinuity otherwise keeps, which with the continuity equation
+//                (density never smoothed) biases the whole Sod star state by ~3%.
+//   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (6)
+// The solid-body modules replace -P I by the full stress sigma = -P I + S in (2) and add
+// the work S:eps_dot/rho to (3); they hook in at the marked places, with the velocity
+// gradient gathered in the same pair loop.
+// Reads: x, v, m, rho, u, h (+ EOS). Writes: P, cs, drho_dt, dv_dt, du_dt, dh_dt, signal.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "neighbours.hpp"
+#include "particles.hpp"
+
+namespace shatter {
+
+struct ViscosityOptions {
+    double alpha = 1.0;     // linear (bulk) coefficient [1]
+    double beta = 2.0;      // quadratic (von Neumann-Richtmyer) coefficient [1]
+    double eta2 = 0.01;     // eta^2, keeps mu finite at small r [1]
+    bool balsara = false;   // Balsara (1995) shear limiter
+    double alpha_u = 0.0;   // artificial conductivity (Price 2008) [1]; 0 = off
+    bool normalised_gradient = true;  // eq. (8)
+};
+
+// c_i of eq. (8): D over the trace of sum_j V_j (x_j - x_i) (x) grad_i W_ij.
+template <class Scene, class Kernel>
+void update_gradient_normalisation(const Particles<Scene>& p, const std::vector<Pair>& pairs,
+                                   const Box<Scene::dim>& box, std::vector<double>& c) {
+    constexpr int D = Scene::dim;
+    const std::size_t n = p.size();
+    c.assign(n, 0.0);
+    for (const Pair& pr : pairs) {
+        const int i = pr.i, j = pr.j;
+        const double r = box.separation(p.x[i], p.x[j]).norm();
+        const double rdW = -r * Kernel::dW_dr(r, 0.5 * (p.h[i] + p.h[j]));  // >= 0
+        c[i] += p.m[j] / p.rho[j] * rdW;
+        c[j] += p.m[i] / p.rho[i] * rdW;
+    }
+    for (std::size_t i = 0; i < n; ++i) c[i] = c[i] > 0.0 ? D / c[i] : 1.0;  // isolated: none
+}
+
+// Monaghan (1992) viscous pressure term Pi_ij of eq. (4); 0 for receding pairs.
+// mu is returned for the Courant condition (signal speed term).
+inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,
+                                   double rhobar, const ViscosityOptions& opt, double& mu) {
+    if (v_dot_r >= 0.0) {
+        mu = 0.0;
+        return 0.0;
+    }
+    mu = hbar * v_dot_r / (r2 + opt.eta2 * hbar * hbar);
+    return (-opt.alpha * cbar * mu + opt.beta * mu * mu) / rhobar;
+}
+
+// Balsara factor f of eq. (5) from div v and |curl v|.
+inline double balsara_factor(double div_v, double curl_v, double cs, double h) {
+    const double a = std::abs(div_v);
+    return a / (a + curl_v + 1e-4 * cs / h);
+}
+
+// Pressure and sound speed of every particle from its EOS.
+template <class Scene>
+void update_equation_of_state(Particles<Scene>& p, const typename Scene::Eos& eos) {
+    for (std::size_t i = 0; i < p.size(); ++i) eos.evaluate(p.rho[i], p.u[i], p.P[i], p.cs[i]);
+}
+
+// div v and |curl v| by the SPH estimate -(1/rho_i) sum_j m_j v_ij (.,x) grad_i W_ij,
+// then the Balsara factor of every particle (only called when the switch is on).
+template <class Scene, class Kernel>
+void update_balsara(Particles<Scene>& p, const std::vector<Pair>& pairs, const Box<Scene::dim>& box) {
+    constexpr int D = Scene::dim;
+    const std::size_t n = p.size();
+    std::vector<double> div(n, 0.0);
+    std::vector<Vec<D>> curl_sum;  // curl accumulated as vector; in 2-D only its z part
+    std::vector<double> curl_z(n, 0.0);
+    if constexpr (D == 3) curl_sum.assign(n, Vec<D>::Zero());
+    for (const Pair& pr : pairs) {
+        const int i = pr.i, j = pr.j;
+        const Vec<D> dx = box.separation(p.x[i], p.x[j]);
+        const double r = dx.norm();
+        if (r == 0.0) continue;
+        const Vec<D> grad = Kernel::dW_dr(r, 0.5 * (p.h[i] + p.h[j])) / r * dx;
+        const Vec<D> dv = p.v[i] - p.v[j];
+        const double vg = dv.dot(grad);
+        div[i] -= p.m[j] * vg;
+        div[j] -= p.m[i] * vg;
+        if constexpr (D == 2) {
+            const double c = dv[0] * grad[1] - dv[1] * grad[0];
+            curl_z[i] -= p.m[j] * c;
+            curl_z[j] -= p.m[i] * c;
+        } else if constexpr (D == 3) {
+            const Vec<D> c = dv.cross(grad);
+            curl_sum[i] -= p.m[j] * c;
+            curl_sum[j] -= p.m[i] * c;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        double curl = 0.0;
+        if constexpr (D == 2) curl = std::abs(curl_z[i]);
+        if constexpr (D == 3) curl = curl_sum[i].norm();
+        p.balsara[i] = balsara_factor(div[i] / p.rho[i], curl / p.rho[i], p.cs[i], p.h[i]);
+    }
+}
+
+// All rates of eqs. (1)-(3) and (6) in one pass over the pairs.
+template <class Scene, class Kernel>
+void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
+                         const Box<Scene::dim>& box, const typename Scene::Eos& eos,
+                         const ViscosityOptions& visc, bool evolve_h) {
+    constexpr int D = Scene::dim;
+    const std::size_t n = p.size();
+    update_equation_of_state(p, eos);
+    if (visc.balsara) update_balsara<Scene, Kernel>(p, pairs, box);
+
+    std::vector<double> pressure_over_rho2(n), norm;
+    if (visc.normalised_gradient) update_gradient_normalisation<Scene, Kernel>(p, pairs, box, norm);
+    for (std::size_t i = 0; i < n; ++i) {
+        pressure_over_rho2[i] = p.P[i] / (p.rho[i] * p.rho[i]);
+        p.drho_dt[i] = 0.0;
+        p.du_dt[i] = 0.0;
+        p.signal[i] = 0.0;
+        p.dv_dt[i].setZero();
+    }
+    const double* m = p.m.data();
+    const double* rho = p.rho.data();
+    const double* h = p.h.data();
+    const double* cs = p.cs.data();
+    const double* pr2 = pressure_over_rho2.data();
+
+    for (const Pair& pair : pairs) {
+        const int i = pair.i, j = pair.j;
+        const Vec<D> dx = box.separation(p.x[i], p.x[j]);
+        const double r2 = dx.squaredNorm();
+        if (r2 == 0.0) continue;  // coincident particles exert no kernel force
+        const double r = std::sqrt(r2);
+        const double hbar = 0.5 * (h[i] + h[j]);
+        double dW = Kernel::dW_dr(r, hbar);
+        if (visc.normalised_gradient) dW *= 0.5 * (norm[i] + norm[j]);  // (8)
+        const Vec<D> grad = (dW / r) * dx;  // grad_i W_ij
+        const Vec<D> dv = p.v[i] - p.v[j];
+        const double v_dot_grad = dv.dot(grad);
+
+        double mu;
+        double Pi = artificial_viscosity(dv.dot(dx), r2, hbar, 0.5 * (cs[i] + cs[j]),
+                                         0.5 * (rho[i] + rho[j]), visc, mu);
+        if (visc.balsara) Pi *= 0.5 * (p.balsara[i] + p.balsara[j]);
+        p.signal[i] = std::max(p.signal[i], -mu);
+        p.signal[j] = std::max(p.signal[j], -mu);
+
+        p.drho_dt[i] += m[j] * v_dot_grad;                      // (1)
+        p.drho_dt[j] += m[i] * v_dot_grad;
+        const Vec<D> force = (pr2[i] + pr2[j] + Pi) * grad;     // (2); strength: sigma here
+        p.dv_dt[i] -= m[j] * force;
+        p.dv_dt[j] += m[i] * force;
+        p.du_dt[i] += m[j] * (pr2[i] + 0.5 * Pi) * v_dot_grad;  // (3)
+        p.du_dt[j] += m[i] * (pr2[j] + 0.5 * Pi) * v_dot_grad;
+        if (visc.alpha_u > 0.0) {                                // (7)
+            const double rhobar = 0.5 * (rho[i] + rho[j]);
+            const double v_u = std::sqrt(std::abs(p.P[i] - p.P[j]) / rhobar);
+            const double flux = visc.alpha_u * v_u * (p.u[i] - p.u[j]) / rhobar * dW;
+            p.du_dt[i] += m[j] * flux;
+            p.du_dt[j] -= m[i] * flux;
+        }
+    }
+    if (evolve_h) {
+        for (std::size_t i = 0; i < n; ++i) p.dh_dt[i] = -p.h[i] / (D * rho[i]) * p.drho_dt[i];  // (6)
+    }
+}
+
+}  // namespace shatter

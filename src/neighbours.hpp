@@ -1,0 +1,231 @@
+// neighbours.hpp -- the domain (open or periodic per axis) and the cell-linked-list
+// neighbour search that finds every interacting pair exactly once, in O(N).
+//
+// Pair criterion. Particles i and j interact through the kernel at the mean smoothing
+// length hbar = (h_i + h_j)/2 (hydro.hpp), whose support is 2 hbar, so
+//     i and j are neighbours  <=>  r_ij < h_i + h_j.
+// Variable h. A pair is found from the particle with the larger h (ties: the larger
+// index): particle i gathers, inside the sphere r < 2 h_i, the j with h_j < h_i (or
+// h_j = h_i and j > i) and r_ij < h_i + h_j. Because h_i + h_j <= 2 h_i for those j,
+// the sphere holds every such pair, and each pair is recorded once, from one side.
+// A particle with a large h pays for its own large sphere only; nobody else does.
+// Cells. Cubic cells of side about the median h (an axis is split into whole cells, so
+// a periodic axis has cells of exactly L/n). Particle i visits the cells that overlap
+// [x_i - 2h_i, x_i + 2h_i] on every axis; particles are counting-sorted by cell, so a
+// run of cells along x is one contiguous block of memory. Work is O(N) for bounded
+// h_max/h_median; the grid is capped at a few cells per particle, so particles flung
+// far away cost memory O(N), not O(volume).
+// Periodic axes use the minimum image, which needs 4 h_max < L on that axis; a larger
+// h is an error (the box is too small for the resolution).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vectors.hpp"
+
+namespace shatter {
+
+template <int D>
+struct Box {
+    Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Ones();
+    std::array<bool, D> periodic{};  // all open unless set
+
+    Vec<D> length() const { return hi - lo; }
+
+    // Minimum-image separation x_i - x_j.
+    Vec<D> separation(const Vec<D>& xi, const Vec<D>& xj) const {
+        Vec<D> dx = xi - xj;
+        for (int d = 0; d < D; ++d) {
+            if (!periodic[d]) continue;
+            const double L = hi[d] - lo[d];
+            if (dx[d] > 0.5 * L) dx[d] -= L;
+            else if (dx[d] < -0.5 * L) dx[d] += L;
+        }
+        return dx;
+    }
+
+    // Maps a position back into [lo, hi) on the periodic axes.
+    void wrap(Vec<D>& x) const {
+        for (int d = 0; d < D; ++d) {
+            if (!periodic[d]) continue;
+            const double L = hi[d] - lo[d];
+            if (x[d] < lo[d] || x[d] >= hi[d]) x[d] -= L * std::floor((x[d] - lo[d]) / L);
+            if (x[d] >= hi[d]) x[d] = lo[d];  // rounding of the line above
+        }
+    }
+};
+
+struct Pair {
+    int i, j;
+};
+
+template <int D>
+class NeighbourSearch {
+public:
+    // Finds all pairs with r_ij < h_i + h_j. Positions must lie inside the box on its
+    // periodic axes (Box::wrap).
+    void build(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Box<D>& box) {
+        const int n = static_cast<int>(x.size());
+        pairs_.clear();
+        order_.resize(n);
+        if (n == 0) return;
+        set_up_grid(x, h, box);
+        sort_into_cells(x, h);
+        for (int s = 0; s < n; ++s) gather(s, box);
+    }
+
+    const std::vector<Pair>& pairs() const { return pairs_; }
+    // Particle indices in cell order: reorder particles with it for cache locality.
+    const std::vector<int>& cell_order() const { return order_; }
+    int cells() const { return total_cells_; }
+
+private:
+    void set_up_grid(const std::vector<Vec<D>>& x, const std::vector<double>& h,
+                     const Box<D>& box) {
+        const std::size_t n = x.size();
+        std::vector<double> hs(h);
+        std::nth_element(hs.begin(), hs.begin() + n / 2, hs.end());
+        double side = hs[n / 2];
+        const double h_max = *std::max_element(h.begin(), h.end());
+        if (!(side > 0.0) || !std::isfinite(h_max)) {
+            throw std::runtime_error("neighbour search: smoothing lengths must be positive and finite");
+        }
+        Vec<D> lo, extent;
+        for (int d = 0; d < D; ++d) {
+            if (box.periodic[d]) {
+                lo[d] = box.lo[d];
+                extent[d] = box.hi[d] - box.lo[d];
+                if (4.0 * h_max >= extent[d]) {
+                    throw std::runtime_error(
+                        "neighbour search: periodic axis " + std::to_string(d) + " of length " +
+                        std::to_string(extent[d]) + " is shorter than the kernel diameter 4h = " +
+                        std::to_string(4.0 * h_max) + "; enlarge the box or lower h");
+                }
+            } else {
+                double a = x[0][d], b = x[0][d];
+                for (const auto& xi : x) {
+                    a = std::min(a, xi[d]);
+                    b = std::max(b, xi[d]);
+                }
+                lo[d] = a;
+                extent[d] = std::max(b - a, 1e-300);
+            }
+        }
+        // At most ~4 cells per particle: enlarge the side where the particles are sparse.
+        const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
+        for (;;) {
+            double count = 1.0;
+            for (int d = 0; d < D; ++d) count *= std::max(1.0, std::floor(extent[d] / side));
+            if (count <= max_cells) break;
+            side *= 1.25;
+        }
+        total_cells_ = 1;
+        for (int d = 0; d < D; ++d) {
+            ncell_[d] = static_cast<int>(std::max(1.0, std::floor(extent[d] / side)));
+            cell_side_[d] = box.periodic[d] ? extent[d] / ncell_[d] : side;
+            if (!box.periodic[d]) ncell_[d] = static_cast<int>(std::floor(extent[d] / side)) + 1;
+            origin_[d] = lo[d];
+            stride_[d] = total_cells_;
+            total_cells_ *= ncell_[d];
+        }
+    }
+
+    int cell_coordinate(double xd, int d) const {
+        const int c = static_cast<int>(std::floor((xd - origin_[d]) / cell_side_[d]));
+        return std::clamp(c, 0, ncell_[d] - 1);
+    }
+
+    void sort_into_cells(const std::vector<Vec<D>>& x, const std::vector<double>& h) {
+        const int n = static_cast<int>(x.size());
+        cell_of_.resize(n);
+        cell_start_.assign(total_cells_ + 1, 0);
+        for (int i = 0; i < n; ++i) {
+            int c = 0;
+            for (int d = 0; d < D; ++d) c += stride_[d] * cell_coordinate(x[i][d], d);
+            cell_of_[i] = c;
+            ++cell_start_[c + 1];
+        }
+        for (int c = 0; c < total_cells_; ++c) cell_start_[c + 1] += cell_start_[c];
+        std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (int i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
+        sorted_x_.resize(n);
+        sorted_h_.resize(n);
+        for (int s = 0; s < n; ++s) {
+            sorted_x_[s] = x[order_[s]];
+            sorted_h_[s] = h[order_[s]];
+        }
+    }
+
+    // Cell coordinates along axis d overlapping [xd - reach, xd + reach], wrapped on a
+    // periodic axis, each at most once.
+    void cells_along(int d, double xd, double reach, bool periodic, std::vector<int>& out) const {
+        out.clear();
+        int a = static_cast<int>(std::floor((xd - reach - origin_[d]) / cell_side_[d]));
+        int b = static_cast<int>(std::floor((xd + reach - origin_[d]) / cell_side_[d]));
+        if (periodic) {
+            if (b - a + 1 >= ncell_[d]) {
+                a = 0;
+                b = ncell_[d] - 1;
+            }
+            for (int c = a; c <= b; ++c) out.push_back(((c % ncell_[d]) + ncell_[d]) % ncell_[d]);
+        } else {
+            a = std::max(a, 0);
+            b = std::min(b, ncell_[d] - 1);
+            for (int c = a; c <= b; ++c) out.push_back(c);
+        }
+    }
+
+    void gather(int s, const Box<D>& box) {
+        const Vec<D>& xi = sorted_x_[s];
+        const double hi = sorted_h_[s];
+        const int i = order_[s];
+        for (int d = 0; d < D; ++d) cells_along(d, xi[d], 2.0 * hi, box.periodic[d], along_[d]);
+        // Odometer over the axes 1..D-1; along axis 0, consecutive cells are one block.
+        std::array<std::size_t, D> k{};
+        for (;;) {
+            int base = 0;
+            for (int d = 1; d < D; ++d) base += stride_[d] * along_[d][k[d]];
+            const auto& run = along_[0];
+            std::size_t r = 0;
+            while (r < run.size()) {
+                std::size_t e = r;
+                while (e + 1 < run.size() && run[e + 1] == run[e] + 1) ++e;
+                scan(cell_start_[base + run[r]], cell_start_[base + run[e] + 1], i, xi, hi, box);
+                r = e + 1;
+            }
+            int d = 1;
+            for (; d < D; ++d) {
+                if (++k[d] < along_[d].size()) break;
+                k[d] = 0;
+            }
+            if (d == D) break;
+        }
+    }
+
+    void scan(int begin, int end, int i, const Vec<D>& xi, double hi, const Box<D>& box) {
+        for (int t = begin; t < end; ++t) {
+            const double hj = sorted_h_[t];
+            const int j = order_[t];
+            if (hj > hi || (hj == hi && j <= i)) continue;  // found from the other side
+            const Vec<D> dx = box.separation(xi, sorted_x_[t]);
+            const double reach = hi + hj;
+            if (dx.squaredNorm() < reach * reach) pairs_.push_back({i, j});
+        }
+    }
+
+    std::array<int, D> ncell_{}, stride_{};
+    Vec<D> origin_, cell_side_;
+    int total_cells_ = 0;
+    std::vector<int> cell_of_, cell_start_, order_;
+    std::vector<Vec<D>> sorted_x_;
+    std::vector<double> sorted_h_;
+    std::array<std::vector<int>, D> along_;
+    std::vector<Pair> pairs_;
+};
+
+}  // namespace shatter

@@ -1,0 +1,48 @@
+// scene.hpp -- how a problem declares the physics it uses.
+//
+// A scene is a small compile-time description at the top of a problem file:
+//     using SodScene = shatter::Scene<1, shatter::IdealGas>;
+// and, once the solid-body modules exist, e.g.
+//     struct PlateScene : shatter::Scene<2, Murnaghan> { static constexpr bool strength = true; };
+// The driver tests these constants with `if constexpr`, so physics that a scene leaves
+// off is still compiled and type-checked but costs no time, and the particle container
+// (particles.hpp) allocates no memory for its fields.
+//
+// The slots of the roadmap (DEVELOPERS.md). Each is off in the base scene; a slot whose
+// module is not written yet is refused at compile time by check_scene() rather than
+// silently ignored.
+#pragma once
+
+namespace shatter {
+
+enum class GravityModel { none, direct, tree };
+
+template <int Dim, class EquationOfState>
+struct Scene {
+    static_assert(Dim >= 1 && Dim <= 3, "a scene has 1, 2 or 3 dimensions");
+    static constexpr int dim = Dim;
+    using Eos = EquationOfState;
+
+    // Deviatoric stress S with the Jaumann rate and a yield criterion (issue 3).
+    static constexpr bool strength = false;
+    // Pressure-dependent yield (Collins et al. 2004) and friction of damaged rock (issue 4).
+    static constexpr bool friction = false;
+    // Grady-Kipp tensile damage with Weibull flaws.
+    static constexpr bool damage = false;
+    // P-alpha porosity with a crush curve (Jutzi et al. 2008).
+    static constexpr bool porosity = false;
+    // Self-gravity: none, direct summation or a Barnes-Hut tree (issue 5).
+    static constexpr GravityModel gravity = GravityModel::none;
+};
+
+// Refuses, at compile time, a scene that asks for physics this code does not have yet.
+template <class S>
+constexpr void check_scene() {
+    static_assert(!S::strength, "strength (deviatoric stress) is not implemented yet: issue 3");
+    static_assert(!S::friction, "pressure-dependent yield / friction is not implemented yet: issue 4");
+    static_assert(!S::damage, "tensile damage is not implemented yet");
+    static_assert(!S::porosity, "P-alpha porosity is not implemented yet");
+    static_assert(S::gravity == GravityModel::none, "self-gravity is not implemented yet: issue 5");
+}
+
+}  // namespace shatter

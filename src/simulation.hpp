@@ -1,0 +1,306 @@
+// simulation.hpp -- the driver: evolves a scene's particles from t = 0 to t_end and
+// writes what the run produced.
+//
+// A problem file (problems/*.cpp) declares its parameters (add_run_parameters adds the
+// common ones below), builds particles and a box, calls run(), compares the final state
+// with its reference and calls print_result(). The driver is compiled once per kernel
+// type (kernels.hpp: with_kernel), so the pair loop inlines the kernel.
+//
+// Common parameters (key=value):
+//   t_end [s], dt_out [s]        end time and snapshot interval
+//   out                          output directory (params.txt, snap_NNNN.dat, conserved.dat)
+//   kernel                       cubic | wendland2 | wendland4
+//   h_factor [1]                 h = h_factor (m/rho)^(1/D) at t = 0 (and always, if
+//   h_evolution                  = density; or evolved by dh/dt if = divergence)
+//   h_min_ratio, h_max_ratio [1] bounds on h relative to the smallest / largest initial h
+//   rho_min_ratio [1]            density floor (vacuum) relative to the smallest initial rho
+//   alpha_visc, beta_visc [1], balsara   artificial viscosity (hydro.hpp)
+//   alpha_u [1]                  artificial conductivity (hydro.hpp eq. 7), 0 = off
+//   gradient                     normalised (hydro.hpp eq. 8, default) | standard
+//   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (integrator.hpp)
+//   conserved_every              steps between rows of conserved.dat
+//   inject_nan_step              debugging aid for the guard: at this step the velocity
+//                                of the middle particle is set to NaN (0 = never)
+// Output files: params.txt (resolved parameters with units), snap_NNNN.dat (t = 0, every
+// dt_out, t_end), conserved.dat (time series), all written whole or not at all. On a
+// non-finite value the run stops (NonFiniteError), conserved.dat is written up to the last
+// good step and the snapshots already on disk are kept.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "diagnostics.hpp"
+#include "errors.hpp"
+#include "hydro.hpp"
+#include "integrator.hpp"
+#include "io.hpp"
+#include "kernels.hpp"
+#include "neighbours.hpp"
+#include "parameters.hpp"
+#include "particles.hpp"
+#include "scene.hpp"
+
+namespace shatter {
+
+struct RunOptions {
+    std::string problem, out;
+    double t_end = 1.0, dt_out = 1.0;
+    std::string kernel = "cubic";
+    double h_factor = 1.2, h_min_ratio = 0.05, h_max_ratio = 5.0, rho_min_ratio = 1e-3;
+    SmoothingLength h_mode = SmoothingLength::from_density;
+    ViscosityOptions viscosity;
+    StepControl step;
+    long conserved_every = 10;
+    long inject_nan_step = 0;
+    long max_steps = 100000000;
+    bool verbose = true;
+};
+
+// Defaults a problem chooses for the common parameters.
+struct RunDefaults {
+    double t_end, dt_out;
+    std::string out;
+    double h_factor = 1.2;
+    double courant = 0.3;
+    bool balsara = false;
+    double alpha_u = 0.0;
+};
+
+inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
+    par.add_real("t_end", d.t_end, "s", "end time", positive());
+    par.add_real("dt_out", d.dt_out, "s", "time between snapshots", positive());
+    par.add_text("out", d.out, "output directory");
+    par.add_choice("kernel", "cubic", kernel_names(), "smoothing kernel (support 2h)");
+    par.add_real("h_factor", d.h_factor, "1", "h = h_factor (m/rho)^(1/D)", between(0.5, 4.0));
+    par.add_choice("h_evolution", "density", {"density", "divergence"},
+                   "h from the density, or evolved with dh/dt = -(h/(D rho)) drho/dt");
+    par.add_real("h_min_ratio", 0.05, "1", "lower bound of h / smallest initial h", between(1e-4, 1.0));
+    par.add_real("h_max_ratio", 5.0, "1", "upper bound of h / largest initial h", between(1.0, 1e4));
+    par.add_real("rho_min_ratio", 1e-3, "1", "density floor / smallest initial density", between(0.0, 1.0));
+    par.add_real("alpha_visc", 1.0, "1", "artificial viscosity alpha", at_least(0.0));
+    par.add_real("beta_visc", 2.0, "1", "artificial viscosity beta", at_least(0.0));
+    par.add_bool("balsara", d.balsara, "Balsara switch on the artificial viscosity");
+    par.add_choice("gradient", "normalised", {"normalised", "standard"},
+                   "kernel gradient: normalised (hydro.hpp eq. 8) or the plain SPH one");
+    par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", at_least(0.0));
+    par.add_real("courant", d.courant, "1", "Courant factor C_cour", between(1e-4, 2.0));
+    par.add_real("accel_factor", 0.25, "1", "acceleration step factor C_acc", between(1e-4, 2.0));
+    par.add_real("rate_factor", 0.25, "1", "rate limiter factor C_rate", between(1e-4, 2.0));
+    par.add_real("u_floor", 0.0, "J/kg", "floor of the limiter on u (0: u not limited)", at_least(0.0));
+    par.add_int("conserved_every", 10, "steps", "steps between rows of conserved.dat", at_least(1));
+    par.add_int("inject_nan_step", 0, "steps", "debug: set a velocity to NaN at this step (0: never)",
+                at_least(0));
+    par.add_int("max_steps", 100000000, "steps", "stop with an error after this many steps", at_least(1));
+}
+
+inline RunOptions read_run_options(const Parameters& par, const std::string& problem) {
+    RunOptions o;
+    o.problem = problem;
+    o.out = par.text("out");
+    o.t_end = par.real("t_end");
+    o.dt_out = par.real("dt_out");
+    o.kernel = par.text("kernel");
+    o.h_factor = par.real("h_factor");
+    o.h_mode = par.text("h_evolution") == "divergence" ? SmoothingLength::evolved
+                                                       : SmoothingLength::from_density;
+    o.h_min_ratio = par.real("h_min_ratio");
+    o.h_max_ratio = par.real("h_max_ratio");
+    o.rho_min_ratio = par.real("rho_min_ratio");
+    o.viscosity.alpha = par.real("alpha_visc");
+    o.viscosity.beta = par.real("beta_visc");
+    o.viscosity.balsara = par.flag("balsara");
+    o.viscosity.alpha_u = par.real("alpha_u");
+    o.viscosity.normalised_gradient = par.text("gradient") == "normalised";
+    o.step.courant = par.real("courant");
+    o.step.acceleration = par.real("accel_factor");
+    o.step.rate = par.real("rate_factor");
+    o.step.u_floor = par.real("u_floor");
+    o.conserved_every = par.integer("conserved_every");
+    o.inject_nan_step = par.integer("inject_nan_step");
+    o.max_steps = par.integer("max_steps");
+    return o;
+}
+
+struct RunStats {
+    std::size_t N = 0;
+    long steps = 0;
+    double cpu_seconds = 0.0;       // whole evolution, output included
+    double step_cpu_seconds = 0.0;  // steps only (neighbours, rates, integration)
+    double updates_per_second = 0.0;
+    double bytes_per_particle = 0.0;
+    Conserved initial, final;
+};
+
+inline double cpu_seconds_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Checks what the physics needs of the initial state, before anything is written.
+template <class Scene>
+void check_initial_state(const Particles<Scene>& p) {
+    if (p.size() == 0) throw InputError("the scene has no particles");
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!(p.m[i] > 0.0) || !(p.rho[i] > 0.0) || !std::isfinite(p.u[i]) ||
+            !p.x[i].allFinite() || !p.v[i].allFinite()) {
+            throw InputError("particle " + std::to_string(p.id[i]) +
+                             " has an impossible initial state (needs m > 0, rho > 0, finite "
+                             "x, v, u)");
+        }
+    }
+}
+
+template <class Scene, class Kernel>
+RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
+                const RunOptions& opt) {
+    constexpr int D = Scene::dim;
+    namespace fs = std::filesystem;
+    fs::create_directories(opt.out);
+
+    double h_lo = std::numeric_limits<double>::infinity(), h_hi = 0.0;
+    double rho_lo = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        box.wrap(p.x[i]);
+        rho_lo = std::min(rho_lo, p.rho[i]);
+        p.h[i] = opt.h_factor * std::pow(p.m[i] / p.rho[i], 1.0 / D);
+        h_lo = std::min(h_lo, p.h[i]);
+        h_hi = std::max(h_hi, p.h[i]);
+    }
+    Leapfrog<Scene> integrator(opt.h_mode, opt.h_factor, opt.h_min_ratio * h_lo,
+                               opt.h_max_ratio * h_hi, opt.rho_min_ratio * rho_lo);
+    StepControl control = opt.step;
+    control.rho_floor = opt.rho_min_ratio * rho_lo;
+    NeighbourSearch<D> search;
+    const bool evolve_h = integrator.evolves_h();
+    if (opt.viscosity.balsara) p.balsara.assign(p.size(), 1.0);
+
+    const double cpu_start = cpu_seconds_now();
+    double step_cpu = 0.0;
+    const auto compute_rates = [&] {
+        const double t0 = cpu_seconds_now();
+        search.build(p.x, p.h, box);
+        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.viscosity, evolve_h);
+        step_cpu += cpu_seconds_now() - t0;
+    };
+
+    RunStats stats;
+    stats.N = p.size();
+    stats.bytes_per_particle = p.bytes_per_particle();
+    std::string conserved_text = "# shatter conserved quantities of " + opt.problem + "\n" +
+                                 column_legend(conserved_columns());
+    const auto write_conserved = [&] {
+        write_file_atomically(opt.out + "/conserved.dat", conserved_text);
+    };
+    int snapshot_number = 0;
+    const auto write_snap = [&](double t) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/snap_%04d.dat", snapshot_number++);
+        write_snapshot(opt.out + name, p, t, opt.problem);
+        write_conserved();
+    };
+
+    double t = 0.0;
+    long step = 0;
+    compute_rates();
+    check_finite(p, t, step);
+    stats.initial = conserved_quantities(p, t);
+    conserved_text += conserved_row(stats.initial);
+    write_snap(t);
+    double next_out = std::min(opt.dt_out, opt.t_end);
+    const double t_tiny = 1e-12 * opt.t_end;
+
+    try {
+        while (t < opt.t_end - t_tiny) {
+            TimeStep ts = choose_time_step(p, control, opt.viscosity);
+            if (!(ts.dt > t_tiny)) {
+                const std::size_t i = ts.particle;
+                std::ostringstream s;
+                s << "time step collapsed to dt = " << ts.dt << " s at t = " << t << " (step "
+                  << step << "), limited by " << ts.limited_by << " of particle id " << p.id[i]
+                  << " at x = " << p.x[i].transpose() << ": rho = " << p.rho[i]
+                  << ", drho/dt = " << p.drho_dt[i] << ", u = " << p.u[i] << ", h = " << p.h[i]
+                  << ", |a| = " << p.dv_dt[i].norm();
+                write_conserved();
+                throw NonFiniteError(s.str());
+            }
+            if (t + ts.dt > next_out - t_tiny) ts.dt = next_out - t;
+            if (++step > opt.max_steps) {
+                throw NonFiniteError("more than max_steps = " + std::to_string(opt.max_steps) +
+                                     " steps at t = " + std::to_string(t));
+            }
+
+            const double t0 = cpu_seconds_now();
+            p.reorder(search.cell_order());  // cache locality: neighbours close in memory
+            integrator.kick_drift_predict(p, ts.dt, box);
+            step_cpu += cpu_seconds_now() - t0;
+            compute_rates();
+            const double t1 = cpu_seconds_now();
+            integrator.kick(p, ts.dt);
+            step_cpu += cpu_seconds_now() - t1;
+            t += ts.dt;
+
+            if (step == opt.inject_nan_step) p.v[p.size() / 2][0] = std::nan("");
+            check_finite(p, t, step);
+            if (step % opt.conserved_every == 0) conserved_text += conserved_row(conserved_quantities(p, t));
+            if (t >= next_out - t_tiny) {
+                if (step % opt.conserved_every != 0) {
+                    conserved_text += conserved_row(conserved_quantities(p, t));
+                }
+                write_snap(t);
+                if (opt.verbose) {
+                    std::printf("%s: t = %.6g  step %ld  dt = %.3g (%s)  snapshot %d\n",
+                                opt.problem.c_str(), t, step, ts.dt, ts.limited_by,
+                                snapshot_number - 1);
+                }
+                next_out = std::min(next_out + opt.dt_out, opt.t_end);
+            }
+        }
+    } catch (const NonFiniteError&) {
+        write_conserved();  // up to the last good step; snapshots on disk are kept
+        throw;
+    }
+    stats.steps = step;
+    stats.cpu_seconds = cpu_seconds_now() - cpu_start;
+    stats.step_cpu_seconds = step_cpu;
+    stats.updates_per_second = step_cpu > 0.0 ? static_cast<double>(p.size()) * step / step_cpu : 0.0;
+    stats.final = conserved_quantities(p, t);
+    return stats;
+}
+
+// Evolves the scene with the kernel named in the options; writes params.txt first.
+template <class Scene>
+RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
+             const RunOptions& opt, const Parameters& par) {
+    check_scene<Scene>();
+    check_initial_state(p);
+    par.write(opt.out + "/params.txt");
+    return with_kernel<Scene::dim>(opt.kernel, [&](auto kernel) {
+        return evolve<Scene, decltype(kernel)>(p, box, eos, opt);
+    });
+}
+
+// The one machine-readable line every problem ends with, also stored as result.txt.
+inline void print_result(const RunOptions& opt, const RunStats& s,
+                         const std::vector<std::pair<std::string, double>>& errors,
+                         const std::vector<std::pair<std::string, std::string>>& labels = {}) {
+    char buffer[128];
+    std::string line = "result: problem=" + opt.problem;
+    for (const auto& [k, v] : labels) line += " " + k + "=" + v;
+    for (const auto& [k, v] : errors) {
+        std::snprintf(buffer, sizeof buffer, " %s=%.6e", k.c_str(), v);
+        line += buffer;
+    }
+    std::snprintf(buffer, sizeof buffer,
+                  " N=%zu steps=%ld cpu_s=%.4f updates_per_s=%.4e bytes_per_particle=%.0f", s.N,
+                  s.steps, s.cpu_seconds, s.updates_per_second, s.bytes_per_particle);
+    line += buffer;
+    std::printf("%s\n", line.c_str());
+    write_file_atomically(opt.out + "/result.txt", line + "\n");
+}
+
+}  // namespace shatter
