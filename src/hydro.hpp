@@ -20,7 +20,10 @@
 //                ends 3% low at every N. The scalar c_i (the isotropic form of the CSPM
 //                normalisation, Chen, Beraun & Carney 1999) removes it; symmetrised, every
 //                pair term stays antisymmetric and along r_ij, so momentum, angular momentum
-//                and energy are still conserved to round-off. Costs one extra pair pass.
+//                and energy are still conserved to round-off. The sum is gathered in the
+//                same pair loop and used at the next evaluation (c changes on the flow time,
+//                not the step; any symmetric c keeps the conservation exact), so it costs
+//                no extra pass. At t = 0 it is computed once before the first evaluation.
 //   conductivity du_i/dt += sum_j (m_j/rhobar) alpha_u v_u (u_i - u_j) dW_ij/dr,
 //                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (7)
 //                A pairwise-antisymmetric diffusion of u that acts only where the pressure
@@ -31,7 +34,8 @@
 // The solid-body modules replace -P I by the full stress sigma = -P I + S in (2) and add
 // the work S:eps_dot/rho to (3); they hook in at the marked places, with the velocity
 // gradient gathered in the same pair loop.
-// Reads: x, v, m, rho, u, h (+ EOS). Writes: P, cs, drho_dt, dv_dt, du_dt, dh_dt, signal.
+// Reads: x, v, m, rho, u, h, grad_norm (+ EOS).
+// Writes: P, cs, drho_dt, dv_dt, du_dt, dh_dt, signal, grad_norm.
 #pragma once
 
 #include <algorithm>
@@ -52,21 +56,23 @@ struct ViscosityOptions {
     bool normalised_gradient = true;  // eq. (8)
 };
 
-// c_i of eq. (8): D over the trace of sum_j V_j (x_j - x_i) (x) grad_i W_ij.
+// c_i of eq. (8) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i.
+inline double gradient_normalisation(double sum, int D) { return sum > 0.0 ? D / sum : 1.0; }
+
+// The sums S_i by themselves (for t = 0, before any rate evaluation has gathered them).
 template <class Scene, class Kernel>
-void update_gradient_normalisation(const Particles<Scene>& p, const std::vector<Pair>& pairs,
-                                   const Box<Scene::dim>& box, std::vector<double>& c) {
+void initialise_gradient_normalisation(Particles<Scene>& p, const std::vector<Pair>& pairs,
+                                       const Box<Scene::dim>& box) {
     constexpr int D = Scene::dim;
-    const std::size_t n = p.size();
-    c.assign(n, 0.0);
+    std::vector<double> sum(p.size(), 0.0);
     for (const Pair& pr : pairs) {
         const int i = pr.i, j = pr.j;
         const double r = box.separation(p.x[i], p.x[j]).norm();
         const double rdW = -r * Kernel::dW_dr(r, 0.5 * (p.h[i] + p.h[j]));  // >= 0
-        c[i] += p.m[j] / p.rho[j] * rdW;
-        c[j] += p.m[i] / p.rho[i] * rdW;
+        sum[i] += p.m[j] / p.rho[j] * rdW;
+        sum[j] += p.m[i] / p.rho[i] * rdW;
     }
-    for (std::size_t i = 0; i < n; ++i) c[i] = c[i] > 0.0 ? D / c[i] : 1.0;  // isolated: none
+    for (std::size_t i = 0; i < p.size(); ++i) p.grad_norm[i] = gradient_normalisation(sum[i], D);
 }
 
 // Monaghan (1992) viscous pressure term Pi_ij of eq. (4); 0 for receding pairs.
@@ -141,8 +147,8 @@ void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
     update_equation_of_state(p, eos);
     if (visc.balsara) update_balsara<Scene, Kernel>(p, pairs, box);
 
-    std::vector<double> pressure_over_rho2(n), norm;
-    if (visc.normalised_gradient) update_gradient_normalisation<Scene, Kernel>(p, pairs, box, norm);
+    std::vector<double> pressure_over_rho2(n), norm_sum(visc.normalised_gradient ? n : 0, 0.0);
+    const double* norm = p.grad_norm.data();
     for (std::size_t i = 0; i < n; ++i) {
         pressure_over_rho2[i] = p.P[i] / (p.rho[i] * p.rho[i]);
         p.drho_dt[i] = 0.0;
@@ -164,7 +170,11 @@ void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
         const double r = std::sqrt(r2);
         const double hbar = 0.5 * (h[i] + h[j]);
         double dW = Kernel::dW_dr(r, hbar);
-        if (visc.normalised_gradient) dW *= 0.5 * (norm[i] + norm[j]);  // (8)
+        if (visc.normalised_gradient) {  // (8): use c from the last evaluation, gather the next
+            norm_sum[i] += m[j] / rho[j] * (-r * dW);
+            norm_sum[j] += m[i] / rho[i] * (-r * dW);
+            dW *= 0.5 * (norm[i] + norm[j]);
+        }
         const Vec<D> grad = (dW / r) * dx;  // grad_i W_ij
         const Vec<D> dv = p.v[i] - p.v[j];
         const double v_dot_grad = dv.dot(grad);
@@ -190,6 +200,9 @@ void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
             p.du_dt[i] += m[j] * flux;
             p.du_dt[j] -= m[i] * flux;
         }
+    }
+    if (visc.normalised_gradient) {
+        for (std::size_t i = 0; i < n; ++i) p.grad_norm[i] = gradient_normalisation(norm_sum[i], D);
     }
     if (evolve_h) {
         for (std::size_t i = 0; i < n; ++i) p.dh_dt[i] = -p.h[i] / (D * rho[i]) * p.drho_dt[i];  // (6)

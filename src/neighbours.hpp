@@ -161,22 +161,30 @@ private:
         }
     }
 
-    // Cell coordinates along axis d overlapping [xd - reach, xd + reach], wrapped on a
-    // periodic axis, each at most once.
-    void cells_along(int d, double xd, double reach, bool periodic, std::vector<int>& out) const {
+    // Cells along axis d overlapping [xd - reach, xd + reach]: the wrapped cell coordinate
+    // and the image shift to add to a neighbour's coordinate (0, or +-L on a periodic axis),
+    // each cell at most once.
+    struct Cell {
+        int index;
+        double shift;
+    };
+    void cells_along(int d, double xd, double reach, bool periodic, double length,
+                     std::vector<Cell>& out) const {
         out.clear();
         int a = static_cast<int>(std::floor((xd - reach - origin_[d]) / cell_side_[d]));
         int b = static_cast<int>(std::floor((xd + reach - origin_[d]) / cell_side_[d]));
         if (periodic) {
-            if (b - a + 1 >= ncell_[d]) {
-                a = 0;
-                b = ncell_[d] - 1;
+            if (b - a + 1 >= ncell_[d]) {  // the whole axis: take the nearest image per cell
+                const int centre = cell_coordinate(xd, d);
+                a = centre - ncell_[d] / 2;
+                b = a + ncell_[d] - 1;
             }
-            for (int c = a; c <= b; ++c) out.push_back(((c % ncell_[d]) + ncell_[d]) % ncell_[d]);
+            for (int c = a; c <= b; ++c) {
+                const int wraps = c >= 0 ? c / ncell_[d] : -((-c + ncell_[d] - 1) / ncell_[d]);
+                out.push_back({c - wraps * ncell_[d], wraps * length});
+            }
         } else {
-            a = std::max(a, 0);
-            b = std::min(b, ncell_[d] - 1);
-            for (int c = a; c <= b; ++c) out.push_back(c);
+            for (int c = std::max(a, 0); c <= std::min(b, ncell_[d] - 1); ++c) out.push_back({c, 0.0});
         }
     }
 
@@ -184,18 +192,31 @@ private:
         const Vec<D>& xi = sorted_x_[s];
         const double hi = sorted_h_[s];
         const int i = order_[s];
-        for (int d = 0; d < D; ++d) cells_along(d, xi[d], 2.0 * hi, box.periodic[d], along_[d]);
-        // Odometer over the axes 1..D-1; along axis 0, consecutive cells are one block.
+        const Vec<D> length = box.length();
+        for (int d = 0; d < D; ++d) {
+            cells_along(d, xi[d], 2.0 * hi, box.periodic[d], length[d], along_[d]);
+        }
+        // Odometer over the axes 1..D-1; along axis 0, consecutive cells with the same
+        // image shift are one contiguous block of particles.
         std::array<std::size_t, D> k{};
+        Vec<D> shift;
         for (;;) {
             int base = 0;
-            for (int d = 1; d < D; ++d) base += stride_[d] * along_[d][k[d]];
+            for (int d = 1; d < D; ++d) {
+                base += stride_[d] * along_[d][k[d]].index;
+                shift[d] = along_[d][k[d]].shift;
+            }
             const auto& run = along_[0];
             std::size_t r = 0;
             while (r < run.size()) {
                 std::size_t e = r;
-                while (e + 1 < run.size() && run[e + 1] == run[e] + 1) ++e;
-                scan(cell_start_[base + run[r]], cell_start_[base + run[e] + 1], i, xi, hi, box);
+                while (e + 1 < run.size() && run[e + 1].index == run[e].index + 1 &&
+                       run[e + 1].shift == run[r].shift) {
+                    ++e;
+                }
+                shift[0] = run[r].shift;
+                scan(cell_start_[base + run[r].index], cell_start_[base + run[e].index + 1], i,
+                     xi - shift, hi);
                 r = e + 1;
             }
             int d = 1;
@@ -207,14 +228,16 @@ private:
         }
     }
 
-    void scan(int begin, int end, int i, const Vec<D>& xi, double hi, const Box<D>& box) {
+    // xi_image = x_i minus the image shift of this block: plain differences, no wrapping.
+    void scan(int begin, int end, int i, const Vec<D>& xi_image, double hi) {
         for (int t = begin; t < end; ++t) {
             const double hj = sorted_h_[t];
-            const int j = order_[t];
-            if (hj > hi || (hj == hi && j <= i)) continue;  // found from the other side
-            const Vec<D> dx = box.separation(xi, sorted_x_[t]);
             const double reach = hi + hj;
-            if (dx.squaredNorm() < reach * reach) pairs_.push_back({i, j});
+            const double r2 = (xi_image - sorted_x_[t]).squaredNorm();
+            if (r2 >= reach * reach || hj > hi) continue;
+            const int j = order_[t];
+            if (hj == hi && j <= i) continue;  // found from the other side
+            pairs_.push_back({i, j});
         }
     }
 
@@ -224,7 +247,7 @@ private:
     std::vector<int> cell_of_, cell_start_, order_;
     std::vector<Vec<D>> sorted_x_;
     std::vector<double> sorted_h_;
-    std::array<std::vector<int>, D> along_;
+    std::array<std::vector<Cell>, D> along_;
     std::vector<Pair> pairs_;
 };
 

@@ -12,6 +12,7 @@
 //   P, cs   [Pa, m/s] pressure and sound speed from the EOS, each step
 //   signal  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
+//   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. 8), when it is on
 // Fields of physics a scene does not use (S for strength, D for damage, alpha for
 // porosity, ...) will be declared here and sized only when the scene enables them, so
 // a hydro-only scene carries none of their memory (bytes_per_particle() reports it).
@@ -34,12 +35,13 @@ struct Particles {
     std::vector<V> x, v, dv_dt;
     std::vector<double> m, rho, drho_dt, u, du_dt, h, dh_dt;
     std::vector<double> P, cs, signal;
-    std::vector<double> balsara;  // empty unless the Balsara switch is on
+    std::vector<double> balsara;    // empty unless the Balsara switch is on
+    std::vector<double> grad_norm;  // c_i of hydro.hpp eq. (8); empty for the standard gradient
 
     std::size_t size() const { return x.size(); }
 
     // Sizes every field the scene and its options use; leaves the others empty.
-    void resize(std::size_t n, bool with_balsara) {
+    void resize(std::size_t n, bool with_balsara, bool with_gradient_normalisation = true) {
         id.resize(n);
         x.resize(n, V::Zero());
         v.resize(n, V::Zero());
@@ -48,6 +50,7 @@ struct Particles {
             f->resize(n, 0.0);
         }
         balsara.resize(with_balsara ? n : 0, 1.0);
+        grad_norm.resize(with_gradient_normalisation ? n : 0, 1.0);
         for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
     }
 
@@ -70,6 +73,7 @@ struct Particles {
         f("cs", cs);
         f("signal", signal);
         f("balsara", balsara);
+        f("grad_norm", grad_norm);
     }
 
     // Permutes every field so that particle order[k] moves to slot k.

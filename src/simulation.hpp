@@ -177,7 +177,8 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     control.rho_floor = opt.rho_min_ratio * rho_lo;
     NeighbourSearch<D> search;
     const bool evolve_h = integrator.evolves_h();
-    if (opt.viscosity.balsara) p.balsara.assign(p.size(), 1.0);
+    p.balsara.assign(opt.viscosity.balsara ? p.size() : 0, 1.0);
+    p.grad_norm.assign(opt.viscosity.normalised_gradient ? p.size() : 0, 1.0);
 
     const double cpu_start = cpu_seconds_now();
     double step_cpu = 0.0;
@@ -206,6 +207,10 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 
     double t = 0.0;
     long step = 0;
+    if (opt.viscosity.normalised_gradient) {
+        search.build(p.x, p.h, box);
+        initialise_gradient_normalisation<Scene, Kernel>(p, search.pairs(), box);
+    }
     compute_rates();
     check_finite(p, t, step);
     stats.initial = conserved_quantities(p, t);

@@ -1,0 +1,118 @@
+// tests/test_conservation.cpp -- a random cloud of gas particles (open box, random
+// velocities and energies, strong shocks and expansions): the pair sums conserve linear
+// and angular momentum to round-off, and total energy to the integrator's accuracy,
+// converging at second order in dt. Run for both kernel gradients.
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "diagnostics.hpp"
+#include "eos.hpp"
+#include "hydro.hpp"
+#include "integrator.hpp"
+#include "kernels.hpp"
+#include "neighbours.hpp"
+#include "scene.hpp"
+
+using namespace shatter;
+
+template <int D>
+using GasScene = Scene<D, IdealGas>;
+
+template <int D>
+Particles<GasScene<D>> random_cloud(int n, unsigned long seed) {
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, seed);
+    Particles<GasScene<D>> p;
+    p.resize(n, false);
+    const double spacing = std::pow(1.0 / n, 1.0 / D);
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < D; ++d) {
+            p.x[i][d] = gsl_rng_uniform(rng);
+            p.v[i][d] = gsl_rng_uniform(rng) - 0.5;
+        }
+        p.m[i] = (0.5 + gsl_rng_uniform(rng)) / n;
+        p.rho[i] = 0.7 + 0.6 * gsl_rng_uniform(rng);
+        p.u[i] = 0.5 + gsl_rng_uniform(rng);
+        p.h[i] = 1.3 * spacing * (0.8 + 0.4 * gsl_rng_uniform(rng));
+    }
+    gsl_rng_free(rng);
+    return p;
+}
+
+struct Drift {
+    double momentum, angular, energy;
+};
+
+// Runs `steps` fixed steps of size dt; returns the largest drifts relative to the scales
+// sum m|v|, sum m|x||v| and the initial total energy.
+template <int D>
+Drift run_cloud(double dt, int steps, bool normalised) {
+    auto p = random_cloud<D>(D == 2 ? 400 : 1000, 42);
+    const IdealGas eos(5.0 / 3.0);
+    Box<D> box;  // open
+    ViscosityOptions visc;
+    visc.normalised_gradient = normalised;
+    if (normalised) p.grad_norm.assign(p.size(), 1.0);
+    Leapfrog<GasScene<D>> leapfrog(SmoothingLength::evolved, 1.3, 1e-6, 1e6, 0.0);
+    NeighbourSearch<D> search;
+    const auto rates = [&] {
+        search.build(p.x, p.h, box);
+        compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, visc, true);
+    };
+    if (normalised) {
+        search.build(p.x, p.h, box);
+        initialise_gradient_normalisation<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box);
+    }
+    rates();
+    const Conserved c0 = conserved_quantities(p, 0.0);
+    double p_scale = 0.0, l_scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p_scale += p.m[i] * p.v[i].norm();
+        l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
+    }
+    Drift drift{0, 0, 0};
+    for (int s = 0; s < steps; ++s) {
+        leapfrog.kick_drift_predict(p, dt, box);
+        rates();
+        leapfrog.kick(p, dt);
+        const Conserved c = conserved_quantities(p, (s + 1) * dt);
+        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm() / p_scale);
+        drift.angular = std::max(drift.angular, (c.angular - c0.angular).norm() / l_scale);
+        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / c0.total());
+    }
+    return drift;
+}
+
+template <int D>
+void check_conservation(bool normalised) {
+    const double T = 0.02;
+    const Drift coarse = run_cloud<D>(T / 40, 40, normalised);
+    const Drift fine = run_cloud<D>(T / 80, 80, normalised);
+    EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
+    EXPECT_LT(coarse.angular, 1e-13) << "D=" << D;
+    EXPECT_LT(coarse.energy, 1e-3) << "D=" << D;
+    EXPECT_GT(coarse.energy, 0.0);
+    // second order: halving dt divides the energy error by ~4 (>= 3 allowed)
+    EXPECT_GT(coarse.energy / fine.energy, 3.0)
+        << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
+}
+
+TEST(Conservation, RandomCloud2DStandardGradient) { check_conservation<2>(false); }
+TEST(Conservation, RandomCloud3DStandardGradient) { check_conservation<3>(false); }
+TEST(Conservation, RandomCloud2DNormalisedGradient) { check_conservation<2>(true); }
+TEST(Conservation, RandomCloud3DNormalisedGradient) { check_conservation<3>(true); }
+
+TEST(Diagnostics, GuardNamesParticleAndField) {
+    auto p = random_cloud<2>(50, 3);
+    p.u[17] = std::nan("");
+    try {
+        check_finite(p, 1.5, 7);
+        FAIL() << "no error for a NaN";
+    } catch (const NonFiniteError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("non-finite u of particle id 17"), std::string::npos) << message;
+        EXPECT_NE(message.find("t = 1.5"), std::string::npos) << message;
+    }
+}

@@ -1,0 +1,105 @@
+// tests/test_eos.cpp -- ideal-gas identities; Tillotson: P(rho0, 0) = 0, continuity across
+// its region boundaries, c^2 = dP/drho + P/rho^2 dP/du by finite differences in every
+// region, the floor; the material table against tests/reference/04_tillotson_eos_SI.dat.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "eos.hpp"
+#include "test_support.hpp"
+
+using namespace shatter;
+
+TEST(IdealGas, Identities) {
+    const IdealGas gas(1.4);
+    for (double rho : {0.1, 1.0, 7.0})
+        for (double u : {0.01, 2.5, 100.0}) {
+            const double P = gas.pressure(rho, u), c = gas.sound_speed(rho, u);
+            EXPECT_DOUBLE_EQ(P, 0.4 * rho * u);
+            EXPECT_NEAR(c * c, 1.4 * P / rho, 1e-12 * c * c);
+            EXPECT_NEAR(gas.internal_energy(rho, P), u, 1e-12 * u);
+        }
+    EXPECT_THROW(IdealGas(1.0), InputError);
+}
+
+// c^2 from finite differences of P(rho, u) at (rho, u).
+double finite_difference_c2(const Tillotson& eos, double rho, double u) {
+    const double er = 1e-6 * rho, eu = 1e-6 * std::max(u, 1e3);
+    const double dP_drho = (eos.pressure(rho + er, u) - eos.pressure(rho - er, u)) / (2 * er);
+    const double dP_du = (eos.pressure(rho, u + eu) - eos.pressure(rho, u - eu)) / (2 * eu);
+    return dP_drho + eos.pressure(rho, u) / (rho * rho) * dP_du;
+}
+
+TEST(Tillotson, ZeroPressureAtReferenceState) {
+    for (const char* name : {"basalt", "granite", "ice", "iron"}) {
+        const Tillotson eos(tillotson_material(name));
+        EXPECT_EQ(eos.pressure(eos.material().rho0, 0.0), 0.0) << name;
+    }
+}
+
+TEST(Tillotson, SoundSpeedIsTheThermodynamicDerivativeInEveryRegion) {
+    for (const char* name : {"basalt", "granite", "ice", "iron"}) {
+        const Tillotson eos(tillotson_material(name));
+        const auto& m = eos.material();
+        // compressed; cold expanded; hybrid; expanded hot
+        const double states[][2] = {{1.3 * m.rho0, 0.5 * m.Eiv}, {1.05 * m.rho0, 3 * m.Ecv},
+                                    {0.97 * m.rho0, 0.3 * m.Eiv}, {0.9 * m.rho0, 0.5 * (m.Eiv + m.Ecv)},
+                                    {0.7 * m.rho0, 2.0 * m.Ecv}, {0.3 * m.rho0, 5.0 * m.Ecv}};
+        for (const auto& s : states) {
+            const double fd = finite_difference_c2(eos, s[0], s[1]);
+            const double c2 = eos.sound_speed_squared_unfloored(s[0], s[1]);
+            EXPECT_NEAR(c2, fd, 1e-5 * std::abs(fd) + 1e-6 * m.A / m.rho0)
+                << name << " rho/rho0=" << s[0] / m.rho0 << " u=" << s[1];
+            const double c = eos.sound_speed(s[0], s[1]);
+            EXPECT_NEAR(c, std::max(std::sqrt(std::max(c2, 0.0)), eos.cs_min()), 1e-9 * c);
+        }
+    }
+}
+
+TEST(Tillotson, ContinuousAcrossRegionBoundaries) {
+    for (const char* name : {"basalt", "granite", "ice", "iron"}) {
+        const Tillotson eos(tillotson_material(name));
+        const auto& m = eos.material();
+        const double scale = m.A;
+        for (double u : {0.5 * m.Eiv, 0.5 * (m.Eiv + m.Ecv), 2 * m.Ecv}) {  // across rho = rho0
+            EXPECT_NEAR(eos.pressure(m.rho0 * (1 - 1e-12), u), eos.pressure(m.rho0 * (1 + 1e-12), u),
+                        1e-9 * scale) << name;
+        }
+        for (double rho : {0.5 * m.rho0, 0.95 * m.rho0}) {  // across u = Eiv and u = Ecv
+            for (double u : {m.Eiv, m.Ecv}) {
+                EXPECT_NEAR(eos.pressure(rho, u * (1 - 1e-12)), eos.pressure(rho, u * (1 + 1e-12)),
+                            1e-9 * scale) << name << " u=" << u;
+            }
+        }
+    }
+}
+
+TEST(Tillotson, SoundSpeedFloorInTension) {
+    const Tillotson eos(tillotson_material("basalt"));
+    const double rho = 0.5 * eos.material().rho0;  // strongly expanded and cold: c^2 < 0 formula
+    EXPECT_GE(eos.sound_speed(rho, 0.0), eos.cs_min());
+    EXPECT_TRUE(std::isfinite(eos.sound_speed(rho, 0.0)));
+}
+
+TEST(Tillotson, MaterialTableMatchesReferenceFile) {
+    std::ifstream in("tests/reference/04_tillotson_eos_SI.dat");
+    ASSERT_TRUE(in) << "run from the project root";
+    std::string line;
+    int checked = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        std::string name;
+        double v[10];
+        s >> name;
+        for (double& x : v) s >> x;
+        const TillotsonMaterial& m = tillotson_material(name);
+        const double table[10] = {m.rho0, m.A, m.B, m.a, m.b, m.alpha, m.beta, m.E0, m.Eiv, m.Ecv};
+        for (int k = 0; k < 10; ++k) EXPECT_DOUBLE_EQ(table[k], v[k]) << name << " column " << k;
+        ++checked;
+    }
+    EXPECT_EQ(checked, static_cast<int>(tillotson_materials().size()));
+    EXPECT_THROW(tillotson_material("unobtainium"), InputError);
+}

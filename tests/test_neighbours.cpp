@@ -1,0 +1,63 @@
+// tests/test_neighbours.cpp -- the cell list finds exactly the brute-force pairs
+// (r < h_i + h_j), each once, for random particles with varying h, in 1/2/3 D, in open
+// and periodic boxes.
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "neighbours.hpp"
+
+using namespace shatter;
+
+template <int D>
+void compare_with_brute_force(int n, bool periodic, double h_lo, double h_hi, unsigned long seed) {
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, seed);
+    Box<D> box;
+    box.periodic.fill(periodic);
+    std::vector<Vec<D>> x(n);
+    std::vector<double> h(n);
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < D; ++d) x[i][d] = gsl_rng_uniform(rng);
+        h[i] = h_lo + (h_hi - h_lo) * gsl_rng_uniform(rng);
+    }
+    if (n > 10) h[3] = h[7];  // equal h: the tie-break must still record the pair once
+    gsl_rng_free(rng);
+    NeighbourSearch<D> search;
+    search.build(x, h, box);
+    std::set<std::pair<int, int>> found, expected;
+    for (const Pair& p : search.pairs()) {
+        EXPECT_NE(p.i, p.j);
+        EXPECT_TRUE(found.insert(std::minmax(p.i, p.j)).second) << "pair found twice";
+    }
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (box.separation(x[i], x[j]).norm() < h[i] + h[j]) expected.insert({i, j});
+    EXPECT_EQ(found, expected) << "D=" << D << " periodic=" << periodic << " seed " << seed;
+    EXPECT_GT(expected.size(), static_cast<std::size_t>(n));  // the test is not empty
+}
+
+TEST(Neighbours, MatchBruteForce1D) {
+    compare_with_brute_force<1>(600, false, 0.002, 0.02, 1);
+    compare_with_brute_force<1>(600, true, 0.002, 0.03, 2);
+}
+TEST(Neighbours, MatchBruteForce2D) {
+    compare_with_brute_force<2>(1500, false, 0.005, 0.04, 3);
+    compare_with_brute_force<2>(1500, true, 0.01, 0.05, 4);
+}
+TEST(Neighbours, MatchBruteForce3D) {
+    compare_with_brute_force<3>(2500, false, 0.02, 0.08, 5);
+    compare_with_brute_force<3>(2500, true, 0.02, 0.1, 6);
+}
+TEST(Neighbours, WidelyVaryingSmoothingLength) {
+    compare_with_brute_force<2>(1500, false, 0.002, 0.12, 7);  // h_max / h_min = 60
+}
+TEST(Neighbours, PeriodicBoxTooSmallIsAnError) {
+    Box<1> box;
+    box.periodic.fill(true);
+    std::vector<Vec<1>> x = {Vec<1>(0.1), Vec<1>(0.5)};
+    NeighbourSearch<1> search;
+    EXPECT_THROW(search.build(x, {0.3, 0.3}, box), std::runtime_error);
+}

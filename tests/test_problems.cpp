@@ -1,0 +1,103 @@
+// tests/test_problems.cpp -- the problem binaries end to end: Sod convergence (order and
+// a bound at the finest N), the Sedov shock radius, planar Sod in 2-D/3-D, bad input
+// rejected with a message and nothing written, the non-finite guard.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+
+std::string fresh_dir(const std::string& name) {
+    const std::string dir = (fs::temp_directory_path() / ("shatter-test-" + name)).string();
+    fs::remove_all(dir);
+    return dir;
+}
+
+TEST(Problems, SodConvergesAtFirstOrder) {
+    const auto coarse = run_problem("sod", "N=200 out=" + fresh_dir("sod200"));
+    const auto fine = run_problem("sod", "N=800 out=" + fresh_dir("sod800"));
+    ASSERT_EQ(coarse.exit_code, 0) << coarse.output;
+    ASSERT_EQ(fine.exit_code, 0) << fine.output;
+    const double order = std::log(coarse.value("L1_rho") / fine.value("L1_rho")) / std::log(4.0);
+    EXPECT_GE(order, 0.8) << "L1_rho " << coarse.value("L1_rho") << " -> " << fine.value("L1_rho");
+    EXPECT_LT(fine.value("L1_rho"), 8e-3);  // measured 6.4e-3 at N = 800
+    EXPECT_LT(fine.value("L1_v"), 2e-2);
+    EXPECT_LT(fine.value("L1_P"), 8e-3);
+}
+
+TEST(Problems, SodPlanarTubeIn2DAnd3D) {
+    const auto two = run_problem("sod", "dim=2 N=200 out=" + fresh_dir("sod2d"));
+    ASSERT_EQ(two.exit_code, 0) << two.output;
+    EXPECT_LT(two.value("L1_rho"), 3e-2);
+    const auto three = run_problem("sod", "dim=3 N=100 width=6 out=" + fresh_dir("sod3d"));
+    ASSERT_EQ(three.exit_code, 0) << three.output;
+    EXPECT_LT(three.value("L1_rho"), 5e-2);
+}
+
+TEST(Problems, SedovShockRadiusWithinThreePercent) {
+    const auto r = run_problem("sedov", "dim=2 N=64 t_end=0.09 out=" + fresh_dir("sedov2d"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_LT(std::abs(r.value("R_err")), 0.03) << "R_front " << r.value("R_front") << " exact "
+                                                << r.value("R_exact");
+    EXPECT_NEAR(r.value("R_exact"), 1.1537870875 * std::sqrt(0.09), 1e-6);
+}
+
+// Each bad input: non-zero exit, a message that names the problem, no output directory.
+void expect_rejected(const std::string& problem, const std::string& args, const std::string& says) {
+    const std::string dir = fresh_dir("bad");
+    const auto r = run_problem(problem, args + " out=" + dir);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << args << " printed:\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir)) << args << " wrote " << dir;
+}
+
+TEST(Problems, BadInputIsRejectedWithAMessage) {
+    expect_rejected("sod", "N=-5", "parameter N=-5 is invalid; allowed: integer >= 16");
+    expect_rejected("sod", "gamma=1", "parameter gamma=1 is invalid; allowed: real > 1");
+    expect_rejected("sod", "t_end=0", "parameter t_end=0 is invalid; allowed: real > 0");
+    expect_rejected("sod", "t_end=-1", "allowed: real > 0");
+    expect_rejected("sod", "kernel=gauss", "allowed: cubic|wendland2|wendland4");
+    expect_rejected("sod", "gama=1.4", "unknown parameter 'gama'");
+    expect_rejected("sod", "N=12.5", "parameter N=12.5 is invalid");
+    expect_rejected("sod", "rho_left=-1", "parameter rho_left=-1 is invalid");
+    expect_rejected("sod", "N=804", "N must be a multiple of 8");
+    expect_rejected("sod", "params=/nonexistent/file.par", "cannot read parameter file");
+    expect_rejected("sod", "N", "is not of the form key=value");
+    expect_rejected("sedov", "dim=1", "parameter dim=1 is invalid");
+    expect_rejected("sedov", "N=-32", "parameter N=-32 is invalid");
+}
+
+TEST(Problems, ParameterFileIsReadAndCommandLineWins) {
+    const std::string dir = fresh_dir("parfile");
+    fs::create_directories(dir);
+    const std::string file = dir + "/run.par";
+    {
+        std::ofstream f(file);
+        f << "# a parameter file\nN = 160   # comment\nt_end = 0.1\n";
+    }
+    const auto r = run_problem("sod", "params=" + file + " t_end=0.05 out=" + dir + "/out");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.result.at("N"), "180");  // 160 + 160/8 particles
+    std::ifstream written(dir + "/out/params.txt");
+    std::string text((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("t_end = 0.05    # [s]"), std::string::npos) << text;
+    EXPECT_NE(text.find("N = 160"), std::string::npos) << text;
+}
+
+TEST(Problems, NonFiniteGuardStopsAndKeepsLastGoodSnapshot) {
+    const std::string dir = fresh_dir("nan");
+    const auto r = run_problem("sod", "N=160 dt_out=0.01 inject_nan_step=60 out=" + dir);
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("non-finite v of particle id"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("(step 60)"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir + "/snap_0000.dat"));
+    EXPECT_TRUE(fs::exists(dir + "/conserved.dat"));
+    EXPECT_FALSE(fs::exists(dir + "/result.txt"));
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        EXPECT_EQ(entry.path().string().find(".partial"), std::string::npos) << entry.path();
+    }
+}
