@@ -9,7 +9,8 @@
 //           energy E = 1 given to the particles within 2h of the centre, weighted by the
 //           kernel. Exact shock radius R = xi0 (E t^2/rho0)^(1/(D+2)), xi0 = 1.15167 (3-D)
 //           and 1.15379 (2-D), from src/sedov.hpp (GSL quadrature).
-//           Defaults put the shock at R = 0.347 (3-D, t = 0.05).
+//           Defaults put the shock at R = 0.347 (3-D, t = 0.05). `perturb` displaces the
+//           lattice randomly (GSL mt19937, `seed`, printed) for the stress tests.
 // Measured: R_front, where the binned radial density profile falls to half way between its
 //           peak and rho0 outside the peak (SPH spreads the jump over ~2h; its mid-point is the
 //           shock position), and R_peak, the radius of the peak (lags by ~h). L1 density
@@ -18,7 +19,10 @@
 //           jump of 4 (SPH smears the thin shell over 2h), converging slowly with N.
 // Output:   output/sedov/{params.txt, snap_*.dat, conserved.dat, profile.dat, radial.dat,
 //           exact.dat} and `result: ... R_err R_front R_exact L1_rho ...`.
+#include <gsl/gsl_rng.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -39,6 +43,9 @@ Parameters sedov_parameters() {
     par.add_real("rho0", 1.0, "kg/m^3", "ambient density", positive());
     par.add_real("p0", 1e-6, "Pa", "ambient pressure", positive());
     par.add_int("bins", 50, "-", "radial bins of the measured profile", at_least(10));
+    par.add_real("perturb", 0.0, "dx", "random displacement of the lattice (uniform, +-perturb dx)",
+                 between(0.0, 0.5));
+    par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));
     add_run_parameters(par, {.t_end = 0.05, .dt_out = 0.025, .out = "output/sedov"});
     return par;
 }
@@ -82,10 +89,14 @@ int sedov(const Parameters& par) {
     p.resize(n, par.flag("balsara"));
     std::vector<double> weight(n, 0.0);
     double weight_sum = 0.0;
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, static_cast<unsigned long>(par.integer("seed")));
+    const double perturb = par.real("perturb");
+    if (perturb > 0.0) std::printf("sedov: lattice perturbed by +-%g dx, GSL mt19937 seed %ld\n", perturb, par.integer("seed"));
     for (long k = 0; k < n; ++k) {
         long rest = k;
         for (int d = 0; d < D; ++d) {
-            p.x[k][d] = -0.5 + (rest % N + 0.5) * dx;
+            p.x[k][d] = -0.5 + (rest % N + 0.5 + perturb * (2.0 * gsl_rng_uniform(rng) - 1.0)) * dx;
             rest /= N;
         }
         p.m[k] = rho0 * std::pow(dx, D);
@@ -94,6 +105,7 @@ int sedov(const Parameters& par) {
         weight[k] = CubicSpline<D>::W(p.x[k].norm(), h0);
         weight_sum += weight[k];
     }
+    gsl_rng_free(rng);
     for (long k = 0; k < n; ++k) p.u[k] += E * weight[k] / (weight_sum * p.m[k]);
 
     // --- 3. run ----------------------------------------------------------------------

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# tests/bench.sh -- `make bench`: work-precision (error against CPU seconds) and
+# particle-updates per second for Sod (1-D, 5 resolutions; 2-D and 3-D planar) and 3-D
+# Sedov (3 resolutions). Writes output/bench/*.dat, plots/bench_sod.png,
+# plots/bench_sedov.png and the table output/bench/table.txt. Takes ~10 minutes.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=output/bench
+mkdir -p "$out"
+get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
+row() {  # problem label args...
+    local problem=$1 label=$2; shift 2
+    local line
+    line=$(./build/$problem "$@" out=$out/run | grep '^result:')
+    printf '%-8s %-22s %8s %6s %10s %12s %8s %12s\n' "$problem" "$label" \
+        "$(echo "$line" | get N)" "$(echo "$line" | get steps)" "$(echo "$line" | get cpu_s)" \
+        "$(echo "$line" | get updates_per_s)" "$(echo "$line" | get bytes_per_particle)" \
+        "$(echo "$line" | get L1_rho)"
+}
+{
+    echo "# shatter benchmark $(date -u +%F) on $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2)"
+    echo "# problem label N steps cpu_s updates_per_s bytes_per_particle L1_rho"
+} > $out/table.txt
+: > $out/sod.dat
+for N in 200 400 800 1600 3200; do row sod "1-D N=$N" N=$N | tee -a $out/sod.dat; done
+row sod "1-D N=800 standard" N=800 gradient=standard | tee -a $out/table.txt
+row sod "2-D N=400" dim=2 N=400 | tee -a $out/table.txt
+row sod "3-D N=200" dim=3 N=200 width=6 | tee -a $out/table.txt
+cat $out/sod.dat >> $out/table.txt
+: > $out/sedov.dat
+for N in 24 32 48; do
+    line=$(./build/sedov N=$N out=$out/run | grep '^result:')
+    echo "sedov 3-D N=$N^3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err)" | tee -a $out/sedov.dat
+done
+echo "# sedov: label N steps cpu_s updates_per_s bytes_per_particle L1_rho R_err" >> $out/table.txt
+cat $out/sedov.dat >> $out/table.txt
+gnuplot -e "
+set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_sod.png';
+set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error';
+set title 'Sod tube (1-D): work-precision, N = 200 ... 3200';
+plot '$out/sod.dat' u 5:9 w lp pt 7 lw 2 t 'shatter, cubic kernel, normalised gradient'"
+gnuplot -e "
+set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_sedov.png';
+set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error (r < 1.2 R)';
+set title 'Sedov blast (3-D): work-precision, 24^3, 32^3, 48^3';
+plot '$out/sedov.dat' u 6:9 w lp pt 7 lw 2 t 'shatter, cubic kernel'"
+echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png"
