@@ -61,7 +61,7 @@ inline double gradient_normalisation(double sum, int D) { return sum > 0.0 ? D /
 
 // The sums S_i by themselves (for t = 0, before any rate evaluation has gathered them).
 template <class Scene, class Kernel>
-void initialise_gradient_normalisation(Particles<Scene>& p, const std::vector<Pair>& pairs,
+void initialise_gradient_normalisation(Particles<Scene>& p, const PairList& pairs,
                                        const Box<Scene::dim>& box) {
     constexpr int D = Scene::dim;
     std::vector<double> sum(p.size(), 0.0);
@@ -77,14 +77,14 @@ void initialise_gradient_normalisation(Particles<Scene>& p, const std::vector<Pa
 
 // Monaghan (1992) viscous pressure term Pi_ij of eq. (4); 0 for receding pairs.
 // mu is returned for the Courant condition (signal speed term).
+// Written without a branch (mu = 0 for receding pairs gives Pi = 0): about half the
+// pairs approach, and the branch would mispredict.
 inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,
                                    double rhobar, const ViscosityOptions& opt, double& mu) {
-    if (v_dot_r >= 0.0) {
-        mu = 0.0;
-        return 0.0;
-    }
-    mu = hbar * v_dot_r / (r2 + opt.eta2 * hbar * hbar);
-    return (-opt.alpha * cbar * mu + opt.beta * mu * mu) / rhobar;
+    const double denominator = r2 + opt.eta2 * hbar * hbar;
+    const double inverse = 1.0 / (denominator * rhobar);  // one division for both
+    mu = hbar * std::min(v_dot_r, 0.0) * rhobar * inverse;
+    return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;
 }
 
 // Balsara factor f of eq. (5) from div v and |curl v|.
@@ -102,7 +102,7 @@ void update_equation_of_state(Particles<Scene>& p, const typename Scene::Eos& eo
 // div v and |curl v| by the SPH estimate -(1/rho_i) sum_j m_j v_ij (.,x) grad_i W_ij,
 // then the Balsara factor of every particle (only called when the switch is on).
 template <class Scene, class Kernel>
-void update_balsara(Particles<Scene>& p, const std::vector<Pair>& pairs, const Box<Scene::dim>& box) {
+void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box) {
     constexpr int D = Scene::dim;
     const std::size_t n = p.size();
     std::vector<double> div(n, 0.0);
@@ -139,7 +139,7 @@ void update_balsara(Particles<Scene>& p, const std::vector<Pair>& pairs, const B
 
 // All rates of eqs. (1)-(3) and (6) in one pass over the pairs.
 template <class Scene, class Kernel>
-void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
+void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
                          const Box<Scene::dim>& box, const typename Scene::Eos& eos,
                          const ViscosityOptions& visc, bool evolve_h) {
     constexpr int D = Scene::dim;
@@ -147,10 +147,11 @@ void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
     update_equation_of_state(p, eos);
     if (visc.balsara) update_balsara<Scene, Kernel>(p, pairs, box);
 
-    std::vector<double> pressure_over_rho2(n), norm_sum(visc.normalised_gradient ? n : 0, 0.0);
-    const double* norm = p.grad_norm.data();
+    std::vector<double> pressure_over_rho2(n), volume(n);
+    std::vector<double> norm_sum(visc.normalised_gradient ? n : 0, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         pressure_over_rho2[i] = p.P[i] / (p.rho[i] * p.rho[i]);
+        volume[i] = p.m[i] / p.rho[i];
         p.drho_dt[i] = 0.0;
         p.du_dt[i] = 0.0;
         p.signal[i] = 0.0;
@@ -161,21 +162,23 @@ void compute_hydro_rates(Particles<Scene>& p, const std::vector<Pair>& pairs,
     const double* h = p.h.data();
     const double* cs = p.cs.data();
     const double* pr2 = pressure_over_rho2.data();
+    const double* V = volume.data();
+    const double* norm = p.grad_norm.data();
 
     for (const Pair& pair : pairs) {
         const int i = pair.i, j = pair.j;
         const Vec<D> dx = box.separation(p.x[i], p.x[j]);
         const double r2 = dx.squaredNorm();
         if (r2 == 0.0) continue;  // coincident particles exert no kernel force
-        const double r = std::sqrt(r2);
+        const double r = std::sqrt(r2), inv_r = 1.0 / r;
         const double hbar = 0.5 * (h[i] + h[j]);
-        double dW = Kernel::dW_dr(r, hbar);
+        double dW = Kernel::dW_dr_inverse_h(r, 1.0 / hbar);
         if (visc.normalised_gradient) {  // (8): use c from the last evaluation, gather the next
-            norm_sum[i] += m[j] / rho[j] * (-r * dW);
-            norm_sum[j] += m[i] / rho[i] * (-r * dW);
+            norm_sum[i] += V[j] * (-r * dW);
+            norm_sum[j] += V[i] * (-r * dW);
             dW *= 0.5 * (norm[i] + norm[j]);
         }
-        const Vec<D> grad = (dW / r) * dx;  // grad_i W_ij
+        const Vec<D> grad = (dW * inv_r) * dx;  // grad_i W_ij
         const Vec<D> dv = p.v[i] - p.v[j];
         const double v_dot_grad = dv.dot(grad);
 

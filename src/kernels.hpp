@@ -12,11 +12,12 @@
 //              1-D (1-s)^3 (1+3s), 2-D/3-D (1-s)^4 (1+4s).
 //   wendland4  Wendland C4: 1-D (1-s)^5 (1+5s+8s^2), 2-D/3-D (1-s)^6 (1+6s+35/3 s^2).
 // Interface of every kernel type K<D>:
-//   K::name, K::W(r, h), K::dW_dr(r, h) (<= 0), K::support_factor = 2.
+//   K::name, K::W(r, h), K::dW_dr(r, h) (<= 0), K::dW_dr_inverse_h(r, 1/h).
 // A kernel is chosen at run time by name (`kernel=cubic`), and the driver is compiled
 // once per kernel type, so the pair loop calls an inlined function, not a switch.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -45,13 +46,18 @@ struct CubicSpline {
         return 0.0;
     }
     static double shape_derivative(double q) {
-        if (q < 1.0) return -3.0 * q + 2.25 * q * q;
-        if (q < 2.0) return -0.75 * (2.0 - q) * (2.0 - q);
-        return 0.0;
+        // both branches computed and selected: the pair loop meets q < 1 and q > 1 about
+        // equally often, and a branch there mispredicts
+        const double inner = -3.0 * q + 2.25 * q * q;
+        const double t = std::max(2.0 - q, 0.0);
+        const double outer = -0.75 * t * t;
+        return q < 1.0 ? inner : outer;
     }
     static double W(double r, double h) { return sigma / power<D>(h) * shape(r / h); }
-    static double dW_dr(double r, double h) {
-        return sigma / power<D + 1>(h) * shape_derivative(r / h);
+    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
+    // The same with 1/h given: the pair loop needs no division for the kernel.
+    static double dW_dr_inverse_h(double r, double inv_h) {
+        return sigma * power<D + 1>(inv_h) * shape_derivative(r * inv_h);
     }
 };
 
@@ -77,8 +83,10 @@ struct WendlandC2 {
         else return 0.5 * (-20.0 * s * t * t * t);
     }
     static double W(double r, double h) { return sigma / power<D>(h) * shape(r / h); }
-    static double dW_dr(double r, double h) {
-        return sigma / power<D + 1>(h) * shape_derivative(r / h);
+    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
+    // The same with 1/h given: the pair loop needs no division for the kernel.
+    static double dW_dr_inverse_h(double r, double inv_h) {
+        return sigma * power<D + 1>(inv_h) * shape_derivative(r * inv_h);
     }
 };
 
@@ -112,8 +120,10 @@ struct WendlandC4 {
         }
     }
     static double W(double r, double h) { return sigma / power<D>(h) * shape(r / h); }
-    static double dW_dr(double r, double h) {
-        return sigma / power<D + 1>(h) * shape_derivative(r / h);
+    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
+    // The same with 1/h given: the pair loop needs no division for the kernel.
+    static double dW_dr_inverse_h(double r, double inv_h) {
+        return sigma * power<D + 1>(inv_h) * shape_derivative(r * inv_h);
     }
 };
 

@@ -4,10 +4,14 @@
 // Pair criterion. Particles i and j interact through the kernel at the mean smoothing
 // length hbar = (h_i + h_j)/2 (hydro.hpp), whose support is 2 hbar, so
 //     i and j are neighbours  <=>  r_ij < h_i + h_j.
-// Variable h. A pair is found from the particle with the larger h (ties: the larger
-// index): particle i gathers, inside the sphere r < 2 h_i, the j with h_j < h_i (or
-// h_j = h_i and j > i) and r_ij < h_i + h_j. Because h_i + h_j <= 2 h_i for those j,
-// the sphere holds every such pair, and each pair is recorded once, from one side.
+// Variable h, each pair once. Particles are split at h_cut, the 90th percentile of h:
+//   small (h_i <= h_cut): particle i scans only the particles after it in cell order, inside
+//     r < h_i + h_cut, and takes the small ones: h_i + h_j <= h_i + h_cut, so no small pair
+//     is missed, and each is seen from one side only (half the distance checks of a
+//     full gather).
+//   large (h_i > h_cut): particle i gathers everyone inside r < 2 h_i and takes the small
+//     ones and the large ones with h_j < h_i (ties: later in cell order); h_i + h_j <= 2 h_i
+//     for those, so the sphere holds them.
 // A particle with a large h pays for its own large sphere only; nobody else does.
 // Cells. Cubic cells of side about the median h (an axis is split into whole cells, so
 // a periodic axis has cells of exactly L/n). Particle i visits the cells that overlap
@@ -64,6 +68,16 @@ struct Pair {
     int i, j;
 };
 
+// A read-only view of pairs (what the physics loops iterate over).
+struct PairList {
+    const Pair* data_;
+    std::size_t size_;
+    const Pair* begin() const { return data_; }
+    const Pair* end() const { return data_ + size_; }
+    std::size_t size() const { return size_; }
+    const Pair& operator[](std::size_t k) const { return data_[k]; }
+};
+
 template <int D>
 class NeighbourSearch {
 public:
@@ -71,15 +85,21 @@ public:
     // periodic axes (Box::wrap).
     void build(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Box<D>& box) {
         const int n = static_cast<int>(x.size());
-        pairs_.clear();
+        pair_count_ = 0;
         order_.resize(n);
-        if (n == 0) return;
-        set_up_grid(x, h, box);
-        sort_into_cells(x, h);
-        for (int s = 0; s < n; ++s) gather(s, box);
+        if (n > 0) {
+            set_up_grid(x, h, box);
+            sort_into_cells(x, h);
+            for (int s = 0; s < n; ++s) {
+                if (sorted_h_[s] <= h_cut_) gather<true>(s, box);
+                else gather<false>(s, box);
+            }
+        }
+        view_ = {pairs_.data(), pair_count_};
     }
 
-    const std::vector<Pair>& pairs() const { return pairs_; }
+    // The pairs of the last build (a view into storage reused between builds).
+    const PairList& pairs() const { return view_; }
     // Particle indices in cell order: reorder particles with it for cache locality.
     const std::vector<int>& cell_order() const { return order_; }
     int cells() const { return total_cells_; }
@@ -89,6 +109,8 @@ private:
                      const Box<D>& box) {
         const std::size_t n = x.size();
         std::vector<double> hs(h);
+        std::nth_element(hs.begin(), hs.begin() + (9 * n) / 10, hs.end());
+        h_cut_ = hs[(9 * n) / 10];
         std::nth_element(hs.begin(), hs.begin() + n / 2, hs.end());
         double side = hs[n / 2];
         const double h_max = *std::max_element(h.begin(), h.end());
@@ -188,13 +210,14 @@ private:
         }
     }
 
+    template <bool small>
     void gather(int s, const Box<D>& box) {
         const Vec<D>& xi = sorted_x_[s];
         const double hi = sorted_h_[s];
-        const int i = order_[s];
         const Vec<D> length = box.length();
+        const double reach = small ? hi + h_cut_ : 2.0 * hi;
         for (int d = 0; d < D; ++d) {
-            cells_along(d, xi[d], 2.0 * hi, box.periodic[d], length[d], along_[d]);
+            cells_along(d, xi[d], reach, box.periodic[d], length[d], along_[d]);
         }
         // Odometer over the axes 1..D-1; along axis 0, consecutive cells with the same
         // image shift are one contiguous block of particles.
@@ -215,8 +238,10 @@ private:
                     ++e;
                 }
                 shift[0] = run[r].shift;
-                scan(cell_start_[base + run[r].index], cell_start_[base + run[e].index + 1], i,
-                     xi - shift, hi);
+                int begin = cell_start_[base + run[r].index];
+                const int end = cell_start_[base + run[e].index + 1];
+                if constexpr (small) begin = std::max(begin, s + 1);  // later in cell order only
+                if (begin < end) scan<small>(begin, end, s, xi - shift, hi);
                 r = e + 1;
             }
             int d = 1;
@@ -229,26 +254,42 @@ private:
     }
 
     // xi_image = x_i minus the image shift of this block: plain differences, no wrapping.
-    void scan(int begin, int end, int i, const Vec<D>& xi_image, double hi) {
+    // Branch-free: every candidate is written, and the count advances only for a pair
+    // (the accept test is ~50/50 and would mispredict as a branch). Ties in h are broken
+    // by sorted position s, any total order will do.
+    template <bool small>
+    void scan(int begin, int end, int s, const Vec<D>& xi_image, double hi) {
+        if (pair_count_ + (end - begin) > pairs_.size()) {
+            pairs_.resize(2 * (pair_count_ + (end - begin)) + 1024);
+        }
+        Pair* out = pairs_.data();
+        std::size_t count = pair_count_;
+        const int i = order_[s];
         for (int t = begin; t < end; ++t) {
             const double hj = sorted_h_[t];
             const double reach = hi + hj;
             const double r2 = (xi_image - sorted_x_[t]).squaredNorm();
-            if (r2 >= reach * reach || hj > hi) continue;
-            const int j = order_[t];
-            if (hj == hi && j <= i) continue;  // found from the other side
-            pairs_.push_back({i, j});
+            // small: only small partners (t > s already); large: small partners, and large
+            // ones with a smaller h (ties: later in cell order)
+            const bool this_side = small ? hj <= h_cut_
+                                         : (hj <= h_cut_ || hj < hi || (hj == hi && t > s));
+            out[count] = {i, order_[t]};
+            count += (r2 < reach * reach) & this_side;
         }
+        pair_count_ = count;
     }
 
     std::array<int, D> ncell_{}, stride_{};
     Vec<D> origin_, cell_side_;
     int total_cells_ = 0;
+    double h_cut_ = 0.0;
     std::vector<int> cell_of_, cell_start_, order_;
     std::vector<Vec<D>> sorted_x_;
     std::vector<double> sorted_h_;
     std::array<std::vector<Cell>, D> along_;
     std::vector<Pair> pairs_;
+    std::size_t pair_count_ = 0;
+    PairList view_{nullptr, 0};
 };
 
 }  // namespace shatter

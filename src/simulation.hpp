@@ -136,6 +136,7 @@ struct RunStats {
     double step_cpu_seconds = 0.0;  // steps only (neighbours, rates, integration)
     double updates_per_second = 0.0;
     double bytes_per_particle = 0.0;
+    double pairs_per_particle = 0.0;  // mean over the run's rate evaluations
     Conserved initial, final;
 };
 
@@ -181,10 +182,13 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     p.grad_norm.assign(opt.viscosity.normalised_gradient ? p.size() : 0, 1.0);
 
     const double cpu_start = cpu_seconds_now();
-    double step_cpu = 0.0;
+    double step_cpu = 0.0, pair_sum = 0.0;
+    long evaluations = 0;
     const auto compute_rates = [&] {
         const double t0 = cpu_seconds_now();
         search.build(p.x, p.h, box);
+        pair_sum += static_cast<double>(search.pairs().size());
+        ++evaluations;
         compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.viscosity, evolve_h);
         step_cpu += cpu_seconds_now() - t0;
     };
@@ -274,6 +278,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     stats.step_cpu_seconds = step_cpu;
     stats.updates_per_second = step_cpu > 0.0 ? static_cast<double>(p.size()) * step / step_cpu : 0.0;
     stats.final = conserved_quantities(p, t);
+    stats.pairs_per_particle = pair_sum / (evaluations * static_cast<double>(p.size()));
     return stats;
 }
 
@@ -301,8 +306,9 @@ inline void print_result(const RunOptions& opt, const RunStats& s,
         line += buffer;
     }
     std::snprintf(buffer, sizeof buffer,
-                  " N=%zu steps=%ld cpu_s=%.4f updates_per_s=%.4e bytes_per_particle=%.0f", s.N,
-                  s.steps, s.cpu_seconds, s.updates_per_second, s.bytes_per_particle);
+                  " N=%zu steps=%ld cpu_s=%.4f updates_per_s=%.4e bytes_per_particle=%.0f"
+                  " pairs_per_particle=%.1f", s.N, s.steps, s.cpu_seconds, s.updates_per_second,
+                  s.bytes_per_particle, s.pairs_per_particle);
     line += buffer;
     std::printf("%s\n", line.c_str());
     write_file_atomically(opt.out + "/result.txt", line + "\n");
