@@ -3,7 +3,8 @@
 #   make                 build every problem, optimised (-O3 -march=native -DNDEBUG)
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
-#   make test            unit, property and problem tests (a few minutes on 2 cores)
+#   make test            unit, property and problem tests (under a minute on 2 cores)
+#                        TESTS='Sod*' runs a subset
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
 #   make bench           work-precision tables and plots, particle-updates per second
@@ -72,8 +73,9 @@ build-debug/tests: $(TESTS) tests/main.cpp $(HEADERS) build/.deps-ok
 	@mkdir -p build-debug
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TESTS) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 
+# TESTS='Tillotson*' runs a subset (a GoogleTest filter)
 test: build/tests all
-	./build/tests --bin=build
+	./build/tests --bin=build $(if $(TESTS),--gtest_filter='$(TESTS)')
 
 debug: $(addprefix build-debug/,$(PROBLEMS)) build-debug/tests
 

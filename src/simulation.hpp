@@ -13,6 +13,7 @@
 //   h_factor [1]                 h = h_factor (m/rho)^(1/D) at t = 0 (and always, if
 //   h_evolution                  = density; or evolved by dh/dt if = divergence)
 //   h_min_ratio, h_max_ratio [1] bounds on h relative to the smallest / largest initial h
+//                                (h_max also below a quarter of the shortest periodic axis)
 //   rho_min_ratio [1]            density floor (vacuum) relative to the smallest initial rho
 //   alpha_visc, beta_visc [1], balsara   artificial viscosity (hydro.hpp)
 //   alpha_u [1]                  artificial conductivity (hydro.hpp eq. 7), 0 = off
@@ -158,10 +159,8 @@ void check_initial_state(const Particles<Scene>& p) {
 
 template <class Scene, class Kernel>
 RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                const RunOptions& opt) {
+                const RunOptions& opt, const Parameters& par) {
     constexpr int D = Scene::dim;
-    namespace fs = std::filesystem;
-    fs::create_directories(opt.out);
 
     double h_lo = std::numeric_limits<double>::infinity(), h_hi = 0.0;
     double rho_lo = std::numeric_limits<double>::infinity();
@@ -172,8 +171,22 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
         h_lo = std::min(h_lo, p.h[i]);
         h_hi = std::max(h_hi, p.h[i]);
     }
-    Leapfrog<Scene> integrator(opt.h_mode, opt.h_factor, opt.h_min_ratio * h_lo,
-                               opt.h_max_ratio * h_hi, opt.rho_min_ratio * rho_lo);
+    // h_max: the user's bound, and below a quarter of the shortest periodic axis (the
+    // minimum image needs the kernel diameter 4h inside the box).
+    double h_max = opt.h_max_ratio * h_hi;
+    for (int d = 0; d < D; ++d) {
+        if (box.periodic[d]) h_max = std::min(h_max, 0.24 * (box.hi[d] - box.lo[d]));
+    }
+    if (h_max < h_hi) {
+        throw InputError("the periodic box is too small for the initial smoothing length: "
+                         "4h = " + std::to_string(4 * h_hi) + " does not fit; use more particles "
+                         "or a smaller h_factor");
+    }
+    Leapfrog<Scene> integrator(opt.h_mode, opt.h_factor, opt.h_min_ratio * h_lo, h_max,
+                               opt.rho_min_ratio * rho_lo);
+    // Every check on the input is above this line: only now is anything written.
+    std::filesystem::create_directories(opt.out);
+    par.write(opt.out + "/params.txt");
     StepControl control = opt.step;
     control.rho_floor = opt.rho_min_ratio * rho_lo;
     NeighbourSearch<D> search;
@@ -282,15 +295,15 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     return stats;
 }
 
-// Evolves the scene with the kernel named in the options; writes params.txt first.
+// Evolves the scene with the kernel named in the options (params.txt is written once the
+// input has passed every check).
 template <class Scene>
 RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
              const RunOptions& opt, const Parameters& par) {
     check_scene<Scene>();
     check_initial_state(p);
-    par.write(opt.out + "/params.txt");
     return with_kernel<Scene::dim>(opt.kernel, [&](auto kernel) {
-        return evolve<Scene, decltype(kernel)>(p, box, eos, opt);
+        return evolve<Scene, decltype(kernel)>(p, box, eos, opt, par);
     });
 }
 
