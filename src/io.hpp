@@ -60,7 +60,7 @@ inline void write_file_atomically(const std::string& path, const std::string& te
 // "# [01 x] [02 rho] ..." for a list of column names.
 inline std::string column_legend(const std::vector<std::string>& names) {
     std::string s = "#";
-    char buffer[16];
+    char buffer[32];
     for (std::size_t i = 0; i < names.size(); ++i) {
         std::snprintf(buffer, sizeof buffer, " [%02zu ", i + 1);
         s += buffer + names[i] + "]";

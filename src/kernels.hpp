@@ -34,8 +34,22 @@ constexpr double power(double h) {
     else return h * power<N - 1>(h);
 }
 
+// W, dW/dr and dW/dr with 1/h given, from a kernel's shape f, f' and sigma_D
+// (CRTP: every kernel derives from KernelFrom<itself, D>).
+template <class Kernel, int D>
+struct KernelFrom {
+    static double W(double r, double h) {
+        return Kernel::sigma / power<D>(h) * Kernel::shape(r / h);
+    }
+    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
+    // The same with 1/h given: the pair loop needs no division for the kernel.
+    static double dW_dr_inverse_h(double r, double inv_h) {
+        return Kernel::sigma * power<D + 1>(inv_h) * Kernel::shape_derivative(r * inv_h);
+    }
+};
+
 template <int D>
-struct CubicSpline {
+struct CubicSpline : KernelFrom<CubicSpline<D>, D> {
     static constexpr const char* name = "cubic";
     static constexpr double sigma = D == 1 ? 2.0 / 3.0
                                   : D == 2 ? 10.0 / (7.0 * std::numbers::pi)
@@ -53,16 +67,10 @@ struct CubicSpline {
         const double outer = -0.75 * t * t;
         return q < 1.0 ? inner : outer;
     }
-    static double W(double r, double h) { return sigma / power<D>(h) * shape(r / h); }
-    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
-    // The same with 1/h given: the pair loop needs no division for the kernel.
-    static double dW_dr_inverse_h(double r, double inv_h) {
-        return sigma * power<D + 1>(inv_h) * shape_derivative(r * inv_h);
-    }
 };
 
 template <int D>
-struct WendlandC2 {
+struct WendlandC2 : KernelFrom<WendlandC2<D>, D> {
     static constexpr const char* name = "wendland2";
     // Normalisation for support H: 5/(4H) (1-D), 7/(pi H^2) (2-D), 21/(2 pi H^3) (3-D); H = 2h.
     static constexpr double sigma = D == 1 ? 5.0 / 8.0
@@ -82,16 +90,10 @@ struct WendlandC2 {
         if constexpr (D == 1) return 0.5 * (-12.0 * s * t * t);
         else return 0.5 * (-20.0 * s * t * t * t);
     }
-    static double W(double r, double h) { return sigma / power<D>(h) * shape(r / h); }
-    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
-    // The same with 1/h given: the pair loop needs no division for the kernel.
-    static double dW_dr_inverse_h(double r, double inv_h) {
-        return sigma * power<D + 1>(inv_h) * shape_derivative(r * inv_h);
-    }
 };
 
 template <int D>
-struct WendlandC4 {
+struct WendlandC4 : KernelFrom<WendlandC4<D>, D> {
     static constexpr const char* name = "wendland4";
     // Normalisation for support H: 3/(2H) (1-D), 9/(pi H^2) (2-D), 495/(32 pi H^3) (3-D).
     static constexpr double sigma = D == 1 ? 3.0 / 4.0
@@ -118,12 +120,6 @@ struct WendlandC4 {
             // d/ds (1-s)^6 (1+6s+35/3 s^2) = -56/3 s (1-s)^5 (1+5s)
             return 0.5 * (-56.0 / 3.0 * s * t * t * t * t * t * (1.0 + 5.0 * s));
         }
-    }
-    static double W(double r, double h) { return sigma / power<D>(h) * shape(r / h); }
-    static double dW_dr(double r, double h) { return dW_dr_inverse_h(r, 1.0 / h); }
-    // The same with 1/h given: the pair loop needs no division for the kernel.
-    static double dW_dr_inverse_h(double r, double inv_h) {
-        return sigma * power<D + 1>(inv_h) * shape_derivative(r * inv_h);
     }
 };
 

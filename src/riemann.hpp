@@ -11,14 +11,12 @@
 // A pair of states that would open a vacuum (Toro eq. 4.40) is refused with InputError.
 #pragma once
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "errors.hpp"
+#include "roots.hpp"
 
 namespace shatter {
 
@@ -76,25 +74,11 @@ private:
     }
 
     void solve_star_state() {
-        double lo = 1e-14 * std::min(L_.p, R_.p), hi = std::max(L_.p, R_.p);
+        const double lo = 1e-14 * std::min(L_.p, R_.p);
+        double hi = std::max(L_.p, R_.p);
         while (star_function(hi) < 0.0) hi *= 2.0;
-        gsl_function F;
-        F.function = [](double p, void* self) {
-            return static_cast<const RiemannSolution*>(self)->star_function(p);
-        };
-        F.params = this;
-        gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-        gsl_root_fsolver_set(solver, &F, lo, hi);
-        int status = GSL_CONTINUE;
-        for (int iter = 0; iter < 200 && status == GSL_CONTINUE; ++iter) {
-            gsl_root_fsolver_iterate(solver);
-            lo = gsl_root_fsolver_x_lower(solver);
-            hi = gsl_root_fsolver_x_upper(solver);
-            status = gsl_root_test_interval(lo, hi, 0.0, 1e-15);
-        }
-        p_star_ = gsl_root_fsolver_root(solver);
-        gsl_root_fsolver_free(solver);
-        if (status != GSL_SUCCESS) throw std::runtime_error("Riemann solver: no convergence for p*");
+        p_star_ = brent_root([this](double p) { return star_function(p); }, lo, hi, 0.0, 1e-15,
+                             "Riemann solver (p*)");
         u_star_ = 0.5 * (L_.u + R_.u) +
                   0.5 * (pressure_function(p_star_, R_, gR_, cR_) - pressure_function(p_star_, L_, gL_, cL_));
     }

@@ -25,7 +25,6 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_roots.h>
 
 #include <cmath>
 #include <numbers>
@@ -33,6 +32,7 @@
 
 #include "errors.hpp"
 #include "riemann.hpp"
+#include "roots.hpp"
 
 namespace shatter {
 
@@ -105,30 +105,11 @@ private:
 
     double s_of_lambda(double lambda) const {
         if (lambda == 1.0) return 1.0;
-        struct Target {
-            const SedovSolution* self;
-            double log_lambda;
-        } target{this, std::log(lambda)};
-        gsl_function F;
-        F.function = [](double log_s, void* p) {
-            const auto* t = static_cast<const Target*>(p);
-            return t->self->log_lambda(log_s) - t->log_lambda;
-        };
-        F.params = &target;
-        double lo = std::log(1e-300), hi = 0.0;
-        if (F.function(lo, &target) > 0.0) return 1e-300;  // closer to the centre than resolvable
-        gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-        gsl_root_fsolver_set(solver, &F, lo, hi);
-        int status = GSL_CONTINUE;
-        for (int iter = 0; iter < 300 && status == GSL_CONTINUE; ++iter) {
-            gsl_root_fsolver_iterate(solver);
-            lo = gsl_root_fsolver_x_lower(solver);
-            hi = gsl_root_fsolver_x_upper(solver);
-            status = gsl_root_test_interval(lo, hi, 1e-15, 1e-14);
-        }
-        const double log_s = gsl_root_fsolver_root(solver);
-        gsl_root_fsolver_free(solver);
-        if (status != GSL_SUCCESS) throw std::runtime_error("Sedov: no convergence locating lambda");
+        const double target = std::log(lambda);
+        const auto f = [this, target](double log_s) { return log_lambda(log_s) - target; };
+        const double lo = std::log(1e-300);
+        if (f(lo) > 0.0) return 1e-300;  // closer to the centre than resolvable
+        const double log_s = brent_root(f, lo, 0.0, 1e-15, 1e-14, "Sedov (lambda -> s)");
         return std::exp(log_s);
     }
 
