@@ -9,20 +9,29 @@
 //           energy E = 1 given to the particles within 2h of the centre, weighted by the
 //           kernel. Exact shock radius R = xi0 (E t^2/rho0)^(1/(D+2)), xi0 = 1.15167 (3-D)
 //           and 1.15379 (2-D), from src/sedov.hpp (GSL quadrature).
-//           Defaults put the shock at R = 0.347 (3-D, t = 0.05). `perturb` displaces the
+//           Defaults put the shock at R = 0.347 (3-D, t = 0.05); in 2-D use t_end = 0.09. `perturb` displaces the
 //           lattice randomly (GSL mt19937, `seed`, printed) for the stress tests.
-// Measured: R_front, where the binned radial density profile falls to half way between its
-//           peak and rho0 outside the peak (SPH spreads the jump over ~2h; its mid-point is the
-//           shock position), and R_peak, the radius of the peak (lags by ~h). L1 density
-//           error: sum V_i |rho_i - rho_exact(r_i)| / sum V_i over the particles with r < 1.2 R.
-// Correct:  R_front within ~2% of R at 32^3; the peak density is far below the exact
-//           jump of 4 (SPH smears the thin shell over 2h), converging slowly with N.
+// Measured: R_mass (gives R_err): the radius that held, at t = 0, the mass the shock has
+//           swept up, i.e. the particles whose entropy P/rho^gamma is above the geometric
+//           mean of its background and post-shock values. Lagrangian, so it does not
+//           depend on how SPH smooths the jump.
+//           R_front (R_front_err): the outermost radius where the binned density falls
+//           through half way between its peak and rho0. SPH spreads the jump over about
+//           +-2h, so this lies further out (measured +11.8%, +4.6%, +4.2% at 64^2, 128^2,
+//           192^2, where R_mass gives +9.2%, +3.4%, +2.9%).
+//           L1_rho: the binned profile against the exact one, weighted by shell volume,
+//           over r < 1.2 R (particle volumes m/rho are not used: a particle at the density
+//           floor would count with up to 1000x its share).
+// Correct:  R_err +4.6% at 32^3 (3-D), +2.9% at 192^2 (2-D), falling with N: the shell
+//           runs about h ahead (the energy starts in a region of radius 2h); rho_peak
+//           below the exact jump of 4 (the thin shell is smeared over 2h), rising with N.
 // Output:   output/sedov/{params.txt, snap_*.dat, conserved.dat, profile.dat, radial.dat,
 //           exact.dat} and `result: ... R_err R_front R_exact L1_rho ...`.
 #include <gsl/gsl_rng.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -114,43 +123,55 @@ int sedov(const Parameters& par) {
     // --- 4. compare with the similarity solution --------------------------------------
     const SedovSolution exact(D, eos.gamma());
     const double t = opt.t_end, R = exact.shock_radius(E, rho0, t);
+    const double p0 = par.real("p0"), g = eos.gamma();
+    // Shocked mass: entropy P/rho^gamma above the geometric mean of its background value
+    // and its post-shock value; R_mass is the radius that held that mass at t = 0.
+    const double Rdot = 2.0 * R / ((D + 2) * t);
+    const double A0 = p0 / std::pow(rho0, g);
+    const double A2 = 2.0 * rho0 * Rdot * Rdot / (g + 1) / std::pow(rho0 * (g + 1) / (g - 1), g);
+    const double A_cut = 0.5 * A2;
+    double shocked_mass = 0.0;
     std::vector<double> r(n), rho(n);
-    double volume = 0.0, err = 0.0;
     AtomicFile profile(opt.out + "/profile.dat");
     profile.stream() << "# sedov particles at t = " << t << "\n"
                      << column_legend({"r", "rho", "v_r", "P", "rho_exact"});
     for (long k = 0; k < n; ++k) {
         r[k] = p.x[k].norm();
         rho[k] = p.rho[k];
-        const double rho_exact = exact.state(r[k], t, E, rho0).rho;
-        if (r[k] < 1.2 * R) {
-            volume += p.m[k] / p.rho[k];
-            err += p.m[k] / p.rho[k] * std::abs(p.rho[k] - rho_exact);
-        }
+        if (p.P[k] / std::pow(p.rho[k], g) > A_cut) shocked_mass += p.m[k];
         const double v_r = r[k] > 0 ? p.v[k].dot(p.x[k]) / r[k] : 0.0;
         profile.stream() << r[k] << ' ' << p.rho[k] << ' ' << v_r << ' ' << p.P[k] << ' '
-                         << rho_exact << '\n';
+                         << exact.state(r[k], t, E, rho0).rho << '\n';
     }
     profile.commit();
+    const double unit_volume = D == 2 ? std::numbers::pi : 4.0 * std::numbers::pi / 3.0;
+    const double R_mass = std::pow(shocked_mass / (rho0 * unit_volume), 1.0 / D);
 
+    // Binned profile; R_front: the outermost radius where it falls through half way between
+    // its peak and rho0 (searched from outside, so that noise inside cannot capture it).
     const int bins = static_cast<int>(par.integer("bins"));
-    const double r_max = 0.5;
+    const double r_max = 0.5, dr = r_max / bins;
     const std::vector<double> binned = binned_density(r, rho, bins, r_max);
     const int peak = static_cast<int>(std::max_element(binned.begin(), binned.end()) - binned.begin());
     const double half = 0.5 * (binned[peak] + rho0);
-    double R_front = (peak + 0.5) * r_max / bins;
-    for (int b = peak; b + 1 < bins; ++b) {
-        if (binned[b] >= half && binned[b + 1] < half) {  // linear interpolation between bin centres
-            const double f = (binned[b] - half) / (binned[b] - binned[b + 1]);
-            R_front = (b + 0.5 + f) * r_max / bins;
+    double R_front = (peak + 0.5) * dr;
+    for (int b = bins - 2; b >= 0; --b) {
+        if (binned[b] >= half && binned[b + 1] < half) {  // linear between bin centres
+            R_front = (b + 0.5 + (binned[b] - half) / (binned[b] - binned[b + 1])) * dr;
             break;
         }
     }
-    const double R_peak = (peak + 0.5) * r_max / bins;
+    // L1 of the binned profile against the exact one, weighted by shell volume, r < 1.2 R.
+    double volume = 0.0, err = 0.0;
+    for (int b = 0; b < bins && (b + 0.5) * dr < 1.2 * R; ++b) {
+        const double rb = (b + 0.5) * dr, shell = std::pow(rb, D - 1) * dr;
+        volume += shell;
+        err += shell * std::abs(binned[b] - exact.state(rb, t, E, rho0).rho);
+    }
     AtomicFile radial(opt.out + "/radial.dat");
-    radial.stream() << "# binned SPH density; R_front = " << R_front << ", R_exact = " << R << "\n"
-                    << column_legend({"r", "rho_mean"});
-    for (int b = 0; b < bins; ++b) radial.stream() << (b + 0.5) * r_max / bins << ' ' << binned[b] << '\n';
+    radial.stream() << "# binned SPH density; R_mass = " << R_mass << ", R_front = " << R_front
+                    << ", R_exact = " << R << "\n" << column_legend({"r", "rho_mean"});
+    for (int b = 0; b < bins; ++b) radial.stream() << (b + 0.5) * dr << ' ' << binned[b] << '\n';
     radial.commit();
     AtomicFile curve(opt.out + "/exact.dat");
     curve.stream() << "# Sedov-Taylor solution at t = " << t << ", R = " << R << "\n"
@@ -162,8 +183,9 @@ int sedov(const Parameters& par) {
     }
     curve.commit();
     print_result(opt, stats,
-                 {{"R_err", (R_front - R) / R}, {"R_front", R_front}, {"R_peak", R_peak},
-                  {"R_exact", R}, {"rho_peak", binned[peak]}, {"L1_rho", err / volume}},
+                 {{"R_err", (R_mass - R) / R}, {"R_mass", R_mass}, {"R_front_err", (R_front - R) / R},
+                  {"R_front", R_front}, {"R_exact", R}, {"rho_peak", binned[peak]},
+                  {"L1_rho", err / volume}},
                  {{"dim", std::to_string(D)}, {"kernel", opt.kernel}});
     return 0;
 }

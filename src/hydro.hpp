@@ -11,7 +11,7 @@
 //                mu_ij = hbar v_ij . r_ij / (r_ij^2 + eta^2 hbar^2),  eta^2 = 0.01    (4)
 //   Balsara      Pi_ij *= (f_i + f_j)/2, f = |div v| / (|div v| + |curl v| + 1e-4 c/h)  (5)
 //   gradient     grad_i W_ij -> (c_i + c_j)/2 grad_i W_ij, optional ("normalised"), with
-//                c_i = D / sum_j (m_j/rho_j) r_ij |dW_ij/dr|                            (8)
+//                c_i = D / sum_j (m_j/rho_j) r_ij |dW_ij/dr| if in [2/3, 3/2], else 1  (8)
 //                On any regular arrangement sum_j V_j (x_j - x_i) (x) grad_i W_ij is c_i^-1 I,
 //                not I: the plain SPH divergence of a linear field is off by a factor that
 //                depends on h/dx and does NOT fall with resolution (cubic spline, 1-D:
@@ -56,8 +56,17 @@ struct ViscosityOptions {
     bool normalised_gradient = true;  // eq. (8)
 };
 
-// c_i of eq. (8) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i.
-inline double gradient_normalisation(double sum, int D) { return sum > 0.0 ? D / sum : 1.0; }
+// c_i of eq. (8) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i where
+// that is well conditioned, i.e. within [2/3, 3/2]; otherwise 1, the plain gradient.
+// Inside a body c is within a few per cent of 1. Where the neighbour set is one-sided
+// or nearly empty, or a neighbour's continuity density is far from its true one (a
+// particle at the density floor counts with up to 1000x its volume), D / S_i is not a
+// correction but noise: unbounded, it trapped the Sedov blast energy as heat (kinetic
+// fraction 0.10 instead of 0.27, shock 16% short at 128^2); clamped, it still biased it.
+inline double gradient_normalisation(double sum, int D) {
+    const double c = sum > 0.0 ? D / sum : 1.0;
+    return (c > 2.0 / 3.0 && c < 1.5) ? c : 1.0;
+}
 
 // The sums S_i by themselves (for t = 0, before any rate evaluation has gathered them).
 template <class Scene, class Kernel>

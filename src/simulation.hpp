@@ -55,7 +55,7 @@ struct RunOptions {
     std::string problem, out;
     double t_end = 1.0, dt_out = 1.0;
     std::string kernel = "cubic";
-    double h_factor = 1.2, h_min_ratio = 0.05, h_max_ratio = 5.0, rho_min_ratio = 1e-3;
+    double h_factor = 1.2, h_min_ratio = 0.05, h_max_ratio = 5.0, rho_min_ratio = 1e-2;
     SmoothingLength h_mode = SmoothingLength::from_density;
     ViscosityOptions viscosity;
     StepControl step;
@@ -85,7 +85,7 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
                    "h from the density, or evolved with dh/dt = -(h/(D rho)) drho/dt");
     par.add_real("h_min_ratio", 0.05, "1", "lower bound of h / smallest initial h", between(1e-4, 1.0));
     par.add_real("h_max_ratio", 5.0, "1", "upper bound of h / largest initial h", between(1.0, 1e4));
-    par.add_real("rho_min_ratio", 1e-3, "1", "density floor / smallest initial density", between(0.0, 1.0));
+    par.add_real("rho_min_ratio", 1e-2, "1", "density floor / smallest initial density", between(0.0, 1.0));
     par.add_real("alpha_visc", 1.0, "1", "artificial viscosity alpha", at_least(0.0));
     par.add_real("beta_visc", 2.0, "1", "artificial viscosity beta", at_least(0.0));
     par.add_bool("balsara", d.balsara, "Balsara switch on the artificial viscosity");

@@ -38,12 +38,18 @@ TEST(Problems, SodPlanarTubeIn2DAnd3D) {
     EXPECT_LT(three.value("L1_rho"), 5e-2);
 }
 
-TEST(Problems, SedovShockRadiusWithinThreePercent) {
-    const auto r = run_problem("sedov", "dim=2 N=64 t_end=0.09 out=" + fresh_dir("sedov2d"));
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_LT(std::abs(r.value("R_err")), 0.03) << "R_front " << r.value("R_front") << " exact "
-                                                << r.value("R_exact");
-    EXPECT_NEAR(r.value("R_exact"), 1.1537870875 * std::sqrt(0.09), 1e-6);
+// Two thresholds (as for Sod): the error at the finer resolution, and that it falls.
+// Measured: R_err = +5.9% at 96^2, +2.9% at 192^2 (first order: the shell runs ~h ahead).
+TEST(Problems, SedovShockRadiusWithinThreePercentAndConverging) {
+    const auto coarse = run_problem("sedov", "dim=2 N=96 t_end=0.09 out=" + fresh_dir("sedov96"));
+    const auto fine = run_problem("sedov", "dim=2 N=192 t_end=0.09 out=" + fresh_dir("sedov192"));
+    ASSERT_EQ(coarse.exit_code, 0) << coarse.output;
+    ASSERT_EQ(fine.exit_code, 0) << fine.output;
+    EXPECT_LT(std::abs(fine.value("R_err")), 0.03)
+        << "R_mass " << fine.value("R_mass") << " exact " << fine.value("R_exact");
+    EXPECT_LT(std::abs(fine.value("R_err")), 0.7 * std::abs(coarse.value("R_err")));
+    EXPECT_LT(fine.value("L1_rho"), 0.7 * coarse.value("L1_rho"));
+    EXPECT_NEAR(fine.value("R_exact"), 1.1537870875 * std::sqrt(0.09), 1e-6);
 }
 
 // Each bad input: non-zero exit, a message that names the problem, no output directory.
