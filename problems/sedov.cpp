@@ -123,11 +123,12 @@ int sedov(const Parameters& par) {
     // --- 4. compare with the similarity solution --------------------------------------
     const SedovSolution exact(D, eos.gamma());
     const double t = opt.t_end, R = exact.shock_radius(E, rho0, t);
-    const double p0 = par.real("p0"), g = eos.gamma();
-    // Shocked mass: entropy P/rho^gamma above the geometric mean of its background value
-    // and its post-shock value; R_mass is the radius that held that mass at t = 0.
+    const double g = eos.gamma();
+    // Shocked mass: entropy P/rho^gamma above half its post-shock value A2 (post-shock
+    // entropy rises inwards in a Sedov blast, so the outermost shocked gas is at ~A2; a
+    // lower cut counts the precursor that viscosity heats ahead of the front). R_mass is
+    // the radius that held that mass at t = 0.
     const double Rdot = 2.0 * R / ((D + 2) * t);
-    const double A0 = p0 / std::pow(rho0, g);
     const double A2 = 2.0 * rho0 * Rdot * Rdot / (g + 1) / std::pow(rho0 * (g + 1) / (g - 1), g);
     const double A_cut = 0.5 * A2;
     double shocked_mass = 0.0;
