@@ -24,7 +24,7 @@ TESTLIBS := -lgtest -lpthread
 
 PROBLEMS := sod sedov
 HEADERS  := $(wildcard src/*.hpp)
-TESTS    := $(wildcard tests/test_*.cpp)
+TEST_SOURCES := $(wildcard tests/test_*.cpp)
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
 
 .PHONY: all deps test debug test-debug bench stress clean $(PROBLEMS)
@@ -66,12 +66,12 @@ $(PROBLEMS): %: build/%
 	@echo "plot: plots/$*.png"
 
 # --- tests --------------------------------------------------------------------
-build/tests: $(TESTS) tests/main.cpp $(HEADERS) build/.deps-ok
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(TESTS) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
+build/tests: $(TEST_SOURCES) tests/main.cpp $(HEADERS) build/.deps-ok
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 
-build-debug/tests: $(TESTS) tests/main.cpp $(HEADERS) build/.deps-ok
+build-debug/tests: $(TEST_SOURCES) tests/main.cpp $(HEADERS) build/.deps-ok
 	@mkdir -p build-debug
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TESTS) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 
 # TESTS='Tillotson*' runs a subset (a GoogleTest filter)
 test: build/tests all

@@ -28,5 +28,9 @@ int main(int argc, char** argv) {
     const int status = RUN_ALL_TESTS();
     const auto* unit = testing::UnitTest::GetInstance();
     std::printf("tests: %d passed, %d failed\n", unit->successful_test_count(), unit->failed_test_count());
+    if (unit->test_to_run_count() == 0) {
+        std::fprintf(stderr, "no test ran: check the --gtest_filter / TESTS pattern\n");
+        return 1;
+    }
     return status;
 }
