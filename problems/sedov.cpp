@@ -95,7 +95,7 @@ int sedov(const Parameters& par) {
     long n = 1;
     for (int d = 0; d < D; ++d) n *= N;
     Particles<SedovScene<D>> p;
-    p.resize(n, par.flag("balsara"));
+    p.resize(n);
     std::vector<double> weight(n, 0.0);
     double weight_sum = 0.0;
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);

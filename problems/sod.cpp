@@ -110,7 +110,7 @@ int sod(const Parameters& par) {
     const double mu_L = rhoL * dxL, mu_R = rhoR * dxR;  // layer mass per unit cross-section
     const double scale = grid_mass.back() / (N * mu_L + nxR * mu_R);
     Particles<SodScene<D>> p;
-    p.resize(N * across_L + nxR * across_R, par.flag("balsara"));
+    p.resize(N * across_L + nxR * across_R);
     long k = 0;
     double mass_before = 0.0;  // per unit cross-section, left of the current layer
     for (long layer = 0; layer < N + nxR; ++layer) {

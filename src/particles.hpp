@@ -40,8 +40,9 @@ struct Particles {
 
     std::size_t size() const { return x.size(); }
 
-    // Sizes every field the scene and its options use; leaves the others empty.
-    void resize(std::size_t n, bool with_balsara, bool with_gradient_normalisation = true) {
+    // Sizes every field the scene always uses. The fields of run-time options (balsara,
+    // grad_norm) are sized by the driver from the options (simulation.hpp), or stay empty.
+    void resize(std::size_t n) {
         id.resize(n);
         x.resize(n, V::Zero());
         v.resize(n, V::Zero());
@@ -49,8 +50,6 @@ struct Particles {
         for (auto* f : {&m, &rho, &drho_dt, &u, &du_dt, &h, &dh_dt, &P, &cs, &signal}) {
             f->resize(n, 0.0);
         }
-        balsara.resize(with_balsara ? n : 0, 1.0);
-        grad_norm.resize(with_gradient_normalisation ? n : 0, 1.0);
         for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
     }
 

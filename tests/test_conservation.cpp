@@ -25,7 +25,7 @@ Particles<GasScene<D>> random_cloud(int n, unsigned long seed) {
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, seed);
     Particles<GasScene<D>> p;
-    p.resize(n, false);
+    p.resize(n);
     const double spacing = std::pow(1.0 / n, 1.0 / D);
     for (int i = 0; i < n; ++i) {
         for (int d = 0; d < D; ++d) {
