@@ -174,44 +174,61 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
     const double* V = volume.data();
     const double* norm = p.grad_norm.data();
 
-    for (const Pair& pair : pairs) {
-        const int i = pair.i, j = pair.j;
-        const Vec<D> dx = box.separation(p.x[i], p.x[j]);
-        const double r2 = dx.squaredNorm();
-        if (r2 == 0.0) continue;  // coincident particles exert no kernel force
-        const double r = std::sqrt(r2), inv_r = 1.0 / r;
-        const double hbar = 0.5 * (h[i] + h[j]);
-        double dW = Kernel::dW_dr_inverse_h(r, 1.0 / hbar);
-        if (visc.normalised_gradient) {  // (8): use c from the last evaluation, gather the next
-            norm_sum[i] += V[j] * (-r * dW);
-            norm_sum[j] += V[i] * (-r * dW);
-            dW *= 0.5 * (norm[i] + norm[j]);
-        }
-        const Vec<D> grad = (dW * inv_r) * dx;  // grad_i W_ij
-        const Vec<D> dv = p.v[i] - p.v[j];
-        const double v_dot_grad = dv.dot(grad);
+    // The search emits the pairs of one particle i together: its data and its sums stay
+    // in registers for that run of pairs, and only the partners j are updated in memory.
+    const std::size_t n_pairs = pairs.size();
+    for (std::size_t k = 0; k < n_pairs;) {
+        const int i = pairs[k].i;
+        const Vec<D> x_i = p.x[i], v_i = p.v[i];
+        const double h_i = h[i], cs_i = cs[i], rho_i = rho[i], pr2_i = pr2[i], m_i = m[i];
+        const double V_i = V[i], norm_i = visc.normalised_gradient ? norm[i] : 1.0;
+        const double balsara_i = visc.balsara ? p.balsara[i] : 1.0;
+        double drho_i = 0.0, du_i = 0.0, signal_i = p.signal[i], norm_sum_i = 0.0;
+        Vec<D> dv_i = Vec<D>::Zero();
+        for (; k < n_pairs && pairs[k].i == i; ++k) {
+            const int j = pairs[k].j;
+            const Vec<D> dx = box.separation(x_i, p.x[j]);
+            const double r2 = dx.squaredNorm();
+            if (r2 == 0.0) continue;  // coincident particles exert no kernel force
+            const double r = std::sqrt(r2), inv_r = 1.0 / r;
+            const double hbar = 0.5 * (h_i + h[j]);
+            double dW = Kernel::dW_dr_inverse_h(r, 1.0 / hbar);
+            if (visc.normalised_gradient) {  // (8): use c from the last evaluation, gather the next
+                norm_sum_i += V[j] * (-r * dW);
+                norm_sum[j] += V_i * (-r * dW);
+                dW *= 0.5 * (norm_i + norm[j]);
+            }
+            const Vec<D> grad = (dW * inv_r) * dx;  // grad_i W_ij
+            const Vec<D> dv = v_i - p.v[j];
+            const double v_dot_grad = dv.dot(grad);
 
-        double mu;
-        double Pi = artificial_viscosity(dv.dot(dx), r2, hbar, 0.5 * (cs[i] + cs[j]),
-                                         0.5 * (rho[i] + rho[j]), visc, mu);
-        if (visc.balsara) Pi *= 0.5 * (p.balsara[i] + p.balsara[j]);
-        p.signal[i] = std::max(p.signal[i], -mu);
-        p.signal[j] = std::max(p.signal[j], -mu);
+            double mu;
+            double Pi = artificial_viscosity(dv.dot(dx), r2, hbar, 0.5 * (cs_i + cs[j]),
+                                             0.5 * (rho_i + rho[j]), visc, mu);
+            if (visc.balsara) Pi *= 0.5 * (balsara_i + p.balsara[j]);
+            signal_i = std::max(signal_i, -mu);
+            p.signal[j] = std::max(p.signal[j], -mu);
 
-        p.drho_dt[i] += m[j] * v_dot_grad;                      // (1)
-        p.drho_dt[j] += m[i] * v_dot_grad;
-        const Vec<D> force = (pr2[i] + pr2[j] + Pi) * grad;     // (2); strength: sigma here
-        p.dv_dt[i] -= m[j] * force;
-        p.dv_dt[j] += m[i] * force;
-        p.du_dt[i] += m[j] * (pr2[i] + 0.5 * Pi) * v_dot_grad;  // (3)
-        p.du_dt[j] += m[i] * (pr2[j] + 0.5 * Pi) * v_dot_grad;
-        if (visc.alpha_u > 0.0) {                                // (7)
-            const double rhobar = 0.5 * (rho[i] + rho[j]);
-            const double v_u = std::sqrt(std::abs(p.P[i] - p.P[j]) / rhobar);
-            const double flux = visc.alpha_u * v_u * (p.u[i] - p.u[j]) / rhobar * dW;
-            p.du_dt[i] += m[j] * flux;
-            p.du_dt[j] -= m[i] * flux;
+            drho_i += m[j] * v_dot_grad;                            // (1)
+            p.drho_dt[j] += m_i * v_dot_grad;
+            const Vec<D> force = (pr2_i + pr2[j] + Pi) * grad;      // (2); strength: sigma here
+            dv_i -= m[j] * force;
+            p.dv_dt[j] += m_i * force;
+            du_i += m[j] * (pr2_i + 0.5 * Pi) * v_dot_grad;          // (3)
+            p.du_dt[j] += m_i * (pr2[j] + 0.5 * Pi) * v_dot_grad;
+            if (visc.alpha_u > 0.0) {                                // (7)
+                const double rhobar = 0.5 * (rho_i + rho[j]);
+                const double v_u = std::sqrt(std::abs(p.P[i] - p.P[j]) / rhobar);
+                const double flux = visc.alpha_u * v_u * (p.u[i] - p.u[j]) / rhobar * dW;
+                du_i += m[j] * flux;
+                p.du_dt[j] -= m_i * flux;
+            }
         }
+        p.drho_dt[i] += drho_i;
+        p.dv_dt[i] += dv_i;
+        p.du_dt[i] += du_i;
+        p.signal[i] = signal_i;
+        if (visc.normalised_gradient) norm_sum[i] += norm_sum_i;
     }
     if (visc.normalised_gradient) {
         for (std::size_t i = 0; i < n; ++i) p.grad_norm[i] = gradient_normalisation(norm_sum[i], D);
