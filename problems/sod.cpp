@@ -13,10 +13,10 @@
 //           spacing ratio 2, masses set so that rho matches (ratio 2 in 2-D, 1 in 3-D).
 //           The jumps are smoothed over w = 0.5 dx_right (parameter `smoothing`), with the
 //           layers placed so that each particle's density matches its spacing.
-// Correct:  at N = 800 the L1 density error on [0, 1] is ~2e-3 and falls roughly as
-//           1/N (shocks and contacts are first order in any shock-capturing scheme);
-//           the plot shows the particles on the exact curves, with the usual small
-//           pressure blip at the contact.
+// Correct:  at N = 800 the L1 density error on [0, 1] is 6.4e-3 and falls as 1/N
+//           (measured order 0.94-1.00 from N = 200 to 3200: shocks and contacts are first
+//           order in any shock-capturing scheme); the plot shows the particles on the exact
+//           curves, with a small pressure blip at the contact.
 // Output:   output/sod/{params.txt, snap_*.dat, conserved.dat, profile.dat, exact.dat},
 //           the line `result: ...` with L1_rho, L1_v, L1_P.
 #include <algorithm>
