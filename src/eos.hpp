@@ -7,6 +7,8 @@
 //   static constexpr const char* name;
 // Inputs: density rho [kg/m^3], specific internal energy u [J/kg].
 //
+// Murnaghan: P = K/n ((rho/rho0)^n - 1) (n = 1: linear), for the elastic tests.
+//
 // IdealGas:  P = (gamma - 1) rho u,  c = sqrt(gamma (gamma - 1) u).
 //   Parameter gamma > 1 [1]. A negative u gives a NaN sound speed, which the run's
 //   non-finite guard reports (the integrator must not silently clip it).
@@ -55,6 +57,32 @@ public:
 
 private:
     double gamma_;
+};
+
+// Murnaghan (1944) solid: P = K/n ((rho/rho0)^n - 1), c^2 = dP/drho = (K/rho0) (rho/rho0)^(n-1);
+// n = 1 is the linear form P = K (rho/rho0 - 1). No dependence on u (a cold solid, for the
+// elastic tests). Parameters: rho0 [kg/m^3], bulk modulus K [Pa], n [1] (>= 1).
+class Murnaghan {
+public:
+    static constexpr const char* name = "murnaghan";
+    Murnaghan(double rho0, double K, double n = 1.0) : rho0_(rho0), K_(K), n_(n) {
+        if (!(rho0 > 0.0 && K > 0.0 && n >= 1.0)) {
+            throw InputError("Murnaghan EOS needs rho0 > 0, K > 0 and n >= 1");
+        }
+    }
+    double rho0() const { return rho0_; }
+    double bulk_modulus() const { return K_; }
+    double pressure(double rho, double) const { return K_ / n_ * (std::pow(rho / rho0_, n_) - 1.0); }
+    double sound_speed(double rho, double) const {
+        return std::sqrt(K_ / rho0_ * std::pow(rho / rho0_, n_ - 1.0));
+    }
+    void evaluate(double rho, double u, double& P, double& cs) const {
+        P = pressure(rho, u);
+        cs = sound_speed(rho, u);
+    }
+
+private:
+    double rho0_, K_, n_;
 };
 
 class Tillotson {

@@ -1,0 +1,84 @@
+// strength.hpp -- elastic-perfectly plastic solids: the deviatoric stress S, its Hooke's
+// law with the Jaumann rotation rate, and the von Mises yield limit with melt softening
+// (Benz & Asphaug 1994 sec. 2.2; Libersky & Petschek 1991).
+//
+// Stress sigma = -P I + S, S traceless and symmetric. S is kept as a 3x3 tensor in every
+// dimension: 1-D means uniaxial strain (S_yy = S_zz = -S_xx/2 follow by themselves) and
+// 2-D means plane strain (S_zz evolves from the in-plane compression); the momentum
+// equation uses the D x D block.
+// Rates, from the velocity gradient (grad v)_ab = dv_a/dx_b:
+//   strain rate     eps_dot = (grad v + grad v^T)/2                                    (1)
+//   rotation rate   Omega   = (grad v - grad v^T)/2                                    (2)
+//   Hooke + Jaumann dS/dt = 2 G (eps_dot - tr(eps_dot)/3 I) + Omega S + S Omega^T      (3)
+//                   (Omega S - S Omega: the stress turns with the material, so a rigid
+//                   rotation leaves every invariant of S unchanged)
+//   work            du/dt += S : eps_dot / rho  (positive for a sheared solid: it heats) (4)
+// Yield (von Mises): the measure of the stress state is sqrt(J2), J2 = S:S/2, as in the
+//   seed (Jutzi 2015 sec. 2.2), so that the pressure-dependent yield of issue 4 compares
+//   the same quantity. Where sqrt(J2) > Y, S is scaled by Y/sqrt(J2) onto the surface   (5)
+//   Y = Y0 (1 - u/u_melt) for u < u_melt, 0 above                                         (6)
+//   NB: Benz & Asphaug write f = min(Y^2/(3 J2), 1), i.e. they cap sqrt(3 J2): their Y is
+//   sqrt(3) times ours for the same material.
+// Parameters: G shear modulus [Pa], Y0 yield strength [Pa], u_melt melt energy [J/kg]
+// (infinity: no softening).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "vectors.hpp"
+
+namespace shatter {
+
+using Tensor3 = Eigen::Matrix3d;
+
+struct StrengthParameters {
+    double G = 0.0;                                          // shear modulus [Pa]
+    double Y0 = std::numeric_limits<double>::infinity();     // yield strength [Pa]
+    double u_melt = std::numeric_limits<double>::infinity(); // melt energy [J/kg]
+};
+
+// A D x D velocity gradient in the upper-left block of a 3 x 3 one.
+template <int D>
+Tensor3 embed(const Mat<D>& grad_v) {
+    Tensor3 g = Tensor3::Zero();
+    g.topLeftCorner<D, D>() = grad_v;
+    return g;
+}
+
+inline Tensor3 strain_rate(const Tensor3& grad_v) { return 0.5 * (grad_v + grad_v.transpose()); }  // (1)
+inline Tensor3 rotation_rate(const Tensor3& grad_v) { return 0.5 * (grad_v - grad_v.transpose()); } // (2)
+
+// (3): dS/dt from Hooke's law for the deviator and the Jaumann rotation terms.
+inline Tensor3 deviatoric_stress_rate(const Tensor3& S, const Tensor3& grad_v, double G) {
+    const Tensor3 eps = strain_rate(grad_v), omega = rotation_rate(grad_v);
+    const Tensor3 deviator = eps - eps.trace() / 3.0 * Tensor3::Identity();
+    return 2.0 * G * deviator + omega * S + S * omega.transpose();
+}
+
+// (4): specific work rate of the deviatoric stress [W/kg].
+inline double deviatoric_work_rate(const Tensor3& S, const Tensor3& grad_v, double rho) {
+    return (S.array() * strain_rate(grad_v).array()).sum() / rho;
+}
+
+// J2 = S:S/2, the second invariant of the deviator.
+inline double second_invariant(const Tensor3& S) { return 0.5 * S.squaredNorm(); }
+
+// (6): von Mises strength with melt softening.
+inline double von_mises_yield_strength(const StrengthParameters& m, double u) {
+    if (!(u < m.u_melt)) return 0.0;
+    return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);
+}
+
+// (5): scales S onto the yield surface sqrt(J2) = Y if it lies outside; inside, S is
+// returned as it is. Returns the factor applied (1 inside).
+inline double limit_to_yield_surface(Tensor3& S, double Y) {
+    const double measure = std::sqrt(second_invariant(S));
+    if (measure <= Y) return 1.0;
+    const double f = measure > 0.0 ? Y / measure : 0.0;
+    S *= f;
+    return f;
+}
+
+}  // namespace shatter

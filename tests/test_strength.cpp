@@ -1,0 +1,128 @@
+// tests/test_strength.cpp -- the deviatoric stress: objectivity of the Jaumann rate under
+// rigid rotation, the elastic-plastic response to uniaxial strain, the yield return map,
+// the sign of the work term; the Murnaghan EOS.
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <Eigen/Geometry>
+
+#include "eos.hpp"
+#include "strength.hpp"
+
+using namespace shatter;
+
+// Integrates dS/dt = deviatoric_stress_rate(S, grad_v, G) with GSL's rk8pd for a time T.
+Tensor3 integrate_stress(Tensor3 S, const Tensor3& grad_v, double G, double T) {
+    struct Args {
+        Tensor3 grad_v;
+        double G;
+    } args{grad_v, G};
+    gsl_odeiv2_system system{
+        +[](double, const double y[], double dydt[], void* a) -> int {
+            const auto* args = static_cast<Args*>(a);
+            const Eigen::Map<const Tensor3> S(y);
+            Eigen::Map<Tensor3> rate(dydt);
+            rate = deviatoric_stress_rate(S, args->grad_v, args->G);
+            return GSL_SUCCESS;
+        },
+        nullptr, 9, &args};
+    gsl_odeiv2_driver* driver = gsl_odeiv2_driver_alloc_y_new(&system, gsl_odeiv2_step_rk8pd, 1e-3 * T, 1e-13, 1e-13);
+    double t = 0.0;
+    EXPECT_EQ(gsl_odeiv2_driver_apply(driver, &t, T, S.data()), GSL_SUCCESS);
+    gsl_odeiv2_driver_free(driver);
+    return S;
+}
+
+Tensor3 sample_deviator() {
+    Tensor3 S;
+    S << 3.0, 1.0, -0.5, 1.0, -1.0, 2.0, -0.5, 2.0, -2.0;  // symmetric, trace 0
+    return S;
+}
+
+TEST(Strength, RigidRotationKeepsInvariantsAndTurnsTheStress) {
+    const double omega = 2.3, T = 1.7;
+    Tensor3 spin;  // rotation about the axis (1, 2, 2)/3 at rate omega
+    const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 2).normalized() * omega;
+    spin << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+    const Tensor3 S0 = sample_deviator();
+    const Tensor3 S = integrate_stress(S0, spin, 1e9, T);  // G does not enter: no strain
+    EXPECT_NEAR(std::sqrt(second_invariant(S)), std::sqrt(second_invariant(S0)), 1e-10);
+    EXPECT_NEAR(S.determinant(), S0.determinant(), 1e-9);  // third invariant
+    const Tensor3 R = Eigen::AngleAxisd(omega * T, axis.normalized()).toRotationMatrix();
+    // the material turned by R: S = R S0 R^T
+    EXPECT_LT((S - R * S0 * R.transpose()).norm(), 1e-9);
+    EXPECT_NEAR(S.trace(), 0.0, 1e-12);
+}
+
+TEST(Strength, UniaxialStrainFollowsHookeThenStaysOnTheYieldSurface) {
+    // Compression along x at strain rate e (< 0); linear EOS for the pressure.
+    const double G = 2e9, K = 5e9, rho0 = 2000.0, e = -10.0, Y = 5e7;
+    const Murnaghan eos(rho0, K);
+    Tensor3 grad_v = Tensor3::Zero();
+    grad_v(0, 0) = e;
+    Tensor3 S = Tensor3::Zero();
+    const int steps = 4000;  // strain 0.04: yield at sqrt(J2) = Y is passed near 0.022
+    const double dt = 1e-6;
+    bool yielded = false;
+    for (int k = 1; k <= steps; ++k) {
+        S += dt * deviatoric_stress_rate(S, grad_v, G);  // exact: the rate is constant here
+        const double t = k * dt, strain = e * t;
+        const double elastic_measure = 2.0 / std::sqrt(3.0) * G * std::abs(strain);
+        const double rho = rho0 * std::exp(-strain);  // continuity: drho/dt = -rho e
+        EXPECT_NEAR(eos.pressure(rho, 0.0), K * (std::exp(-strain) - 1.0), 1e-6 * K * std::abs(strain));
+        limit_to_yield_surface(S, Y);
+        if (elastic_measure <= Y) {  // elastic: S_xx = 4/3 G strain, S_yy = S_zz = -S_xx/2
+            EXPECT_NEAR(S(0, 0), 4.0 / 3.0 * G * strain, 1e-9 * G * std::abs(strain));
+            EXPECT_NEAR(S(1, 1), -2.0 / 3.0 * G * strain, 1e-9 * G * std::abs(strain));
+            EXPECT_NEAR(S(2, 2), S(1, 1), 1e-9 * G * std::abs(strain));
+        } else {  // plastic: the measure stays on Y
+            yielded = true;
+            EXPECT_NEAR(std::sqrt(second_invariant(S)), Y, 1e-9 * Y);
+        }
+    }
+    EXPECT_TRUE(yielded) << "the test must reach the yield surface";
+}
+
+TEST(Strength, ReturnMapProjectsOutsideAndLeavesInsideAlone) {
+    const Tensor3 S0 = sample_deviator();
+    const double measure = std::sqrt(second_invariant(S0));
+    Tensor3 outside = S0;
+    EXPECT_LT(limit_to_yield_surface(outside, 0.4 * measure), 1.0);
+    EXPECT_NEAR(std::sqrt(second_invariant(outside)), 0.4 * measure, 1e-12 * measure);
+    EXPECT_LT((outside - 0.4 * S0).norm(), 1e-12 * measure);  // same direction
+    Tensor3 inside = S0;
+    EXPECT_EQ(limit_to_yield_surface(inside, 1.5 * measure), 1.0);
+    EXPECT_EQ(inside, S0);  // untouched, to the bit
+    Tensor3 molten = S0;
+    limit_to_yield_surface(molten, von_mises_yield_strength({1e9, 1e8, 1e6}, 2e6));
+    EXPECT_EQ(molten.norm(), 0.0);
+    EXPECT_DOUBLE_EQ(von_mises_yield_strength({1e9, 1e8, 1e6}, 2.5e5), 0.75e8);
+}
+
+TEST(Strength, ShearWorkHeatsTheSolid) {
+    Tensor3 grad_v = Tensor3::Zero();
+    grad_v(0, 1) = 5.0;  // simple shear v_x = 5 y
+    Tensor3 S = Tensor3::Zero();
+    for (int k = 0; k < 100; ++k) S += 1e-6 * deviatoric_stress_rate(S, grad_v, 1e9);
+    EXPECT_GT(S(0, 1), 0.0);
+    EXPECT_GT(deviatoric_work_rate(S, grad_v, 1000.0), 0.0);
+    Tensor3 compress = Tensor3::Zero();
+    compress(0, 0) = -5.0;
+    Tensor3 Sc = Tensor3::Zero();
+    for (int k = 0; k < 100; ++k) Sc += 1e-6 * deviatoric_stress_rate(Sc, compress, 1e9);
+    EXPECT_GT(deviatoric_work_rate(Sc, compress, 1000.0), 0.0);
+}
+
+TEST(Murnaghan, PressureAndSoundSpeed) {
+    const Murnaghan linear(1000.0, 2e6), curved(1000.0, 2e6, 4.0);
+    EXPECT_EQ(linear.pressure(1000.0, 0.0), 0.0);
+    EXPECT_NEAR(linear.pressure(1010.0, 0.0), 2e4, 1e-6);
+    for (double rho : {950.0, 1000.0, 1080.0}) {
+        const double e = 1e-4 * rho;
+        const double fd = (curved.pressure(rho + e, 0) - curved.pressure(rho - e, 0)) / (2 * e);
+        EXPECT_NEAR(curved.sound_speed(rho, 0) * curved.sound_speed(rho, 0), fd, 1e-6 * fd);
+    }
+    EXPECT_THROW(Murnaghan(1000.0, -1.0), InputError);
+}
