@@ -31,9 +31,14 @@
 //                contact discontinuity otherwise keeps, which with the continuity equation
 //                (density never smoothed) biases the whole Sod star state by ~3%.
 //   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (6)
-// The solid-body modules replace -P I by the full stress sigma = -P I + S in (2) and add
-// the work S:eps_dot/rho to (3); they hook in at the marked places, with the velocity
-// gradient gathered in the same pair loop.
+// Strength scenes (Scene::strength, strength.hpp) use the full stress sigma = -P I + S:
+//   momentum   dv_i/dt += sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij          (9)
+//   gradient   (grad v)_i = -(1/rho_i) sum_j m_j (v_i - v_j) (x) grad_i W_ij            (10)
+//   stress     dS_i/dt from (grad v)_i (strength.hpp eq. 3)
+//   energy     du_i/dt += S_i : (grad v)_i / rho_i                                       (11)
+// (10) uses m_j/rho_i (the continuity form), which makes (9) and (11) conserve total
+// energy exactly, as (2) and (3) do. The signal speed of a solid is the longitudinal one,
+// c_i^2 = c_EOS^2 + 4 G / (3 rho_i), in the viscosity and the Courant step.
 // Reads: x, v, m, rho, u, h, grad_norm (+ EOS).
 // Writes: P, cs, drho_dt, dv_dt, du_dt, dh_dt, signal, grad_norm.
 #pragma once
@@ -44,6 +49,7 @@
 
 #include "neighbours.hpp"
 #include "particles.hpp"
+#include "strength.hpp"
 
 namespace shatter {
 
@@ -150,10 +156,20 @@ void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene:
 template <class Scene, class Kernel>
 void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
                          const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                         const ViscosityOptions& visc, bool evolve_h) {
+                         const ViscosityOptions& visc, bool evolve_h,
+                         const StrengthParameters& strength = {}) {
     constexpr int D = Scene::dim;
     const std::size_t n = p.size();
     update_equation_of_state(p, eos);
+    std::vector<Mat<D>> S_over_rho2, grad_v_sum;  // strength scenes only
+    if constexpr (Scene::strength) {
+        S_over_rho2.resize(n);
+        grad_v_sum.assign(n, Mat<D>::Zero());
+        for (std::size_t i = 0; i < n; ++i) {
+            S_over_rho2[i] = p.S[i].template topLeftCorner<D, D>() / (p.rho[i] * p.rho[i]);
+            p.cs[i] = std::sqrt(p.cs[i] * p.cs[i] + 4.0 * strength.G / (3.0 * p.rho[i]));
+        }
+    }
     if (visc.balsara) update_balsara<Scene, Kernel>(p, pairs, box);
 
     std::vector<double> pressure_over_rho2(n), volume(n);
@@ -185,6 +201,8 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
         const double balsara_i = visc.balsara ? p.balsara[i] : 1.0;
         double drho_i = 0.0, du_i = 0.0, signal_i = p.signal[i], norm_sum_i = 0.0;
         Vec<D> dv_i = Vec<D>::Zero();
+        Mat<D> S_over_rho2_i = Mat<D>::Zero(), grad_v_i = Mat<D>::Zero();
+        if constexpr (Scene::strength) S_over_rho2_i = S_over_rho2[i];
         for (; k < n_pairs && pairs[k].i == i; ++k) {
             const int j = pairs[k].j;
             const Vec<D> dx = box.separation(x_i, p.x[j]);
@@ -216,6 +234,14 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
             p.dv_dt[j] += m_i * force;
             du_i += m[j] * (pr2_i + 0.5 * Pi) * v_dot_grad;          // (3)
             p.du_dt[j] += m_i * (pr2[j] + 0.5 * Pi) * v_dot_grad;
+            if constexpr (Scene::strength) {
+                const Vec<D> stress_force = (S_over_rho2_i + S_over_rho2[j]) * grad;  // (9)
+                dv_i += m[j] * stress_force;
+                p.dv_dt[j] -= m_i * stress_force;
+                const Mat<D> outer = dv * grad.transpose();             // (10)
+                grad_v_i += m[j] * outer;
+                grad_v_sum[j] += m_i * outer;
+            }
             if (visc.alpha_u > 0.0) {                                // (7)
                 const double rhobar = 0.5 * (rho_i + rho[j]);
                 const double v_u = std::sqrt(std::abs(p.P[i] - p.P[j]) / rhobar);
@@ -229,6 +255,14 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
         p.du_dt[i] += du_i;
         p.signal[i] = signal_i;
         if (visc.normalised_gradient) norm_sum[i] += norm_sum_i;
+        if constexpr (Scene::strength) grad_v_sum[i] += grad_v_i;
+    }
+    if constexpr (Scene::strength) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const Tensor3 grad_v = embed<D>(Mat<D>(-grad_v_sum[i] / rho[i]));  // (10)
+            p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, strength.G);
+            p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, rho[i]);       // (11)
+        }
     }
     if (visc.normalised_gradient) {
         for (std::size_t i = 0; i < n; ++i) p.grad_norm[i] = gradient_normalisation(norm_sum[i], D);

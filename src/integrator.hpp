@@ -7,6 +7,8 @@
 //   q*       = q^{1/2} + dt/2 dq/dt^n        predicted end-of-step state
 //   dq/dt^{n+1} = rates(x^{n+1}, q*)         (hydro.hpp; viscosity needs v*)
 //   q^{n+1}  = q^{1/2} + dt/2 dq/dt^{n+1}
+// S (strength scenes) is one more evolved q; the yield limit is applied after each stage
+// by the driver (strength.hpp eq. 5).
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
@@ -128,12 +130,14 @@ private:
         f(p.rho, p.drho_dt, rho_half_);
         f(p.u, p.du_dt, u_half_);
         if (evolves_h()) f(p.h, p.dh_dt, h_half_);
+        if constexpr (Scene::strength) f(p.S, p.dS_dt, S_half_);
     }
 
     SmoothingLength mode_;
     double h_factor_, h_min_, h_max_, rho_min_;
     std::vector<Vec<D>> v_half_;
     std::vector<double> rho_half_, u_half_, h_half_;
+    std::vector<Tensor3> S_half_;
 };
 
 }  // namespace shatter

@@ -13,15 +13,18 @@
 //   signal  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
 //   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. 8), when it is on
+//   S, dS_dt [Pa, Pa/s] deviatoric stress (3x3 in every dimension, strength.hpp), sized
+//                     only when Scene::strength
 // Fields of physics a scene does not use (S for strength, D for damage, alpha for
-// porosity, ...) will be declared here and sized only when the scene enables them, so
-// a hydro-only scene carries none of their memory (bytes_per_particle() reports it).
+// porosity, ...) are sized only when the scene enables them, so a hydro-only scene
+// carries none of their memory (bytes_per_particle() reports it).
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "strength.hpp"
 #include "vectors.hpp"
 
 namespace shatter {
@@ -37,6 +40,7 @@ struct Particles {
     std::vector<double> P, cs, signal;
     std::vector<double> balsara;    // empty unless the Balsara switch is on
     std::vector<double> grad_norm;  // c_i of hydro.hpp eq. (8); empty for the standard gradient
+    std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
 
     std::size_t size() const { return x.size(); }
 
@@ -51,6 +55,10 @@ struct Particles {
             f->resize(n, 0.0);
         }
         for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
+        if constexpr (Scene::strength) {
+            S.assign(n, Tensor3::Zero());
+            dS_dt.assign(n, Tensor3::Zero());
+        }
     }
 
     // Calls f(name, field) for every per-particle array; the one list that reordering,
@@ -73,6 +81,8 @@ struct Particles {
         f("signal", signal);
         f("balsara", balsara);
         f("grad_norm", grad_norm);
+        f("S", S);
+        f("dS_dt", dS_dt);
     }
 
     // Permutes every field so that particle order[k] moves to slot k.

@@ -35,10 +35,10 @@ struct Scene {
     static constexpr GravityModel gravity = GravityModel::none;
 };
 
-// Refuses, at compile time, a scene that asks for physics this code does not have yet.
+// Refuses, at compile time, a scene that asks for physics this code does not have yet
+// (strength has its module: strength.hpp).
 template <class S>
 constexpr void check_scene() {
-    static_assert(!S::strength, "strength (deviatoric stress) is not implemented yet: issue 3");
     static_assert(!S::friction, "pressure-dependent yield / friction is not implemented yet: issue 4");
     static_assert(!S::damage, "tensile damage is not implemented yet");
     static_assert(!S::porosity, "P-alpha porosity is not implemented yet");

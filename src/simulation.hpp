@@ -58,6 +58,7 @@ struct RunOptions {
     double h_factor = 1.2, h_min_ratio = 0.05, h_max_ratio = 5.0, rho_min_ratio = 1e-2;
     SmoothingLength h_mode = SmoothingLength::from_density;
     ViscosityOptions viscosity;
+    StrengthParameters strength;  // strength scenes: set by the problem (G, Y0, u_melt)
     StepControl step;
     long conserved_every = 10;
     long inject_nan_step = 0;
@@ -202,7 +203,8 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
         search.build(p.x, p.h, box);
         pair_sum += static_cast<double>(search.pairs().size());
         ++evaluations;
-        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.viscosity, evolve_h);
+        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.viscosity, evolve_h,
+                                           opt.strength);
         step_cpu += cpu_seconds_now() - t0;
     };
 
@@ -224,6 +226,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 
     double t = 0.0;
     long step = 0;
+    if constexpr (Scene::strength) limit_stresses(p, opt.strength);
     if (opt.viscosity.normalised_gradient) {
         search.build(p.x, p.h, box);
         initialise_gradient_normalisation<Scene, Kernel>(p, search.pairs(), box);
@@ -259,10 +262,12 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             const double t0 = cpu_seconds_now();
             p.reorder(search.cell_order());  // cache locality: neighbours close in memory
             integrator.kick_drift_predict(p, ts.dt, box);
+            if constexpr (Scene::strength) limit_stresses(p, opt.strength);
             step_cpu += cpu_seconds_now() - t0;
             compute_rates();
             const double t1 = cpu_seconds_now();
             integrator.kick(p, ts.dt);
+            if constexpr (Scene::strength) limit_stresses(p, opt.strength);
             step_cpu += cpu_seconds_now() - t1;
             t += ts.dt;
 

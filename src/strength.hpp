@@ -81,4 +81,12 @@ inline double limit_to_yield_surface(Tensor3& S, double Y) {
     return f;
 }
 
+// (5) and (6) for every particle of a container with fields S and u.
+template <class Particles>
+void limit_stresses(Particles& p, const StrengthParameters& m) {
+    for (std::size_t i = 0; i < p.S.size(); ++i) {
+        limit_to_yield_surface(p.S[i], von_mises_yield_strength(m, p.u[i]));
+    }
+}
+
 }  // namespace shatter

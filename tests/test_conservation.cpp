@@ -14,6 +14,7 @@
 #include "kernels.hpp"
 #include "neighbours.hpp"
 #include "scene.hpp"
+#include "strength.hpp"
 
 using namespace shatter;
 
@@ -116,3 +117,88 @@ TEST(Diagnostics, GuardNamesParticleAndField) {
         EXPECT_NE(message.find("t = 1.5"), std::string::npos) << message;
     }
 }
+
+// --- the same with strength: a random solid cloud with random initial deviatoric stress.
+// A wrong sign of the stress force or of the work term breaks energy conservation here.
+template <int D>
+struct SolidScene : Scene<D, Murnaghan> {
+    static constexpr bool strength = true;
+};
+
+template <int D>
+Drift run_solid_cloud(double dt, int steps, double& angular_drift) {
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 7);
+    const int n = D == 2 ? 400 : 1000;
+    Particles<SolidScene<D>> p;
+    p.resize(n);
+    const double spacing = std::pow(1.0 / n, 1.0 / D);
+    const StrengthParameters strength{2e4, 1e300, 1e300};  // G [Pa]; no yield: pure elastic
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < D; ++d) {
+            p.x[i][d] = gsl_rng_uniform(rng);
+            p.v[i][d] = 0.2 * (gsl_rng_uniform(rng) - 0.5);
+        }
+        p.m[i] = 1000.0 / n;
+        p.rho[i] = 1000.0 * (0.98 + 0.04 * gsl_rng_uniform(rng));
+        p.u[i] = 1.0;
+        p.h[i] = 1.3 * spacing;
+        Tensor3 A = Tensor3::Random() * 1e3;
+        if constexpr (D == 2) A.row(2).setZero(), A.col(2).setZero();
+        const Tensor3 sym = 0.5 * (A + A.transpose());
+        p.S[i] = sym - sym.trace() / 3.0 * Tensor3::Identity();
+    }
+    gsl_rng_free(rng);
+    const Murnaghan eos(1000.0, 5e4);
+    Box<D> box;
+    ViscosityOptions visc;
+    visc.normalised_gradient = false;
+    Leapfrog<SolidScene<D>> leapfrog(SmoothingLength::evolved, 1.3, 1e-6, 1e6, 0.0);
+    NeighbourSearch<D> search;
+    const auto rates = [&] {
+        search.build(p.x, p.h, box);
+        compute_hydro_rates<SolidScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, visc, true,
+                                                          strength);
+    };
+    rates();
+    const Conserved c0 = conserved_quantities(p, 0.0);
+    double p_scale = 0.0, l_scale = 0.0, E_scale = 0.0;
+    for (int i = 0; i < n; ++i) {
+        p_scale += p.m[i] * p.v[i].norm();
+        l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
+        E_scale += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    }
+    Drift drift{0, 0, 0};
+    for (int s = 0; s < steps; ++s) {
+        leapfrog.kick_drift_predict(p, dt, box);
+        rates();
+        leapfrog.kick(p, dt);
+        const Conserved c = conserved_quantities(p, (s + 1) * dt);
+        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm() / p_scale);
+        drift.angular = std::max(drift.angular, (c.angular - c0.angular).norm() / l_scale);
+        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / E_scale);
+    }
+    angular_drift = drift.angular;
+    return drift;
+}
+
+template <int D>
+void check_solid_conservation() {
+    const double T = 0.05;  // ~ 3 sound-crossing times of a smoothing length
+    double l_coarse, l_fine;
+    const Drift coarse = run_solid_cloud<D>(T / 50, 50, l_coarse);
+    const Drift fine = run_solid_cloud<D>(T / 100, 100, l_fine);
+    EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
+    // Energy relative to the kinetic energy: the work term (11) must balance the stress force (9).
+    EXPECT_LT(coarse.energy, 1e-2) << "D=" << D;
+    EXPECT_GT(coarse.energy / fine.energy, 3.0)
+        << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
+    // Angular momentum: the stress force (S_i/rho_i^2 + S_j/rho_j^2) . grad W is not along
+    // r_ij, so this form conserves it only to the spatial truncation error (~1e-3 of the
+    // scale here, independent of dt). Reported, not bounded: see the note of issue 3.
+    std::printf("solid cloud D=%d: angular momentum drift %.3e (dt) %.3e (dt/2); energy %.3e -> %.3e\n",
+                D, l_coarse, l_fine, coarse.energy, fine.energy);
+}
+
+TEST(Conservation, SolidCloud2DWithStrength) { check_solid_conservation<2>(); }
+TEST(Conservation, SolidCloud3DWithStrength) { check_solid_conservation<3>(); }
