@@ -7,7 +7,8 @@
 // Guard: every particle field is checked after every step; the first NaN or inf stops
 //   the run with NonFiniteError naming particle id, field and time.
 // Snapshot: one row per particle, a `#` header with time, N and dimension, and a
-//   numbered column legend; written through AtomicFile.
+//   numbered column legend (strength scenes add the six components of S and sqrt(J2));
+//   written through AtomicFile.
 #pragma once
 
 #include <cmath>
@@ -91,6 +92,12 @@ std::vector<std::string> snapshot_columns() {
     for (const char* n : {"m [kg]", "rho [kg/m^3]", "u [J/kg]", "P [Pa]", "cs [m/s]", "h [m]"}) {
         names.push_back(n);
     }
+    if constexpr (Scene::strength) {
+        for (const char* n : {"S_xx [Pa]", "S_yy [Pa]", "S_zz [Pa]", "S_xy [Pa]", "S_xz [Pa]",
+                              "S_yz [Pa]", "sqrt_J2 [Pa]"}) {
+            names.push_back(n);
+        }
+    }
     return names;
 }
 
@@ -113,6 +120,13 @@ void write_snapshot(const std::string& path, const Particles<Scene>& p, double t
         for (int d = 0; d < D; ++d) put(p.x[i][d]);
         for (int d = 0; d < D; ++d) put(p.v[i][d]);
         for (double value : {p.m[i], p.rho[i], p.u[i], p.P[i], p.cs[i], p.h[i]}) put(value);
+        if constexpr (Scene::strength) {
+            const Tensor3& S = p.S[i];
+            for (double value : {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2),
+                                 std::sqrt(second_invariant(S))}) {
+                put(value);
+            }
+        }
         out << row << '\n';
     }
     file.commit();

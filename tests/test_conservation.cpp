@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "diagnostics.hpp"
 #include "eos.hpp"
@@ -202,3 +204,24 @@ void check_solid_conservation() {
 
 TEST(Conservation, SolidCloud2DWithStrength) { check_solid_conservation<2>(); }
 TEST(Conservation, SolidCloud3DWithStrength) { check_solid_conservation<3>(); }
+
+TEST(Diagnostics, SolidSnapshotCarriesTheStress) {
+    Particles<SolidScene<2>> p;
+    p.resize(3);
+    for (int i = 0; i < 3; ++i) {
+        p.m[i] = 1.0;
+        p.rho[i] = 1.0;
+        p.h[i] = 0.1;
+        p.S[i](0, 1) = p.S[i](1, 0) = 3.0 * (i + 1);
+    }
+    const std::string path = testing::TempDir() + "/solid_snapshot.dat";
+    write_snapshot(path, p, 0.5, "test");
+    std::ifstream in(path);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("[18 sqrt_J2 [Pa]]"), std::string::npos) << text;
+    EXPECT_NE(text.find("9.0000000000e+00"), std::string::npos) << text;  // S_xy of particle 2
+    Particles<GasScene<2>> gas;
+    gas.resize(3);
+    EXPECT_EQ(gas.S.size(), 0u);  // a hydro scene carries no stress
+    EXPECT_EQ(p.S.size(), 3u);
+}
