@@ -13,6 +13,8 @@
 //   signal  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
 //   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. 8), when it is on
+//   fixed   [-]       1 for a particle held in place (a clamped boundary: it takes part
+//                     in every sum, but its acceleration is zero), empty if none is
 //   S, dS_dt [Pa, Pa/s] deviatoric stress (3x3 in every dimension, strength.hpp), sized
 //                     only when Scene::strength
 // Fields of physics a scene does not use (S for strength, D for damage, alpha for
@@ -41,6 +43,7 @@ struct Particles {
     std::vector<double> balsara;    // empty unless the Balsara switch is on
     std::vector<double> grad_norm;  // c_i of hydro.hpp eq. (8); empty for the standard gradient
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
+    std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
 
     std::size_t size() const { return x.size(); }
 
@@ -83,6 +86,7 @@ struct Particles {
         f("grad_norm", grad_norm);
         f("S", S);
         f("dS_dt", dS_dt);
+        f("fixed", fixed);
     }
 
     // Permutes every field so that particle order[k] moves to slot k.

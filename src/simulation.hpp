@@ -32,6 +32,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -142,6 +143,14 @@ struct RunStats {
     Conserved initial, final;
 };
 
+// A clamp: fixed particles keep v = 0 and so their position (they start at rest).
+template <class Scene>
+void hold_fixed_particles(Particles<Scene>& p) {
+    for (std::size_t i = 0; i < p.fixed.size(); ++i) {
+        if (p.fixed[i]) p.dv_dt[i].setZero();
+    }
+}
+
 inline double cpu_seconds_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 // Checks what the physics needs of the initial state, before anything is written.
@@ -158,9 +167,13 @@ void check_initial_state(const Particles<Scene>& p) {
     }
 }
 
+// Called after every step with (t, particles): for a problem's time series (a plate's tip).
+template <class Scene>
+using StepObserver = std::function<void(double, const Particles<Scene>&)>;
+
 template <class Scene, class Kernel>
 RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                const RunOptions& opt, const Parameters& par) {
+                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
     constexpr int D = Scene::dim;
 
     double h_lo = std::numeric_limits<double>::infinity(), h_hi = 0.0;
@@ -205,6 +218,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
         ++evaluations;
         compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.viscosity, evolve_h,
                                            opt.strength);
+        hold_fixed_particles(p);
         step_cpu += cpu_seconds_now() - t0;
     };
 
@@ -273,6 +287,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 
             if (step == opt.inject_nan_step) p.v[p.size() / 2][0] = std::nan("");
             check_finite(p, t, step);
+            if (observe) observe(t, p);
             if (step % opt.conserved_every == 0) conserved_text += conserved_row(conserved_quantities(p, t));
             if (t >= next_out - t_tiny) {
                 if (step % opt.conserved_every != 0) {
@@ -304,11 +319,11 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 // input has passed every check).
 template <class Scene>
 RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-             const RunOptions& opt, const Parameters& par) {
+             const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe = {}) {
     check_scene<Scene>();
     check_initial_state(p);
     return with_kernel<Scene::dim>(opt.kernel, [&](auto kernel) {
-        return evolve<Scene, decltype(kernel)>(p, box, eos, opt, par);
+        return evolve<Scene, decltype(kernel)>(p, box, eos, opt, par, observe);
     });
 }
 

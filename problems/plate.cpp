@@ -1,0 +1,153 @@
+// plate.cpp -- a 2-D elastic cantilever plate, clamped at its root, oscillating in its
+// first bending mode; its period against thin-plate theory.
+//
+// What it shows: the deviatoric stress (strength.hpp) carrying a bending wave, and how
+// close SPH comes to the analytic frequency.
+// Run:      make plate                       (H/dx = 10; plot plots/plate.png)
+//           make plate ARGS='Vf=0.01'        (small amplitude: where linear theory holds best)
+// Set-up:   (Gray, Monaghan & Swift 2001, as coded in pysph and SPHinXsys; tests/reference/
+//           03_elastic_tests.dat) plate L = 0.2 m beyond the clamp, H = 0.02 m, clamped over
+//           0.05 m (those particles are held: `fixed`), E = 2e6 Pa, nu = 0.3975,
+//           rho0 = 1000 kg/m^3, linear EOS P = K (rho/rho0 - 1), K = E/(3(1-2nu)),
+//           G = E/(2(1+nu)); no yield. Initial v_y(x) = Vf c0 f(x), the first mode shape
+//           f = [M (cos kx - cosh kx) - N (sin kx - sinh kx)]/Q, k = 1.8751/L, f(L) = 1,
+//           c0 = sqrt(K/rho0).
+// Reference: omega^2 = E H^2 k^4 / (12 rho0 (1 - nu^2)), T = 2 pi/omega = 0.2541 s.
+// Measured: the period from the zero crossings of the tip displacement (the mean y of the
+//           particles of the last column).
+// Output:   output/plate/{params.txt, snap_*.dat, conserved.dat, tip.dat}, `result: ...
+//           period= period_exact= period_err= ...`.
+// STATUS (issue 3, open): NOT yet in agreement. Measured period errors: Vf = 0.01, h = 1.3 dx:
+//           +16.6% (ny = 5), +46.7% (ny = 10); h = 1.6 dx: +4.4% (ny = 5), +15.0% (ny = 10);
+//           Vf = 0.05 (amplitude 60% of L, far from linear theory): +38% (ny = 5). The error
+//           GROWS with resolution and the oscillation is strongly damped (tip amplitude
+//           0.028 -> 0.016 m over 1.5 periods): the plate is effectively too soft. Total
+//           energy is conserved to 1e-6. Suspects, in order: the tensile instability in the
+//           stretched fibres (Gray et al. add artificial stress for exactly this test; not yet
+//           implemented), the free-surface deficiency of the strain rate, the clamp.
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "eos.hpp"
+#include "simulation.hpp"
+#include "strength.hpp"
+
+using namespace shatter;
+
+// --- 1. parameters --------------------------------------------------------------
+Parameters plate_parameters() {
+    Parameters par("plate");
+    par.add_int("ny", 10, "-", "particles across the thickness H", at_least(4));
+    par.add_real("L", 0.2, "m", "free length of the plate", positive());
+    par.add_real("H", 0.02, "m", "thickness", positive());
+    par.add_real("clamp", 0.05, "m", "clamped length (particles held)", positive());
+    par.add_real("E", 2e6, "Pa", "Young's modulus", positive());
+    par.add_real("nu", 0.3975, "1", "Poisson's ratio", between(0.0, 0.4999));
+    par.add_real("rho0", 1000.0, "kg/m^3", "density", positive());
+    par.add_real("Vf", 0.05, "1", "tip speed / c0 at t = 0", positive());
+    add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.05, .out = "output/plate", .h_factor = 1.3});
+    return par;
+}
+
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS ---------------------
+struct PlateScene : Scene<2, Murnaghan> {
+    static constexpr bool strength = true;
+};
+
+// First bending mode of a clamped-free beam, normalised to 1 at the tip (x = L).
+double mode_shape(double x, double L) {
+    const double kL = 1.875104068711961, k = kL / L;
+    const double M = std::sin(kL) + std::sinh(kL), N = std::cos(kL) + std::cosh(kL);
+    const double Q = 2.0 * (std::cos(kL) * std::sinh(kL) - std::sin(kL) * std::cosh(kL));
+    return (M * (std::cos(k * x) - std::cosh(k * x)) - N * (std::sin(k * x) - std::sinh(k * x))) / Q;
+}
+
+// Period from the zero crossings of y(t) - y(0): twice the mean spacing of the crossings.
+double period_from_crossings(const std::vector<double>& t, const std::vector<double>& y) {
+    std::vector<double> crossings;
+    for (std::size_t k = 1; k < y.size(); ++k) {
+        if ((y[k - 1] - y[0]) * (y[k] - y[0]) < 0.0 && k > 1) {
+            const double f = (y[k - 1] - y[0]) / ((y[k - 1] - y[0]) - (y[k] - y[0]));
+            crossings.push_back(t[k - 1] + f * (t[k] - t[k - 1]));
+        }
+    }
+    if (crossings.size() < 2) return std::nan("");
+    return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+}
+
+int plate(const Parameters& par) {
+    const double L = par.real("L"), H = par.real("H"), clamp = par.real("clamp");
+    const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
+    const long ny = par.integer("ny");
+    const double dx = H / ny;
+    const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
+    const Murnaghan eos(rho0, K);
+    const double c0 = std::sqrt(K / rho0);
+
+    const long nx = static_cast<long>(std::llround((clamp + L) / dx));
+    Particles<PlateScene> p;
+    p.resize(nx * ny);
+    p.fixed.assign(nx * ny, 0);
+    std::set<long> tip;  // ids of the last column
+    for (long i = 0; i < nx; ++i) {
+        for (long j = 0; j < ny; ++j) {
+            const long k = i * ny + j;
+            const double x = -clamp + (i + 0.5) * dx, y = -0.5 * H + (j + 0.5) * dx;
+            p.x[k] = Vec<2>(x, y);
+            p.m[k] = rho0 * dx * dx;
+            p.rho[k] = rho0;
+            p.u[k] = 0.0;
+            p.fixed[k] = x < 0.0;
+            if (x > 0.0) p.v[k][1] = par.real("Vf") * c0 * mode_shape(x, L);
+            if (i == nx - 1) tip.insert(k);
+        }
+    }
+    Box<2> box;  // open
+
+    // --- 3. run, recording the tip ----------------------------------------------------
+    RunOptions opt = read_run_options(par, "plate");
+    opt.strength = {G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    std::vector<double> times{0.0}, tip_y{0.0};
+    const auto record_tip = [&](double t, const Particles<PlateScene>& q) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            if (tip.count(q.id[i])) sum += q.x[i][1];
+        }
+        times.push_back(t);
+        tip_y.push_back(sum / static_cast<double>(tip.size()));
+    };
+    const RunStats stats = run(p, box, eos, opt, par, StepObserver<PlateScene>(record_tip));
+
+    // --- 4. compare with thin-plate theory ---------------------------------------------
+    const double k = 1.875104068711961 / L;
+    const double omega = std::sqrt(E * H * H * k * k * k * k / (12.0 * rho0 * (1.0 - nu * nu)));
+    const double T_exact = 2.0 * std::numbers::pi / omega;
+    const double T = period_from_crossings(times, tip_y);
+    AtomicFile file(opt.out + "/tip.dat");
+    file.stream() << "# plate tip displacement; analytic period " << T_exact << " s, measured " << T
+                  << " s\n" << column_legend({"t [s]", "y_tip [m]", "analytic shape [m]"});
+    double amplitude = 0.0;
+    for (double y : tip_y) amplitude = std::max(amplitude, std::abs(y));
+    for (std::size_t i = 0; i < times.size(); i += std::max<std::size_t>(1, times.size() / 4000)) {
+        file.stream() << times[i] << ' ' << tip_y[i] << ' '
+                      << amplitude * std::sin(omega * times[i]) << '\n';
+    }
+    file.commit();
+    const double energy_drift = (stats.final.total() - stats.initial.total()) / stats.initial.total();
+    print_result(opt, stats,
+                 {{"period", T}, {"period_exact", T_exact}, {"period_err", (T - T_exact) / T_exact},
+                  {"tip_amplitude", amplitude}, {"energy_drift", energy_drift}},
+                 {{"dim", "2"}, {"kernel", opt.kernel}});
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return guarded_main("plate", [&] {
+        Parameters par = plate_parameters();
+        if (!par.parse(argc, argv)) return;
+        plate(par);
+    });
+}
