@@ -48,6 +48,36 @@ struct Drift {
     double momentum, angular, energy;
 };
 
+// What the energy error is measured against: the initial total energy (a gas cloud), or
+// the initial kinetic energy (a cold solid, whose internal energy is ~0).
+enum class EnergyScale { total, kinetic };
+
+// Evaluates the rates, then takes `steps` fixed steps of dt; returns the largest drifts
+// relative to sum m|v|, sum m|x||v| and the chosen energy scale.
+template <class P, class Rates, class Integrator, class BoxType>
+Drift step_and_measure(P& p, Rates&& rates, Integrator& leapfrog, const BoxType& box, double dt,
+                       int steps, EnergyScale scale) {
+    rates();
+    const Conserved c0 = conserved_quantities(p, 0.0);
+    double p_scale = 0.0, l_scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p_scale += p.m[i] * p.v[i].norm();
+        l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
+    }
+    const double E_scale = scale == EnergyScale::total ? c0.total() : c0.kinetic;
+    Drift drift{0, 0, 0};
+    for (int s = 0; s < steps; ++s) {
+        leapfrog.kick_drift_predict(p, dt, box);
+        rates();
+        leapfrog.kick(p, dt);
+        const Conserved c = conserved_quantities(p, (s + 1) * dt);
+        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm() / p_scale);
+        drift.angular = std::max(drift.angular, (c.angular - c0.angular).norm() / l_scale);
+        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / E_scale);
+    }
+    return drift;
+}
+
 // Runs `steps` fixed steps of size dt; returns the largest drifts relative to the scales
 // sum m|v|, sum m|x||v| and the initial total energy.
 template <int D>
@@ -68,24 +98,7 @@ Drift run_cloud(double dt, int steps, bool normalised) {
         search.build(p.x, p.h, box);
         initialise_gradient_normalisation<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box);
     }
-    rates();
-    const Conserved c0 = conserved_quantities(p, 0.0);
-    double p_scale = 0.0, l_scale = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        p_scale += p.m[i] * p.v[i].norm();
-        l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
-    }
-    Drift drift{0, 0, 0};
-    for (int s = 0; s < steps; ++s) {
-        leapfrog.kick_drift_predict(p, dt, box);
-        rates();
-        leapfrog.kick(p, dt);
-        const Conserved c = conserved_quantities(p, (s + 1) * dt);
-        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm() / p_scale);
-        drift.angular = std::max(drift.angular, (c.angular - c0.angular).norm() / l_scale);
-        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / c0.total());
-    }
-    return drift;
+    return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::total);
 }
 
 template <int D>
@@ -162,24 +175,7 @@ Drift run_solid_cloud(double dt, int steps, double& angular_drift) {
         compute_hydro_rates<SolidScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, visc, true,
                                                           strength);
     };
-    rates();
-    const Conserved c0 = conserved_quantities(p, 0.0);
-    double p_scale = 0.0, l_scale = 0.0, E_scale = 0.0;
-    for (int i = 0; i < n; ++i) {
-        p_scale += p.m[i] * p.v[i].norm();
-        l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
-        E_scale += 0.5 * p.m[i] * p.v[i].squaredNorm();
-    }
-    Drift drift{0, 0, 0};
-    for (int s = 0; s < steps; ++s) {
-        leapfrog.kick_drift_predict(p, dt, box);
-        rates();
-        leapfrog.kick(p, dt);
-        const Conserved c = conserved_quantities(p, (s + 1) * dt);
-        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm() / p_scale);
-        drift.angular = std::max(drift.angular, (c.angular - c0.angular).norm() / l_scale);
-        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / E_scale);
-    }
+    const Drift drift = step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::kinetic);
     angular_drift = drift.angular;
     return drift;
 }
