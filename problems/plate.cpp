@@ -22,9 +22,10 @@
 //           Vf = 0.05 (amplitude 60% of L, far from linear theory): +38% (ny = 5). The error
 //           GROWS with resolution and the oscillation is strongly damped (tip amplitude
 //           0.028 -> 0.016 m over 1.5 periods): the plate is effectively too soft. Total
-//           energy is conserved to 1e-6. Suspects, in order: the tensile instability in the
-//           stretched fibres (Gray et al. add artificial stress for exactly this test; not yet
-//           implemented), the free-surface deficiency of the strain rate, the clamp.
+//           energy is conserved to 1e-6. The plain gradient gives the same (+47.4%); without
+//           artificial viscosity the run blows up at t = 0.065 s, starting at the stretched top
+//           surface next to the clamp: the tensile instability, which the viscosity holds back
+//           at the price of a soft, damped plate. Artificial stress (Gray et al. 2001) is next.
 #include <cmath>
 #include <numbers>
 #include <set>
