@@ -7,8 +7,8 @@
 //   q*       = q^{1/2} + dt/2 dq/dt^n        predicted end-of-step state
 //   dq/dt^{n+1} = rates(x^{n+1}, q*)         (hydro.hpp; viscosity needs v*)
 //   q^{n+1}  = q^{1/2} + dt/2 dq/dt^{n+1}
-// S (strength scenes) is one more evolved q; the yield limit is applied after each stage
-// by the driver (strength.hpp eq. 5).
+// S (strength scenes) is one more evolved q; after each stage the state is finished in one
+// place (finish_stage): density floor, yield limit (strength.hpp eq. 5), smoothing length.
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
@@ -81,8 +81,10 @@ class Leapfrog {
 public:
     static constexpr int D = Scene::dim;
 
-    Leapfrog(SmoothingLength mode, double h_factor, double h_min, double h_max, double rho_min)
-        : mode_(mode), h_factor_(h_factor), h_min_(h_min), h_max_(h_max), rho_min_(rho_min) {}
+    Leapfrog(SmoothingLength mode, double h_factor, double h_min, double h_max, double rho_min,
+             const StrengthParameters& strength = {})
+        : mode_(mode), h_factor_(h_factor), h_min_(h_min), h_max_(h_max), rho_min_(rho_min),
+          strength_(strength) {}
 
     // First half kick, drift, and prediction of the end-of-step state.
     void kick_drift_predict(Particles<Scene>& p, double dt, const Box<D>& box) {
@@ -97,7 +99,7 @@ public:
         for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
             for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
         });
-        finish_density_and_smoothing_length(p);
+        finish_stage(p);
     }
 
     // Second half kick with the rates at the new positions.
@@ -105,11 +107,13 @@ public:
         for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
             for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
         });
-        finish_density_and_smoothing_length(p);
+        finish_stage(p);
     }
 
-    // The density floor, then h from the density (from_density) or clamped (evolved).
-    void finish_density_and_smoothing_length(Particles<Scene>& p) const {
+    // The density floor, the yield limit (strength scenes), then h from the density
+    // (from_density) or clamped (evolved). Also applied by the driver to the initial state.
+    void finish_stage(Particles<Scene>& p) const {
+        if constexpr (Scene::strength) limit_stresses(p, strength_);
         for (std::size_t i = 0; i < p.size(); ++i) {
             p.rho[i] = std::max(p.rho[i], rho_min_);
             if (mode_ == SmoothingLength::from_density) {
@@ -135,6 +139,7 @@ private:
 
     SmoothingLength mode_;
     double h_factor_, h_min_, h_max_, rho_min_;
+    StrengthParameters strength_;
     std::vector<Vec<D>> v_half_;
     std::vector<double> rho_half_, u_half_, h_half_;
     std::vector<Tensor3> S_half_;

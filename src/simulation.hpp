@@ -196,13 +196,14 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
                          "4h = " + std::to_string(4 * h_hi) + " does not fit; use more particles "
                          "or a smaller h_factor");
     }
-    Leapfrog<Scene> integrator(opt.h_mode, opt.h_factor, opt.h_min_ratio * h_lo, h_max,
-                               opt.rho_min_ratio * rho_lo);
+    const double rho_min = opt.rho_min_ratio * rho_lo;
+    Leapfrog<Scene> integrator(opt.h_mode, opt.h_factor, opt.h_min_ratio * h_lo, h_max, rho_min,
+                               opt.strength);
     // Every check on the input is above this line: only now is anything written.
     std::filesystem::create_directories(opt.out);
     par.write(opt.out + "/params.txt");
     StepControl control = opt.step;
-    control.rho_floor = opt.rho_min_ratio * rho_lo;
+    control.rho_floor = rho_min;
     NeighbourSearch<D> search;
     const bool evolve_h = integrator.evolves_h();
     p.balsara.assign(opt.viscosity.balsara ? p.size() : 0, 1.0);
@@ -240,7 +241,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 
     double t = 0.0;
     long step = 0;
-    if constexpr (Scene::strength) limit_stresses(p, opt.strength);
+    integrator.finish_stage(p);  // the initial state obeys the same floor, yield and h bounds
     if (opt.viscosity.normalised_gradient) {
         search.build(p.x, p.h, box);
         initialise_gradient_normalisation<Scene, Kernel>(p, search.pairs(), box);
@@ -276,12 +277,10 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             const double t0 = cpu_seconds_now();
             p.reorder(search.cell_order());  // cache locality: neighbours close in memory
             integrator.kick_drift_predict(p, ts.dt, box);
-            if constexpr (Scene::strength) limit_stresses(p, opt.strength);
             step_cpu += cpu_seconds_now() - t0;
             compute_rates();
             const double t1 = cpu_seconds_now();
             integrator.kick(p, ts.dt);
-            if constexpr (Scene::strength) limit_stresses(p, opt.strength);
             step_cpu += cpu_seconds_now() - t1;
             t += ts.dt;
 
