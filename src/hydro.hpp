@@ -23,7 +23,8 @@
 //                and energy are still conserved to round-off. The sum is gathered in the
 //                same pair loop and used at the next evaluation (c changes on the flow time,
 //                not the step; any symmetric c keeps the conservation exact), so it costs
-//                no extra pass. At t = 0 it is computed once before the first evaluation.
+//                no extra pass. At t = 0 the driver makes one warm-up evaluation (with c = 1)
+//                to gather it.
 //   conductivity du_i/dt += sum_j (m_j/rhobar) alpha_u v_u (u_i - u_j) dW_ij/dr,
 //                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (7)
 //                A pairwise-antisymmetric diffusion of u that acts only where the pressure
@@ -74,24 +75,6 @@ inline double gradient_normalisation(double sum, int D) {
     return (c > 2.0 / 3.0 && c < 1.5) ? c : 1.0;
 }
 
-// The sums S_i by themselves (for t = 0, before any rate evaluation has gathered them).
-template <class Scene, class Kernel>
-void initialise_gradient_normalisation(Particles<Scene>& p, const PairList& pairs,
-                                       const Box<Scene::dim>& box) {
-    constexpr int D = Scene::dim;
-    std::vector<double> sum(p.size(), 0.0);
-    for (const Pair& pr : pairs) {
-        const int i = pr.i, j = pr.j;
-        const double r = box.separation(p.x[i], p.x[j]).norm();
-        const double rdW = -r * Kernel::dW_dr(r, 0.5 * (p.h[i] + p.h[j]));  // >= 0
-        sum[i] += p.m[j] / p.rho[j] * rdW;
-        sum[j] += p.m[i] / p.rho[i] * rdW;
-    }
-    for (std::size_t i = 0; i < p.size(); ++i) p.grad_norm[i] = gradient_normalisation(sum[i], D);
-}
-
-// Monaghan (1992) viscous pressure term Pi_ij of eq. (4); 0 for receding pairs.
-// mu is returned for the Courant condition (signal speed term).
 // Written without a branch (mu = 0 for receding pairs gives Pi = 0): about half the
 // pairs approach, and the branch would mispredict.
 inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,

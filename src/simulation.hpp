@@ -242,10 +242,8 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     double t = 0.0;
     long step = 0;
     integrator.finish_stage(p);  // the initial state obeys the same floor, yield and h bounds
-    if (opt.viscosity.normalised_gradient) {
-        search.build(p.x, p.h, box);
-        initialise_gradient_normalisation<Scene, Kernel>(p, search.pairs(), box);
-    }
+    // A warm-up evaluation gathers c_i of eq. (8) (hydro.hpp) for the first real one.
+    if (opt.viscosity.normalised_gradient) compute_rates();
     compute_rates();
     check_finite(p, t, step);
     stats.initial = conserved_quantities(p, t);

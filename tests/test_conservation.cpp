@@ -94,10 +94,7 @@ Drift run_cloud(double dt, int steps, bool normalised) {
         search.build(p.x, p.h, box);
         compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, visc, true);
     };
-    if (normalised) {
-        search.build(p.x, p.h, box);
-        initialise_gradient_normalisation<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box);
-    }
+    if (normalised) rates();  // warm-up: gathers c_i of eq. (8) for the first evaluation
     return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::total);
 }
 
