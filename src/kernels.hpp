@@ -12,7 +12,7 @@
 //              1-D (1-s)^3 (1+3s), 2-D/3-D (1-s)^4 (1+4s).
 //   wendland4  Wendland C4: 1-D (1-s)^5 (1+5s+8s^2), 2-D/3-D (1-s)^6 (1+6s+35/3 s^2).
 // Interface of every kernel type K<D>:
-//   K::name, K::W(r, h), K::dW_dr(r, h) (<= 0), K::dW_dr_inverse_h(r, 1/h).
+//   K::name, K::W(r, h), K::dW_dr(r, h) (<= 0), K::dW_dr_inverse_h(r, 1/h); support 2h.
 // A kernel is chosen at run time by name (`kernel=cubic`), and the driver is compiled
 // once per kernel type, so the pair loop calls an inlined function, not a switch.
 #pragma once
@@ -24,8 +24,6 @@
 #include <vector>
 
 namespace shatter {
-
-inline constexpr double kernel_support_factor = 2.0;  // support radius = 2 h
 
 // h^N for a small compile-time N (std::pow is not constexpr and slower in the pair loop).
 template <int N>

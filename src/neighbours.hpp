@@ -103,7 +103,6 @@ public:
     const PairList& pairs() const { return view_; }
     // Particle indices in cell order: reorder particles with it for cache locality.
     const std::vector<int>& cell_order() const { return order_; }
-    int cells() const { return total_cells_; }
 
 private:
     void set_up_grid(const std::vector<Vec<D>>& x, const std::vector<double>& h,

@@ -15,19 +15,6 @@ using Vec = Eigen::Matrix<double, D, 1>;
 template <int D>
 using Mat = Eigen::Matrix<double, D, D>;
 
-// The z-component of the curl of a 2-D field, the curl vector in 3-D, nothing in 1-D:
-// |a x b| for the Balsara switch and angular momentum, in any dimension.
-template <int D>
-double cross_norm(const Vec<D>& a, const Vec<D>& b) {
-    if constexpr (D == 1) {
-        return 0.0;
-    } else if constexpr (D == 2) {
-        return std::abs(a[0] * b[1] - a[1] * b[0]);
-    } else {
-        return a.cross(b).norm();
-    }
-}
-
 // Angular momentum of a point mass about the origin: a scalar (z) in 2-D, a vector
 // in 3-D, nothing in 1-D. Stored as a 3-vector so that output has fixed columns.
 template <int D>
