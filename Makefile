@@ -25,7 +25,8 @@ DEBUG    := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
 LIBS     := -lgsl -lgslcblas -lm
 TESTLIBS := -lgtest -lpthread
 
-PROBLEMS := sod sedov plate rings cliff collapse gravity
+# every problems/NAME.cpp is a problem: `make NAME` builds, runs and plots it
+PROBLEMS := $(sort $(basename $(notdir $(wildcard problems/*.cpp))))
 HEADERS  := $(wildcard src/*.hpp)
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
@@ -63,10 +64,11 @@ build-debug/%: problems/%.cpp $(HEADERS) build/.deps-ok
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $< -o $@ $(LIBS)
 
 # make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png
+# (a problem without a plot script yet just runs)
 $(filter-out rings cliff,$(PROBLEMS)): %: build/%
 	./build/$* out=output/$* $(ARGS)
-	gnuplot -e "dir='output/$*'" plots/$*.gp
-	@echo "plot: plots/$*.png"
+	@if [ -f plots/$*.gp ]; then gnuplot -e "dir='output/$*'" plots/$*.gp && echo "plot: plots/$*.png"; \
+	else echo "no plots/$*.gp: output in output/$*"; fi
 
 # make rings: with artificial stress and, for comparison, without
 rings: build/rings

@@ -12,7 +12,8 @@
 //           starts in lithostatic equilibrium, P = rho0 g (H0 - y), S = 0. Fully damaged
 //           material, D = 1: Y = mu P with mu_d = tan 20.9 deg (default), or mu(I) with
 //           mu_s = tan 20.9 deg, mu_2 = tan 32.76 deg, I0 = 0.279, grain size d = H0/100 (the
-//           seed's values, tests/reference/02_granular_collapse_params.dat). The result
+//           seed's values, tests/reference/02_granular_collapse_params.dat); the inertial
+//           number takes the grain density rho_s = rho0 / packing (packing 0.6: glass beads). The result
 //           depends only on a and the friction (seed sec. 2.3.1), so the scale is free:
 //           L0 = 1 m, rho0 = 2600 kg/m^3, linear EOS with c0 = 15 sqrt(g H0) (elastic strain
 //           at the base ~0.4%), nu = 0.3. Corrected gradient, artificial viscosity
@@ -74,6 +75,8 @@ Parameters cliff_parameters() {
     par.add_real("mu_2", std::tan(32.76 * std::numbers::pi / 180.0), "1", "mu(I): limit at large I", at_least(0.0));
     par.add_real("I0", 0.279, "1", "mu(I): I0", positive());
     par.add_real("grain", 0.01, "1", "grain size d / H0 (mu(I))", positive());
+    par.add_real("packing", 0.6, "1", "solid fraction of the packed grains: grain density rho_s = rho0 / packing (mu(I))",
+                 between(0.1, 1.0));
     par.add_real("floor_length", 0.0, "1", "floor length / L0 (0: 1.5 x the expected runout + 1)",
                  at_least(0.0));
     par.add_real("t_tau", 6.0, "1", "end time in units of tau = sqrt(H0/g)", positive());
@@ -223,7 +226,7 @@ int cliff(const Parameters& par) {
                     .mu_d = mu_d,
                     .law = par.text("friction") == "inertial" ? FrictionLaw::inertial : FrictionLaw::constant,
                     .mu_s = tan_s, .mu_2 = par.real("mu_2"), .I0 = par.real("I0"),
-                    .grain_size = par.real("grain") * H0, .grain_density = rho0};
+                    .grain_size = par.real("grain") * H0, .grain_density = rho0 / par.real("packing")};
     const double x_max = floor_length;
     std::vector<double> profile_tau;
     double max_speed = 0.0;

@@ -27,8 +27,6 @@
 //           below the exact jump of 4 (the thin shell is smeared over 2h), rising with N.
 // Output:   output/sedov/{params.txt, snap_*.dat, conserved.dat, profile.dat, radial.dat,
 //           exact.dat} and `result: ... R_err R_front R_exact L1_rho ...`.
-#include <gsl/gsl_rng.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <numbers>
@@ -36,8 +34,10 @@
 #include <string>
 #include <vector>
 
+#include "compare.hpp"
 #include "eos.hpp"
 #include "sedov.hpp"
+#include "setup.hpp"
 #include "simulation.hpp"
 
 using namespace shatter;
@@ -51,6 +51,8 @@ Parameters sedov_parameters() {
     par.add_real("E", 1.0, "J (per m in 2-D)", "blast energy", positive());
     par.add_real("rho0", 1.0, "kg/m^3", "ambient density", positive());
     par.add_real("p0", 1e-6, "Pa", "ambient pressure", positive());
+    par.add_real("deposit_h", 0.6, "dx", "smoothing length of the kernel that deposits E (within 2 deposit_h; 0.6: the 2^D particles at the centre)",
+                 between(0.3, 5.0));
     par.add_int("bins", 50, "-", "radial bins of the measured profile", at_least(10));
     par.add_real("perturb", 0.0, "dx", "random displacement of the lattice (uniform, +-perturb dx)",
                  between(0.0, 0.5));
@@ -63,21 +65,6 @@ Parameters sedov_parameters() {
 template <int D>
 using SedovScene = Scene<D, IdealGas>;
 
-// Radial profile: mean density in equal bins of r in [0, r_max).
-std::vector<double> binned_density(const std::vector<double>& r, const std::vector<double>& rho,
-                                   int bins, double r_max) {
-    std::vector<double> sum(bins, 0.0), count(bins, 0.0);
-    for (std::size_t i = 0; i < r.size(); ++i) {
-        const int b = static_cast<int>(r[i] / r_max * bins);
-        if (b < bins) {
-            sum[b] += rho[i];
-            count[b] += 1.0;
-        }
-    }
-    for (int b = 0; b < bins; ++b) sum[b] = count[b] > 0 ? sum[b] / count[b] : 0.0;
-    return sum;
-}
-
 template <int D>
 int sedov(const Parameters& par) {
     const long N = par.integer("N");
@@ -85,108 +72,60 @@ int sedov(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
     const RunOptions opt = read_run_options(par, "sedov");
     const double dx = 1.0 / N;
-    const double h0 = opt.h_factor * dx;
 
-    Box<D> box;
-    box.lo.setConstant(-0.5);
-    box.hi.setConstant(0.5);
-    box.periodic.fill(true);
-
-    long n = 1;
-    for (int d = 0; d < D; ++d) n *= N;
-    Particles<SedovScene<D>> p;
-    p.resize(n);
-    std::vector<double> weight(n, 0.0);
-    double weight_sum = 0.0;
-    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
-    gsl_rng_set(rng, static_cast<unsigned long>(par.integer("seed")));
-    const double perturb = par.real("perturb");
-    if (perturb > 0.0) std::printf("sedov: lattice perturbed by +-%g dx, GSL mt19937 seed %ld\n", perturb, par.integer("seed"));
-    for (long k = 0; k < n; ++k) {
-        long rest = k;
-        for (int d = 0; d < D; ++d) {
-            p.x[k][d] = -0.5 + (rest % N + 0.5 + perturb * (2.0 * gsl_rng_uniform(rng) - 1.0)) * dx;
-            rest /= N;
-        }
-        p.m[k] = rho0 * std::pow(dx, D);
-        p.rho[k] = rho0;
-        p.u[k] = eos.internal_energy(rho0, par.real("p0"));
-        weight[k] = CubicSpline<D>::W(p.x[k].norm(), h0);
-        weight_sum += weight[k];
-    }
-    gsl_rng_free(rng);
-    for (long k = 0; k < n; ++k) p.u[k] += E * weight[k] / (weight_sum * p.m[k]);
+    std::vector<Vec<D>> lattice = cubic_lattice<D>(-0.5, N, dx);
+    perturb_lattice(lattice, par.real("perturb"), dx, static_cast<unsigned long>(par.integer("seed")), "sedov");
+    auto p = uniform_particles<SedovScene<D>>(lattice, dx, rho0, eos.internal_energy(rho0, par.real("p0")));
+    deposit_energy(p, E, par.real("deposit_h") * dx);
 
     // --- 3. run ----------------------------------------------------------------------
-    const RunStats stats = run(p, box, eos, opt, par);
+    const RunStats stats = run(p, periodic_box<D>(-0.5, 0.5), eos, opt, par);
 
     // --- 4. compare with the similarity solution --------------------------------------
     const SedovSolution exact(D, eos.gamma());
-    const double t = opt.t_end, R = exact.shock_radius(E, rho0, t);
-    const double g = eos.gamma();
+    const double t = opt.t_end, R = exact.shock_radius(E, rho0, t), g = eos.gamma();
+    const auto rho_exact = [&](double r) { return exact.state(r, t, E, rho0).rho; };
     // Shocked mass: entropy P/rho^gamma above half its post-shock value A2 (post-shock
     // entropy rises inwards in a Sedov blast, so the outermost shocked gas is at ~A2; a
     // lower cut counts the precursor that viscosity heats ahead of the front). R_mass is
     // the radius that held that mass at t = 0.
     const double Rdot = 2.0 * R / ((D + 2) * t);
     const double A2 = 2.0 * rho0 * Rdot * Rdot / (g + 1) / std::pow(rho0 * (g + 1) / (g - 1), g);
-    const double A_cut = 0.5 * A2;
     double shocked_mass = 0.0;
-    std::vector<double> r(n), rho(n);
+    std::vector<double> r(p.size()), rho(p.size()), rho_at_r(p.size());
     AtomicFile profile(opt.out + "/profile.dat");
     profile.stream() << "# sedov particles at t = " << t << "\n"
                      << column_legend({"r", "rho", "v_r", "P", "rho_exact"});
-    for (long k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < p.size(); ++k) {
         r[k] = p.x[k].norm();
         rho[k] = p.rho[k];
-        if (p.P[k] / std::pow(p.rho[k], g) > A_cut) shocked_mass += p.m[k];
+        rho_at_r[k] = rho_exact(r[k]);
+        if (p.P[k] / std::pow(p.rho[k], g) > 0.5 * A2) shocked_mass += p.m[k];
         const double v_r = r[k] > 0 ? p.v[k].dot(p.x[k]) / r[k] : 0.0;
-        profile.stream() << r[k] << ' ' << p.rho[k] << ' ' << v_r << ' ' << p.P[k] << ' '
-                         << exact.state(r[k], t, E, rho0).rho << '\n';
+        profile.stream() << r[k] << ' ' << p.rho[k] << ' ' << v_r << ' ' << p.P[k] << ' ' << rho_at_r[k] << '\n';
     }
     profile.commit();
     const double unit_volume = D == 2 ? std::numbers::pi : 4.0 * std::numbers::pi / 3.0;
     const double R_mass = std::pow(shocked_mass / (rho0 * unit_volume), 1.0 / D);
+    const RadialProfile binned = radial_profile(r, rho, static_cast<int>(par.integer("bins")), 0.5);
+    const double R_front = front_radius(binned, rho0);
+    const double rho_peak = *std::max_element(binned.mean.begin(), binned.mean.end());
 
-    // Binned profile; R_front: the outermost radius where it falls through half way between
-    // its peak and rho0 (searched from outside, so that noise inside cannot capture it).
-    const int bins = static_cast<int>(par.integer("bins"));
-    const double r_max = 0.5, dr = r_max / bins;
-    const std::vector<double> binned = binned_density(r, rho, bins, r_max);
-    const int peak = static_cast<int>(std::max_element(binned.begin(), binned.end()) - binned.begin());
-    const double half = 0.5 * (binned[peak] + rho0);
-    double R_front = (peak + 0.5) * dr;
-    for (int b = bins - 2; b >= 0; --b) {
-        if (binned[b] >= half && binned[b + 1] < half) {  // linear between bin centres
-            R_front = (b + 0.5 + (binned[b] - half) / (binned[b] - binned[b + 1])) * dr;
-            break;
-        }
-    }
-    // L1 of the binned profile against the exact one, weighted by shell volume, r < 1.2 R.
-    double volume = 0.0, err = 0.0;
-    for (int b = 0; b < bins && (b + 0.5) * dr < 1.2 * R; ++b) {
-        const double rb = (b + 0.5) * dr, shell = std::pow(rb, D - 1) * dr;
-        volume += shell;
-        err += shell * std::abs(binned[b] - exact.state(rb, t, E, rho0).rho);
-    }
     AtomicFile radial(opt.out + "/radial.dat");
     radial.stream() << "# binned SPH density; R_mass = " << R_mass << ", R_front = " << R_front
                     << ", R_exact = " << R << "\n" << column_legend({"r", "rho_mean"});
-    for (int b = 0; b < bins; ++b) radial.stream() << (b + 0.5) * dr << ' ' << binned[b] << '\n';
+    for (std::size_t b = 0; b < binned.mean.size(); ++b) radial.stream() << binned.centre(b) << ' ' << binned.mean[b] << '\n';
     radial.commit();
-    AtomicFile curve(opt.out + "/exact.dat");
-    curve.stream() << "# Sedov-Taylor solution at t = " << t << ", R = " << R << "\n"
-                   << column_legend({"r", "rho", "v_r", "P"});
-    for (int i = 1; i <= 1000; ++i) {
-        const double ri = 0.5 * i / 1000.0;
-        const GasState s = exact.state(ri, t, E, rho0);
-        curve.stream() << ri << ' ' << s.rho << ' ' << s.u << ' ' << s.p << '\n';
-    }
-    curve.commit();
+    write_exact_table(opt.out + "/exact.dat", "Sedov-Taylor solution at t = " + std::to_string(t),
+                      {"r", "rho", "v_r", "P"}, 5e-4, 0.5, 999, [&](double ri) {
+                          const GasState s = exact.state(ri, t, E, rho0);
+                          return std::vector<double>{s.rho, s.u, s.p};
+                      });
     print_result(opt, stats,
                  {{"R_err", (R_mass - R) / R}, {"R_mass", R_mass}, {"R_front_err", (R_front - R) / R},
-                  {"R_front", R_front}, {"R_exact", R}, {"rho_peak", binned[peak]},
-                  {"L1_rho", err / volume}},
+                  {"R_front", R_front}, {"R_exact", R}, {"rho_peak", rho_peak},
+                  {"L1_rho", shell_l1(binned, rho_exact, 1.2 * R, D)},
+                  {"L1_rho_particles", particle_l1(rho, rho_at_r, rho0)}},
                  {{"dim", std::to_string(D)}, {"kernel", opt.kernel}});
     return 0;
 }

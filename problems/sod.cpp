@@ -11,6 +11,7 @@
 //           measured window [0, 1] until t = 0.2. Dimensionless units (or SI).
 //           Equal-mass particles in 1-D (spacing ratio 8); in 2-D/3-D a cubic lattice with
 //           spacing ratio 2, masses set so that rho matches (ratio 2 in 2-D, 1 in 3-D).
+//           `spacing_ratio` sets it for other states (1: one lattice, for equal densities).
 //           The jumps are smoothed over w = 0.5 dx_right (parameter `smoothing`), with the
 //           layers placed so that each particle's density matches its spacing.
 // Correct:  at N = 800 the L1 density error on [0, 1] is 6.4e-3 and falls as 1/N
@@ -58,6 +59,8 @@ Parameters sod_parameters() {
     par.add_real("p_left", 1.0, "Pa", "left pressure", positive());
     par.add_real("rho_right", 0.125, "kg/m^3", "right density", positive());
     par.add_real("p_right", 0.1, "Pa", "right pressure", positive());
+    par.add_int("spacing_ratio", 0, "-", "right / left lattice spacing (0: 8 in 1-D, 2 in 2-D/3-D)",
+                between(0, 16));
     par.add_real("smoothing", 0.5, "dx_right", "width of the smoothed initial jump (0: sharp)", between(0.0, 10.0));
     add_run_parameters(par, {.t_end = 0.2, .dt_out = 0.05, .out = "output/sod"});
     return par;
@@ -74,7 +77,7 @@ int sod(const Parameters& par) {
     const double pL = par.real("p_left"), pR = par.real("p_right");
     const IdealGas eos(par.real("gamma"));
     // Lattice spacing ratio s and the particle masses that give the density ratio.
-    const long s = D == 1 ? 8 : 2;
+    const long s = par.integer("spacing_ratio") > 0 ? par.integer("spacing_ratio") : (D == 1 ? 8 : 2);
     if (N % s != 0) throw InputError("N must be a multiple of " + std::to_string(s) + " in " +
                                      std::to_string(D) + "-D");
     const double dxL = 1.0 / N, dxR = s * dxL;

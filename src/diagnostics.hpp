@@ -12,8 +12,8 @@
 //   length (a union-find over the neighbour-search pairs), and the closest pair: whether a
 //   solid stayed whole, and whether its particles clumped.
 // Snapshot: one row per particle, a `#` header with time, N and dimension, and a
-//   numbered column legend (strength scenes add the six components of S and sqrt(J2));
-//   written through AtomicFile.
+//   numbered column legend: the fields particles.hpp declares as snapshot columns (a
+//   strength scene adds the six components of S and sqrt(J2)); written through AtomicFile.
 #pragma once
 
 #include <cmath>
@@ -113,12 +113,12 @@ void check_finite(Particles<Scene>& p, double time, long step) {
             return value.allFinite();
         }
     };
-    p.for_each_field([&](const char* name, const auto& field) {
+    p.for_each_array([&](const FieldSpec& spec, const auto& field) {
         for (std::size_t i = 0; i < field.size(); ++i) {
             if (finite(field[i])) continue;
             std::ostringstream s;
             s.precision(10);
-            s << "non-finite " << name << " of particle id " << p.id[i] << " (slot " << i
+            s << "non-finite " << spec.name << " of particle id " << p.id[i] << " (slot " << i
               << ", at x = " << p.x[i].transpose() << ") at time t = " << time << " (step "
               << step << "); the run stops, the last good snapshot on disk is kept";
             throw NonFiniteError(s.str());
@@ -126,23 +126,57 @@ void check_finite(Particles<Scene>& p, double time, long step) {
     });
 }
 
-template <class Scene>
-std::vector<std::string> snapshot_columns() {
-    constexpr int D = Scene::dim;
-    const char* axis[] = {"x", "y", "z"};
-    std::vector<std::string> names = {"id"};
-    for (int d = 0; d < D; ++d) names.push_back(std::string(axis[d]) + " [m]");
-    for (int d = 0; d < D; ++d) names.push_back(std::string("v_") + axis[d] + " [m/s]");
-    for (const char* n : {"m [kg]", "rho [kg/m^3]", "u [J/kg]", "P [Pa]", "cs [m/s]", "h [m]"}) {
-        names.push_back(n);
-    }
-    if constexpr (Scene::friction) names.push_back("damage [1]");
-    if constexpr (Scene::strength) {
-        for (const char* n : {"S_xx [Pa]", "S_yy [Pa]", "S_zz [Pa]", "S_xy [Pa]", "S_xz [Pa]",
-                              "S_yz [Pa]", "sqrt_J2 [Pa]"}) {
-            names.push_back(n);
+// The snapshot columns of one field: a scalar is one column, a vector one per axis, the
+// deviatoric stress its six components and sqrt(J2).
+template <int D, class T>
+void add_snapshot_columns(std::vector<std::string>& names, const FieldSpec& s, const std::vector<T>&) {
+    const std::string unit = std::string(" [") + s.unit + "]";
+    if constexpr (std::is_arithmetic_v<T>) {
+        names.push_back(std::string(s.name) + (std::string(s.name) == "id" ? "" : unit));
+    } else if constexpr (std::is_same_v<T, Tensor3>) {
+        for (const char* c : {"_xx", "_yy", "_zz", "_xy", "_xz", "_yz", ""}) {
+            std::string name = *c ? std::string(s.name) + c : std::string("sqrt_J2");  // its invariant last
+            name.append(unit);
+            names.push_back(name);
+        }
+    } else {
+        const char* axis[] = {"x", "y", "z"};
+        for (int d = 0; d < D; ++d) {
+            names.push_back(std::string(s.name) == "x" ? axis[d] + unit
+                                                       : std::string(s.name) + "_" + axis[d] + unit);
         }
     }
+}
+
+template <class T>
+void put_snapshot_values(std::string& row, const T& value) {
+    char buffer[64];
+    const auto put = [&](double x) {
+        std::snprintf(buffer, sizeof buffer, " %.10e", x);
+        row += buffer;
+    };
+    if constexpr (std::is_same_v<T, long>) {
+        if (!row.empty()) row += ' ';
+        row += std::to_string(value);
+    } else if constexpr (std::is_arithmetic_v<T>) {
+        put(static_cast<double>(value));
+    } else if constexpr (std::is_same_v<T, Tensor3>) {
+        for (double x : {value(0, 0), value(1, 1), value(2, 2), value(0, 1), value(0, 2), value(1, 2),
+                         std::sqrt(second_invariant(value))}) {
+            put(x);
+        }
+    } else {
+        for (int d = 0; d < value.size(); ++d) put(value[d]);
+    }
+}
+
+// The snapshot's columns: the fields particles.hpp declares as snapshot columns, in order.
+template <class Scene>
+std::vector<std::string> snapshot_columns(const Particles<Scene>& p) {
+    std::vector<std::string> names;
+    p.for_each_field([&](const FieldSpec& s, const auto& field, const auto&...) {
+        if (s.snapshot && s.on) add_snapshot_columns<Scene::dim>(names, s, field);
+    });
     return names;
 }
 
@@ -154,25 +188,12 @@ void write_snapshot(const std::string& path, const Particles<Scene>& p, double t
     auto& out = file.stream();
     out << "# shatter snapshot of " << problem << "\n# time = " << time << " s\n# N = " << p.size()
         << "\n# dim = " << D << "\n"
-        << column_legend(snapshot_columns<Scene>());
-    char buffer[64];
+        << column_legend(snapshot_columns(p));
     for (std::size_t i = 0; i < p.size(); ++i) {
-        std::string row = std::to_string(p.id[i]);
-        const auto put = [&](double value) {
-            std::snprintf(buffer, sizeof buffer, " %.10e", value);
-            row += buffer;
-        };
-        for (int d = 0; d < D; ++d) put(p.x[i][d]);
-        for (int d = 0; d < D; ++d) put(p.v[i][d]);
-        for (double value : {p.m[i], p.rho[i], p.u[i], p.P[i], p.cs[i], p.h[i]}) put(value);
-        if constexpr (Scene::friction) put(p.damage[i]);
-        if constexpr (Scene::strength) {
-            const Tensor3& S = p.S[i];
-            for (double value : {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2),
-                                 std::sqrt(second_invariant(S))}) {
-                put(value);
-            }
-        }
+        std::string row;
+        p.for_each_field([&](const FieldSpec& s, const auto& field, const auto&...) {
+            if (s.snapshot && s.on) put_snapshot_values(row, field[i]);
+        });
         out << row << '\n';
     }
     file.commit();

@@ -101,19 +101,4 @@ inline double shear_rate(const Tensor3& grad_v) {
 // The pressure that a damaged particle can carry: tension reduced by (1 - D).
 inline double damaged_pressure(double P, double damage) { return P < 0.0 ? (1.0 - damage) * P : P; }
 
-// The yield limit of strength.hpp eq. (5) with the strength (3), for every particle of a
-// friction scene: P from the EOS at the particle's current state (the integrator calls this
-// after each stage, when rho and u have just changed), the shear rate of the last rates.
-template <class Particles, class Eos>
-void limit_frictional_stresses(Particles& p, const Eos& eos, const FrictionParameters& f,
-                               double u_melt) {
-    for (std::size_t i = 0; i < p.S.size(); ++i) {
-        double P, cs;
-        eos.evaluate(p.rho[i], p.u[i], P, cs);
-        P = damaged_pressure(P, p.damage[i]);
-        const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
-        limit_to_yield_surface(p.S[i], yield_strength(f, P, p.u[i], u_melt, p.damage[i], rate));
-    }
-}
-
 }  // namespace shatter

@@ -21,7 +21,9 @@
 //   particles. A cell of side l and centre of mass at distance d is used as a whole if
 //   l/theta + delta < d, delta the offset of the centre of mass from the cell's centre
 //   (Barnes 1994), and every particle in it lies outside the softening range
-//   (d - half diagonal > 2 eps_max); else it is opened. A leaf is summed directly. About its centre
+//   (d - half diagonal - delta > 2 eps_max: the cell's particles are within a half
+//   diagonal of its geometric centre, which is delta from the centre of mass); else it
+//   is opened. A leaf is summed directly. About its centre
 //   of mass (no dipole), with M and Q = sum m (3 x x^T - |x|^2 I):
 //     phi = -G [M/r + r^T Q r / (2 r^5)]
 //     a   = -G [M r/r^3 - Q r/r^5 + (5/2) (r^T Q r) r/r^7]                                  (4)
@@ -152,7 +154,10 @@ public:
                                                                    : 2.0 * o.epsilon;
             // Barnes-Hut, with the offset of the centre of mass from the cell centre added
             // (Barnes 1994): a lopsided cell is opened earlier
-            const bool far = c.side + o.theta * c.offset < o.theta * d && d - c.half_diagonal > reach;
+            // and the softening guard: the farthest particle of the cell lies within
+            // half_diagonal + offset of its centre of mass
+            const bool far = c.side + o.theta * c.offset < o.theta * d &&
+                             d - c.half_diagonal - c.offset > reach;
             if (far) {
                 add_multipole(c, r, d, o, a, phi);
             } else if (c.first_child < 0) {  // a leaf: its particles directly

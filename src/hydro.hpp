@@ -66,12 +66,21 @@
 #include <cmath>
 #include <vector>
 
+#include "friction.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
-#include "friction.hpp"
 #include "strength.hpp"
 
 namespace shatter {
+
+// Which kernel gradient the sums use: the plain SPH one, eq. (8), or eq. (12).
+enum class GradientForm { standard, normalised, corrected };
+
+// Which sound speed the artificial viscosity (4) uses in a solid. A gas has only cs.
+//   bulk          c_EOS, as Benz & Asphaug 1994 (sec. 2.1)
+//   longitudinal  c_L = sqrt(c_EOS^2 + 4G/(3 rho)), the fastest wave
+// The Courant step uses c_L in both cases.
+enum class ViscositySpeed { bulk, longitudinal };
 
 struct ViscosityOptions {
     double alpha = 1.0;     // linear (bulk) coefficient [1]
@@ -79,11 +88,62 @@ struct ViscosityOptions {
     double eta2 = 0.01;     // eta^2, keeps mu finite at small r [1]
     bool balsara = false;   // Balsara (1995) shear limiter
     double alpha_u = 0.0;   // artificial conductivity (Price 2008) [1]; 0 = off
-    bool normalised_gradient = true;  // eq. (8)
-    bool corrected_gradient = false;  // eq. (12), strength scenes only
+    ViscositySpeed speed = ViscositySpeed::longitudinal;  // solids only
 };
 
-// (12): L = K^-1, or the identity (the plain gradient) where K is ill-conditioned.
+struct HydroOptions {
+    ViscosityOptions viscosity;
+    GradientForm gradient = GradientForm::normalised;
+};
+
+// --- per-particle terms ------------------------------------------------------------
+
+// The pressure a particle carries: its EOS, then (friction scenes) the damaged tension
+// rule of friction.hpp, (1 - D) P for P < 0. The one place every module takes P from.
+template <class Scene>
+void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
+                       double& P, double& cs) {
+    eos.evaluate(p.rho[i], p.u[i], P, cs);
+    if constexpr (Scene::friction) P = damaged_pressure(P, p.damage[i]);
+}
+
+// The longitudinal wave speed of a solid: c_L^2 = c^2 + 4 G / (3 rho).
+inline double longitudinal_speed(double cs, double G, double rho) {
+    return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));
+}
+
+// --- pair geometry -------------------------------------------------------------------
+
+// What every pair sum needs of the pair (i, j): the separation, the mean smoothing length
+// and the kernel gradient grad_i W_ij = dW/dr (x_i - x_j)/r. Zero-distance pairs exert no
+// kernel force (valid() is false).
+template <int D>
+struct PairGeometry {
+    Vec<D> dx;          // x_i - x_j (minimum image)
+    double r2, r, inv_r;
+    double hbar;        // (h_i + h_j)/2
+    double dW;          // dW/dr at (r, hbar)
+    bool valid() const { return r2 > 0.0; }
+    Vec<D> gradient(double scale = 1.0) const { return (scale * dW * inv_r) * dx; }
+};
+
+template <class Kernel, int D>
+PairGeometry<D> pair_geometry(const Vec<D>& x_i, const Vec<D>& x_j, double h_i, double h_j,
+                              const Box<D>& box) {
+    PairGeometry<D> g;
+    g.dx = box.separation(x_i, x_j);
+    g.r2 = g.dx.squaredNorm();
+    if (g.r2 == 0.0) return g;
+    g.r = std::sqrt(g.r2);
+    g.inv_r = 1.0 / g.r;
+    g.hbar = 0.5 * (h_i + h_j);
+    g.dW = Kernel::dW_dr_inverse_h(g.r, 1.0 / g.hbar);
+    return g;
+}
+
+// --- the linear gradient correction (12) ------------------------------------------------
+
+// L = K^-1, or the identity (the plain gradient) where K is ill-conditioned.
 template <int D>
 Mat<D> gradient_correction(const Mat<D>& K) {
     if constexpr (D == 1) {
@@ -97,7 +157,8 @@ Mat<D> gradient_correction(const Mat<D>& K) {
     }
 }
 
-// (12) for every particle, in a pass over the pairs of its own.
+// K_i = sum_j (m_j/rho_i) grad_i W_ij (x) (x_j - x_i) and L_i = K_i^-1 for every particle,
+// in a pass over the pairs of its own.
 template <class Scene, class Kernel>
 std::vector<Mat<Scene::dim>> gradient_corrections(const Particles<Scene>& p, const PairList& pairs,
                                                  const Box<Scene::dim>& box) {
@@ -105,11 +166,9 @@ std::vector<Mat<Scene::dim>> gradient_corrections(const Particles<Scene>& p, con
     std::vector<Mat<D>> K(p.size(), Mat<D>::Zero());
     for (const Pair& pr : pairs) {
         const int i = pr.i, j = pr.j;
-        const Vec<D> dx = box.separation(p.x[i], p.x[j]);  // x_i - x_j
-        const double r = dx.norm();
-        if (r == 0.0) continue;
-        const double dW_over_r = Kernel::dW_dr(r, 0.5 * (p.h[i] + p.h[j])) / r;
-        const Mat<D> outer = -dW_over_r * dx * dx.transpose();  // grad_i W_ij (x) (x_j - x_i)
+        const auto g = pair_geometry<Kernel, D>(p.x[i], p.x[j], p.h[i], p.h[j], box);
+        if (!g.valid()) continue;
+        const Mat<D> outer = -(g.dW * g.inv_r) * g.dx * g.dx.transpose();  // grad_i W_ij (x) (x_j - x_i)
         K[i] += (p.m[j] / p.rho[i]) * outer;
         K[j] += (p.m[i] / p.rho[j]) * outer;
     }
@@ -117,20 +176,24 @@ std::vector<Mat<Scene::dim>> gradient_corrections(const Particles<Scene>& p, con
     return K;
 }
 
+// --- the normalised gradient (8) -------------------------------------------------------
+
 // c_i of eq. (8) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i where
 // that is well conditioned, i.e. within [2/3, 3/2]; otherwise 1, the plain gradient.
 // Inside a body c is within a few per cent of 1. Where the neighbour set is one-sided
 // or nearly empty, or a neighbour's continuity density is far from its true one (a
 // particle at the density floor counts with up to 1000x its volume), D / S_i is not a
-// correction but noise: unbounded, it trapped the Sedov blast energy as heat (kinetic
-// fraction 0.10 instead of 0.27, shock 16% short at 128^2); clamped, it still biased it.
+// correction but noise: unbounded, it trapped the Sedov blast energy as heat; clamped,
+// it still biased it.
 inline double gradient_normalisation(double sum, int D) {
     const double c = sum > 0.0 ? D / sum : 1.0;
     return (c > 2.0 / 3.0 && c < 1.5) ? c : 1.0;
 }
 
-// Written without a branch (mu = 0 for receding pairs gives Pi = 0): about half the
-// pairs approach, and the branch would mispredict.
+// --- artificial viscosity (4), (5) -------------------------------------------------------
+
+// Pi_ij of (4); mu_ij returned through mu. Written without a branch (mu = 0 for receding
+// pairs gives Pi = 0): about half the pairs approach, and the branch would mispredict.
 inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,
                                    double rhobar, const ViscosityOptions& opt, double& mu) {
     const double denominator = r2 + opt.eta2 * hbar * hbar;
@@ -145,12 +208,6 @@ inline double balsara_factor(double div_v, double curl_v, double cs, double h) {
     return a / (a + curl_v + 1e-4 * cs / h);
 }
 
-// Pressure and sound speed of every particle from its EOS.
-template <class Scene>
-void update_equation_of_state(Particles<Scene>& p, const typename Scene::Eos& eos) {
-    for (std::size_t i = 0; i < p.size(); ++i) eos.evaluate(p.rho[i], p.u[i], p.P[i], p.cs[i]);
-}
-
 // div v and |curl v| by the SPH estimate -(1/rho_i) sum_j m_j v_ij (.,x) grad_i W_ij,
 // then the Balsara factor of every particle (only called when the switch is on).
 template <class Scene, class Kernel>
@@ -163,10 +220,9 @@ void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene:
     if constexpr (D == 3) curl_sum.assign(n, Vec<D>::Zero());
     for (const Pair& pr : pairs) {
         const int i = pr.i, j = pr.j;
-        const Vec<D> dx = box.separation(p.x[i], p.x[j]);
-        const double r = dx.norm();
-        if (r == 0.0) continue;
-        const Vec<D> grad = Kernel::dW_dr(r, 0.5 * (p.h[i] + p.h[j])) / r * dx;
+        const auto g = pair_geometry<Kernel, D>(p.x[i], p.x[j], p.h[i], p.h[j], box);
+        if (!g.valid()) continue;
+        const Vec<D> grad = g.gradient();
         const Vec<D> dv = p.v[i] - p.v[j];
         const double vg = dv.dot(grad);
         div[i] -= p.m[j] * vg;
@@ -189,150 +245,216 @@ void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene:
     }
 }
 
-// All rates of eqs. (1)-(3) and (6) in one pass over the pairs.
-template <class Scene, class Kernel>
-void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
-                         const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                         const ViscosityOptions& visc, bool evolve_h,
-                         const StrengthParameters& strength = {}) {
+// --- the pair terms of (1)-(3), (7), (9), (10) and the artificial stress --------------------
+
+// The gradients a pair uses: i's side L_i grad, j's side L_j grad (12), and the plain one
+// (the viscosity's). Without the correction all three are the plain gradient.
+template <int D>
+struct PairGradients {
+    Vec<D> i, j, plain;
+};
+
+// What one pair adds to each side's rates (j's by symmetry, with the opposite sign where
+// the term is antisymmetric).
+template <int D>
+struct PairRates {
+    double drho_i = 0.0, drho_j = 0.0, du_i = 0.0, du_j = 0.0;
+    Vec<D> force = Vec<D>::Zero();  // dv_i/dt += m_j force, dv_j/dt -= m_i force
+};
+
+// (1)-(3) with the viscosity Pi: continuity, pressure and viscous force, PdV and viscous
+// heat (shared equally by the pair). Corrected: each side's pressure term with its own
+// gradient; the viscosity with the plain one (equal to the others when not corrected, and
+// then factored, which is faster and the form of the equations).
+template <bool Corrected, int D>
+void pressure_viscosity_terms(const Vec<D>& dv, double pr2_i, double pr2_j, double Pi,
+                              const PairGradients<D>& g, PairRates<D>& out) {
+    if constexpr (!Corrected) {
+        const double v_dot_grad = dv.dot(g.plain);
+        out.drho_i = v_dot_grad;                                          // (1), per m_j
+        out.drho_j = v_dot_grad;
+        out.force = -(pr2_i + pr2_j + Pi) * g.plain;                      // (2)
+        out.du_i = (pr2_i + 0.5 * Pi) * v_dot_grad;                       // (3)
+        out.du_j = (pr2_j + 0.5 * Pi) * v_dot_grad;
+    } else {
+        out.drho_i = dv.dot(g.i);
+        out.drho_j = dv.dot(g.j);
+        out.force = -(pr2_i * g.i + pr2_j * g.j + Pi * g.plain);
+        const double viscous_heat = 0.5 * Pi * dv.dot(g.plain);
+        out.du_i = pr2_i * out.drho_i + viscous_heat;
+        out.du_j = pr2_j * out.drho_j + viscous_heat;
+    }
+}
+
+// (9): the deviatoric stress force of the pair (per m_j on i).
+template <int D>
+Vec<D> stress_force(const Mat<D>& S_over_rho2_i, const Mat<D>& S_over_rho2_j, const PairGradients<D>& g) {
+    return S_over_rho2_i * g.i + S_over_rho2_j * g.j;
+}
+
+// strength.hpp (8)-(10): the artificial stress force of the pair (per m_j on i) and its
+// heat (per m_j on i, per m_i on j), so that total energy stays conserved.
+template <int D>
+void artificial_stress_terms(const ArtificialStress& as, double fn, const Mat<D>& R_i, const Mat<D>& R_j,
+                             const PairGeometry<D>& geo, const Vec<D>& dv, const PairGradients<D>& g,
+                             Vec<D>& force, double& heat_i, double& heat_j) {
+    if (as.central) {  // (10): along r_ij only, the work shared equally
+        const Vec<D> e = geo.inv_r * geo.dx;
+        force = (fn * (e.dot(R_i * e) + e.dot(R_j * e))) * g.plain;
+        heat_i = heat_j = -0.5 * dv.dot(force);
+    } else {  // (8), (9)
+        const Vec<D> R_i_grad = fn * (R_i * g.i), R_j_grad = fn * (R_j * g.j);
+        force = R_i_grad + R_j_grad;
+        heat_i = -dv.dot(R_i_grad);
+        heat_j = -dv.dot(R_j_grad);
+    }
+}
+
+// (7): the conductive flux of u from i to j (per m_j on i; -per m_i on j).
+inline double conductivity_flux(double alpha_u, double P_i, double P_j, double u_i, double u_j,
+                                double rhobar, double dW) {
+    const double v_u = std::sqrt(std::abs(P_i - P_j) / rhobar);
+    return alpha_u * v_u * (u_i - u_j) / rhobar * dW;
+}
+
+// --- the stages of one rate evaluation ------------------------------------------------
+
+// What the pair loop reads of each particle, gathered before it.
+template <int D>
+struct ParticleTerms {
+    std::vector<double> pressure_over_rho2, volume, visc_speed, norm_sum;
+    std::vector<Mat<D>> S_over_rho2, grad_v_sum, R, L;  // strength scenes only
+};
+
+// Stage 1: P, cs and the signal speeds of every particle; P/rho^2, V = m/rho, S/rho^2 and
+// the artificial stress R (strength.hpp eq. 7); the rates set to zero.
+template <class Scene>
+void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const HydroOptions& opt,
+                    const StrengthParameters& strength, ParticleTerms<Scene::dim>& w) {
     constexpr int D = Scene::dim;
     const std::size_t n = p.size();
-    update_equation_of_state(p, eos);
-    std::vector<Mat<D>> S_over_rho2, grad_v_sum, R, L;  // strength scenes only
-    const ArtificialStress& as = strength.artificial_stress;
-    const bool corrected = Scene::strength && visc.corrected_gradient;
-    if constexpr (Scene::friction) {  // friction.hpp: damaged material cannot pull
-        for (std::size_t i = 0; i < n; ++i) p.P[i] = damaged_pressure(p.P[i], p.damage[i]);
-    }
-    if constexpr (Scene::strength) {
-        if (corrected) L = gradient_corrections<Scene, Kernel>(p, pairs, box);
-        S_over_rho2.resize(n);
-        grad_v_sum.assign(n, Mat<D>::Zero());
-        if (as.on()) R.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const Mat<D> S_i = p.S[i].template topLeftCorner<D, D>();
-            S_over_rho2[i] = S_i / (p.rho[i] * p.rho[i]);
-            if (as.on()) {
-                R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i],
-                                            as.epsilon);
-            }
-            p.cs[i] = std::sqrt(p.cs[i] * p.cs[i] + 4.0 * strength.G / (3.0 * p.rho[i]));
-        }
-    }
-    if (visc.balsara) update_balsara<Scene, Kernel>(p, pairs, box);
-
-    std::vector<double> pressure_over_rho2(n), volume(n);
-    std::vector<double> norm_sum(visc.normalised_gradient ? n : 0, 0.0);
+    w.pressure_over_rho2.resize(n);
+    w.volume.resize(n);
+    w.norm_sum.assign(opt.gradient == GradientForm::normalised ? n : 0, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-        pressure_over_rho2[i] = p.P[i] / (p.rho[i] * p.rho[i]);
-        volume[i] = p.m[i] / p.rho[i];
+        particle_pressure(p, eos, i, p.P[i], p.cs[i]);
+        w.pressure_over_rho2[i] = p.P[i] / (p.rho[i] * p.rho[i]);
+        w.volume[i] = p.m[i] / p.rho[i];
         p.drho_dt[i] = 0.0;
         p.du_dt[i] = 0.0;
-        p.signal[i] = 0.0;
+        p.mu_max[i] = 0.0;
         p.dv_dt[i].setZero();
     }
+    if constexpr (Scene::strength) {
+        const bool longitudinal = opt.viscosity.speed == ViscositySpeed::longitudinal;
+        const ArtificialStress& as = strength.artificial_stress;
+        w.visc_speed.resize(n);
+        w.S_over_rho2.resize(n);
+        w.grad_v_sum.assign(n, Mat<D>::Zero());
+        w.R.resize(as.on() ? n : 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Mat<D> S_i = p.S[i].template topLeftCorner<D, D>();
+            w.S_over_rho2[i] = S_i / (p.rho[i] * p.rho[i]);
+            if (as.on()) {
+                w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
+            }
+            p.c_signal[i] = longitudinal_speed(p.cs[i], strength.G, p.rho[i]);
+            w.visc_speed[i] = longitudinal ? p.c_signal[i] : p.cs[i];
+        }
+    }
+}
+
+// Stage 4: every pair's terms, in one pass. The search emits the pairs of one particle i
+// together: its data and its sums stay in registers for that run of pairs, and only the
+// partners j are updated in memory.
+template <class Scene, class Kernel, bool Corrected>
+void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box,
+                           const HydroOptions& opt, const StrengthParameters& strength,
+                           ParticleTerms<Scene::dim>& w) {
+    constexpr int D = Scene::dim;
+    const ViscosityOptions& visc = opt.viscosity;
+    const bool normalised = opt.gradient == GradientForm::normalised;
+    const ArtificialStress& as = strength.artificial_stress;
     const double* m = p.m.data();
     const double* rho = p.rho.data();
     const double* h = p.h.data();
-    const double* cs = p.cs.data();
-    const double* pr2 = pressure_over_rho2.data();
-    const double* V = volume.data();
+    const double* c = Scene::strength ? w.visc_speed.data() : p.cs.data();
+    const double* pr2 = w.pressure_over_rho2.data();
+    const double* V = w.volume.data();
     const double* norm = p.grad_norm.data();
-
-    // The search emits the pairs of one particle i together: its data and its sums stay
-    // in registers for that run of pairs, and only the partners j are updated in memory.
+    double* norm_sum = w.norm_sum.data();
     const std::size_t n_pairs = pairs.size();
     for (std::size_t k = 0; k < n_pairs;) {
         const int i = pairs[k].i;
         const Vec<D> x_i = p.x[i], v_i = p.v[i];
-        const double h_i = h[i], cs_i = cs[i], rho_i = rho[i], pr2_i = pr2[i], m_i = m[i];
-        const double V_i = V[i], norm_i = visc.normalised_gradient ? norm[i] : 1.0;
+        const double h_i = h[i], c_i = c[i], rho_i = rho[i], pr2_i = pr2[i], m_i = m[i];
+        const double V_i = V[i], norm_i = normalised ? norm[i] : 1.0;
         const double balsara_i = visc.balsara ? p.balsara[i] : 1.0;
-        double drho_i = 0.0, du_i = 0.0, signal_i = p.signal[i], norm_sum_i = 0.0;
+        double drho_i = 0.0, du_i = 0.0, mu_max_i = p.mu_max[i], norm_sum_i = 0.0;
         Vec<D> dv_i = Vec<D>::Zero();
         Mat<D> S_over_rho2_i = Mat<D>::Zero(), grad_v_i = Mat<D>::Zero(), R_i = Mat<D>::Zero();
         Mat<D> L_i = Mat<D>::Identity();
+        if constexpr (Corrected) L_i = w.L[i];
         if constexpr (Scene::strength) {
-            S_over_rho2_i = S_over_rho2[i];
-            if (as.on()) R_i = R[i];
-            if (corrected) L_i = L[i];
+            S_over_rho2_i = w.S_over_rho2[i];
+            if (as.on()) R_i = w.R[i];
         }
         for (; k < n_pairs && pairs[k].i == i; ++k) {
             const int j = pairs[k].j;
-            const Vec<D> dx = box.separation(x_i, p.x[j]);
-            const double r2 = dx.squaredNorm();
-            if (r2 == 0.0) continue;  // coincident particles exert no kernel force
-            const double r = std::sqrt(r2), inv_r = 1.0 / r;
-            const double hbar = 0.5 * (h_i + h[j]);
-            double dW = Kernel::dW_dr_inverse_h(r, 1.0 / hbar);
-            if (visc.normalised_gradient) {  // (8): use c from the last evaluation, gather the next
-                norm_sum_i += V[j] * (-r * dW);
-                norm_sum[j] += V_i * (-r * dW);
-                dW *= 0.5 * (norm_i + norm[j]);
+            PairGeometry<D> geo = pair_geometry<Kernel, D>(x_i, p.x[j], h_i, h[j], box);
+            if (!geo.valid()) continue;  // coincident particles exert no kernel force
+            if (normalised) {  // (8): use c from the last evaluation, gather the next
+                norm_sum_i += V[j] * (-geo.r * geo.dW);
+                norm_sum[j] += V_i * (-geo.r * geo.dW);
+                geo.dW *= 0.5 * (norm_i + norm[j]);
             }
-            const Vec<D> grad = (dW * inv_r) * dx;  // grad_i W_ij
+            PairGradients<D> g;
+            g.plain = geo.gradient();  // grad_i W_ij
+            if constexpr (Corrected) {
+                g.i = L_i * g.plain;
+                g.j = w.L[j] * g.plain;
+            } else {
+                g.i = g.j = g.plain;
+            }
             const Vec<D> dv = v_i - p.v[j];
 
-            double mu;
-            double Pi = artificial_viscosity(dv.dot(dx), r2, hbar, 0.5 * (cs_i + cs[j]),
+            double mu;  // (4), (5)
+            double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (c_i + c[j]),
                                              0.5 * (rho_i + rho[j]), visc, mu);
             if (visc.balsara) Pi *= 0.5 * (balsara_i + p.balsara[j]);
-            signal_i = std::max(signal_i, -mu);
-            p.signal[j] = std::max(p.signal[j], -mu);
+            mu_max_i = std::max(mu_max_i, -mu);
+            p.mu_max[j] = std::max(p.mu_max[j], -mu);
 
-            if (!corrected) {
-                const double v_dot_grad = dv.dot(grad);
-                drho_i += m[j] * v_dot_grad;                            // (1)
-                p.drho_dt[j] += m_i * v_dot_grad;
-                const Vec<D> force = (pr2_i + pr2[j] + Pi) * grad;      // (2)
-                dv_i -= m[j] * force;
-                p.dv_dt[j] += m_i * force;
-                du_i += m[j] * (pr2_i + 0.5 * Pi) * v_dot_grad;          // (3)
-                p.du_dt[j] += m_i * (pr2[j] + 0.5 * Pi) * v_dot_grad;
-            }
+            PairRates<D> pair;  // (1)-(3)
+            pressure_viscosity_terms<Corrected>(dv, pr2_i, pr2[j], Pi, g, pair);
+            drho_i += m[j] * pair.drho_i;
+            p.drho_dt[j] += m_i * pair.drho_j;
+            dv_i += m[j] * pair.force;
+            p.dv_dt[j] -= m_i * pair.force;
+            du_i += m[j] * pair.du_i;
+            p.du_dt[j] += m_i * pair.du_j;
+
             if constexpr (Scene::strength) {
-                // (12): i's terms with L_i grad, j's with L_j grad (both the plain grad if off)
-                const Vec<D> grad_i = corrected ? Vec<D>(L_i * grad) : grad;
-                const Vec<D> grad_j = corrected ? Vec<D>(L[j] * grad) : grad;
-                if (corrected) {  // (1)-(3) with the corrected gradient; viscosity plain
-                    drho_i += m[j] * dv.dot(grad_i);
-                    p.drho_dt[j] += m_i * dv.dot(grad_j);
-                    const Vec<D> force = pr2_i * grad_i + pr2[j] * grad_j + Pi * grad;
-                    dv_i -= m[j] * force;
-                    p.dv_dt[j] += m_i * force;
-                    const double viscous_heat = 0.5 * Pi * dv.dot(grad);
-                    du_i += m[j] * (pr2_i * dv.dot(grad_i) + viscous_heat);
-                    p.du_dt[j] += m_i * (pr2[j] * dv.dot(grad_j) + viscous_heat);
-                }
-                const Vec<D> stress_force = S_over_rho2_i * grad_i + S_over_rho2[j] * grad_j;  // (9)
-                dv_i += m[j] * stress_force;
-                p.dv_dt[j] -= m_i * stress_force;
-                grad_v_i += m[j] * (dv * grad_i.transpose());          // (10)
-                grad_v_sum[j] += m_i * (dv * grad_j.transpose());
-                if (as.on()) {  // strength.hpp (8) and (9)
-                    const double f = Kernel::W(r, hbar) / Kernel::W(as.spacing, hbar);
+                const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (9)
+                dv_i += m[j] * f_S;
+                p.dv_dt[j] -= m_i * f_S;
+                grad_v_i += m[j] * (dv * g.i.transpose());  // (10)
+                w.grad_v_sum[j] += m_i * (dv * g.j.transpose());
+                if (as.on()) {  // strength.hpp (8)-(10)
+                    const double f = Kernel::W(geo.r, geo.hbar) / Kernel::W(as.spacing, geo.hbar);
                     const double fn = as.n == 4.0 ? (f * f) * (f * f) : std::pow(f, as.n);
-                    if (as.central) {  // (10): along r_ij only
-                        const Vec<D> e = inv_r * dx;
-                        const Vec<D> force = (fn * (e.dot(R_i * e) + e.dot(R[j] * e))) * grad;
-                        dv_i += m[j] * force;
-                        p.dv_dt[j] -= m_i * force;
-                        const double heat = 0.5 * dv.dot(force);
-                        du_i -= m[j] * heat;
-                        p.du_dt[j] -= m_i * heat;
-                    } else {
-                        const Vec<D> R_i_grad = fn * (R_i * grad_i), R_j_grad = fn * (R[j] * grad_j);
-                        dv_i += m[j] * (R_i_grad + R_j_grad);
-                        p.dv_dt[j] -= m_i * (R_i_grad + R_j_grad);
-                        du_i -= m[j] * dv.dot(R_i_grad);
-                        p.du_dt[j] -= m_i * dv.dot(R_j_grad);
-                    }
+                    Vec<D> f_R;
+                    double heat_i, heat_j;
+                    artificial_stress_terms<D>(as, fn, R_i, w.R[j], geo, dv, g, f_R, heat_i, heat_j);
+                    dv_i += m[j] * f_R;
+                    p.dv_dt[j] -= m_i * f_R;
+                    du_i += m[j] * heat_i;
+                    p.du_dt[j] += m_i * heat_j;
                 }
             }
-            if (visc.alpha_u > 0.0) {                                // (7)
-                const double rhobar = 0.5 * (rho_i + rho[j]);
-                const double v_u = std::sqrt(std::abs(p.P[i] - p.P[j]) / rhobar);
-                const double flux = visc.alpha_u * v_u * (p.u[i] - p.u[j]) / rhobar * dW;
+            if (visc.alpha_u > 0.0) {  // (7)
+                const double flux = conductivity_flux(visc.alpha_u, p.P[i], p.P[j], p.u[i], p.u[j],
+                                                      0.5 * (rho_i + rho[j]), geo.dW);
                 du_i += m[j] * flux;
                 p.du_dt[j] -= m_i * flux;
             }
@@ -340,24 +462,56 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs,
         p.drho_dt[i] += drho_i;
         p.dv_dt[i] += dv_i;
         p.du_dt[i] += du_i;
-        p.signal[i] = signal_i;
-        if (visc.normalised_gradient) norm_sum[i] += norm_sum_i;
-        if constexpr (Scene::strength) grad_v_sum[i] += grad_v_i;
+        p.mu_max[i] = mu_max_i;
+        if (normalised) norm_sum[i] += norm_sum_i;
+        if constexpr (Scene::strength) w.grad_v_sum[i] += grad_v_i;
     }
-    if constexpr (Scene::strength) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const Tensor3 grad_v = embed<D>(Mat<D>(-grad_v_sum[i] / rho[i]));  // (10)
-            p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, strength.G);
-            if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
-            p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, rho[i]);       // (11)
-        }
+}
+
+// Stage 5: the normalisation of the next evaluation (8), dh/dt (6).
+template <class Scene>
+void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTerms<Scene::dim>& w) {
+    constexpr int D = Scene::dim;
+    if (opt.gradient == GradientForm::normalised) {
+        for (std::size_t i = 0; i < p.size(); ++i) p.grad_norm[i] = gradient_normalisation(w.norm_sum[i], D);
     }
-    if (visc.normalised_gradient) {
-        for (std::size_t i = 0; i < n; ++i) p.grad_norm[i] = gradient_normalisation(norm_sum[i], D);
+    if (p.options.evolve_h) {
+        for (std::size_t i = 0; i < p.size(); ++i) p.dh_dt[i] = -p.h[i] / (D * p.rho[i]) * p.drho_dt[i];  // (6)
     }
-    if (evolve_h) {
-        for (std::size_t i = 0; i < n; ++i) p.dh_dt[i] = -p.h[i] / (D * rho[i]) * p.drho_dt[i];  // (6)
+}
+
+// Stage 6, solids: from the velocity gradient (10), dS/dt (strength.hpp eq. 3), the work
+// (11) and the shear rate of mu(I). After drho/dt and du/dt are complete (a porous solid's
+// dS/dt will need them).
+template <class Scene>
+void solid_rates(Particles<Scene>& p, const StrengthParameters& strength, const ParticleTerms<Scene::dim>& w) {
+    constexpr int D = Scene::dim;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (10)
+        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, strength.G);
+        if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
+        p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (11)
     }
+}
+
+// All rates: drho/dt, dv/dt, du/dt (and dh/dt, dS/dt), in named stages.
+template <class Scene, class Kernel>
+void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box,
+                         const typename Scene::Eos& eos, const HydroOptions& opt,
+                         const StrengthParameters& strength = {}) {
+    ParticleTerms<Scene::dim> w;
+    particle_terms(p, eos, opt, strength, w);                               // 1
+    const bool corrected = Scene::strength && opt.gradient == GradientForm::corrected;
+    if (corrected) w.L = gradient_corrections<Scene, Kernel>(p, pairs, box);  // 2
+    if (opt.viscosity.balsara) update_balsara<Scene, Kernel>(p, pairs, box);   // 3
+    if constexpr (Scene::strength) {                                        // 4 (solids only: eq. 12)
+        if (corrected) accumulate_pair_rates<Scene, Kernel, true>(p, pairs, box, opt, strength, w);
+        else accumulate_pair_rates<Scene, Kernel, false>(p, pairs, box, opt, strength, w);
+    } else {
+        accumulate_pair_rates<Scene, Kernel, false>(p, pairs, box, opt, strength, w);
+    }
+    finish_rates(p, opt, w);                                                // 5
+    if constexpr (Scene::strength) solid_rates(p, strength, w);             // 6
 }
 
 }  // namespace shatter

@@ -2,23 +2,26 @@
 // the adaptive global time step.
 //
 // Scheme (one rate evaluation per step; the rates at the end of a step start the next):
-//   q^{1/2}  = q^n + dt/2 dq/dt^n           for every evolved q (v, rho, u, h, ...)
+//   q^{1/2}  = q^n + dt/2 dq/dt^n           for every evolved q (v, rho, u, h, S, ...)
 //   x^{n+1}  = x^n + dt v^{1/2}
 //   q*       = q^{1/2} + dt/2 dq/dt^n        predicted end-of-step state
 //   dq/dt^{n+1} = rates(x^{n+1}, q*)         (hydro.hpp; viscosity needs v*)
 //   q^{n+1}  = q^{1/2} + dt/2 dq/dt^{n+1}
-// S (strength scenes) is one more evolved q; after each stage the state is finished in one
-// place (finish_stage): density floor, yield limit (strength.hpp eq. 5, with the strength
-// of friction.hpp in friction scenes), smoothing length.
+// The evolved q are the fields particles.hpp declares with a rate; a module that evolves a
+// new quantity declares it there and the integrator carries it. After each stage the state
+// is finished in one place (finish_stage): the clamps declared with the fields (the density
+// floor; the bounds of an evolved h), h from the density, and the yield limit
+// (strength.hpp eq. 5, with the strength of friction.hpp in friction scenes).
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
 // Time step (Monaghan 1992 sec. 10.3; Benz & Asphaug 1994 sec. 2.5):
-//   courant       dt_c = C_cour  min_i h_i / (c_i + 1.2 (alpha c_i + beta max_j|mu_ij|))
+//   courant       dt_c = C_cour  min_i h_i / (c_i + 1.2 (alpha c_i + beta max_j|mu_ij|)),
+//                 c_i the fastest wave: the longitudinal speed of a solid, cs of a gas
 //   acceleration  dt_a = C_acc   min_i sqrt(h_i / |a_i|)
-//   rate limiter  dt_q = C_rate  min_i (|q_i| + q_floor) / |dq_i/dt|  for the limited q:
-//                 rho (floor rho_min) and u (floor u_floor; off when u_floor = 0). Modules
-//                 that evolve their own quantity (damage, distention, stress) add it here.
+//   rate limiter  dt_q = C_rate  min_i (|q_i| + q_floor) / |dq_i/dt|  for every evolved
+//                 scalar declared with a limiter: rho (floor rho_min) and u (floor u_floor;
+//                 off when u_floor = 0).
 // Density floor: rho >= rho_min (vacuum). A particle whose neighbours fly apart (the
 //   centre of a blast, a fragment's edge) keeps a drho/dt set by its neighbours' mass, not
 //   by its own rho, so its continuity density falls to ~0 in a few steps and would collapse
@@ -32,6 +35,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "hydro.hpp"
@@ -39,14 +43,10 @@
 
 namespace shatter {
 
-enum class SmoothingLength { evolved, from_density };
-
 struct StepControl {
     double courant = 0.3;        // C_cour [1]
     double acceleration = 0.25;  // C_acc [1]
     double rate = 0.25;          // C_rate [1]
-    double u_floor = 0.0;        // [J/kg]; > 0 turns on the limiter on u
-    double rho_floor = 0.0;      // [kg/m^3]; rho_min, also the floor of the limiter on rho
     double dt_max = std::numeric_limits<double>::infinity();  // [s]
 };
 
@@ -64,32 +64,63 @@ TimeStep choose_time_step(const Particles<Scene>& p, const StepControl& ctl,
         if (dt < step.dt) step = {dt, why, i};
     };
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const double signal = p.cs[i] + 1.2 * (visc.alpha * p.cs[i] + visc.beta * p.signal[i]);
+        const double c = p.signal_speed(i);
+        const double signal = c + 1.2 * (visc.alpha * c + visc.beta * p.mu_max[i]);
         take(ctl.courant * p.h[i] / signal, "courant", i);
         const double a = p.dv_dt[i].norm();
         if (a > 0.0) take(ctl.acceleration * std::sqrt(p.h[i] / a), "acceleration", i);
-        const double drho = std::abs(p.drho_dt[i]);
-        if (drho > 0.0) take(ctl.rate * (p.rho[i] + ctl.rho_floor) / drho, "rate:rho", i);
-        if (ctl.u_floor > 0.0) {
-            const double du = std::abs(p.du_dt[i]);
-            if (du > 0.0) take(ctl.rate * (std::abs(p.u[i]) + ctl.u_floor) / du, "rate:u", i);
-        }
     }
+    p.for_each_field([&](const FieldSpec& s, const auto& q, const auto&... rate) {
+        if constexpr (sizeof...(rate) == 1) {
+            using T = typename std::decay_t<decltype(q)>::value_type;
+            if constexpr (std::is_same_v<T, double>) {
+                if (!s.evolved || s.limiter == nullptr) return;
+                const auto& dq = (rate, ...);
+                for (std::size_t i = 0; i < q.size(); ++i) {
+                    const double r = std::abs(dq[i]);
+                    if (r > 0.0) take(ctl.rate * (std::abs(q[i]) + s.limiter_floor) / r, s.limiter, i);
+                }
+            }
+        }
+    });
     return step;
 }
+
+// Half-step copies of the evolved fields, one store per value type.
+template <int D>
+class HalfSteps {
+public:
+    void restart() { next_vec_ = next_scalar_ = next_tensor_ = 0; }
+    template <class T>
+    std::vector<T>& next() {
+        if constexpr (std::is_same_v<T, double>) return take(scalar_, next_scalar_);
+        else if constexpr (std::is_same_v<T, Tensor3>) return take(tensor_, next_tensor_);
+        else return take(vec_, next_vec_);
+    }
+
+private:
+    template <class T>
+    static std::vector<T>& take(std::vector<std::vector<T>>& store, std::size_t& next) {
+        if (store.size() <= next) store.resize(next + 1);
+        return store[next++];
+    }
+    std::vector<std::vector<Vec<D>>> vec_;
+    std::vector<std::vector<double>> scalar_;
+    std::vector<std::vector<Tensor3>> tensor_;
+    std::size_t next_vec_ = 0, next_scalar_ = 0, next_tensor_ = 0;
+};
 
 template <class Scene>
 class Leapfrog {
 public:
     static constexpr int D = Scene::dim;
 
-    // Friction scenes also give the friction parameters and the EOS (the yield strength
-    // depends on the pressure of the state just reached).
-    Leapfrog(SmoothingLength mode, double h_factor, double h_min, double h_max, double rho_min,
-             const StrengthParameters& strength = {}, const FrictionParameters& friction = {},
-             const typename Scene::Eos* eos = nullptr)
-        : mode_(mode), h_factor_(h_factor), h_min_(h_min), h_max_(h_max), rho_min_(rho_min),
-          strength_(strength), friction_(friction), eos_(eos) {
+    // h_factor: h = h_factor (m/rho)^(1/D) when h is not evolved. Friction scenes also give
+    // the friction parameters and the EOS (the yield strength depends on the pressure of
+    // the state just reached).
+    explicit Leapfrog(double h_factor, const StrengthParameters& strength = {},
+                      const FrictionParameters& friction = {}, const typename Scene::Eos* eos = nullptr)
+        : h_factor_(h_factor), strength_(strength), friction_(friction), eos_(eos) {
         if (Scene::friction && eos == nullptr) {
             throw std::invalid_argument("Leapfrog: a friction scene needs its EOS");
         }
@@ -101,8 +132,9 @@ public:
             half.resize(q.size());
             for (std::size_t i = 0; i < q.size(); ++i) half[i] = q[i] + 0.5 * dt * rate[i];
         });
+        const std::vector<Vec<D>>& v_half = halves_.template next<Vec<D>>();  // v: the first
         for (std::size_t i = 0; i < p.size(); ++i) {
-            p.x[i] += dt * v_half_[i];
+            p.x[i] += dt * v_half[i];
             box.wrap(p.x[i]);
         }
         for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
@@ -119,45 +151,63 @@ public:
         finish_stage(p);
     }
 
-    // The density floor, the yield limit (strength scenes), then h from the density
-    // (from_density) or clamped (evolved). Also applied by the driver to the initial state.
+    // The clamps the fields declare (density floor, bounds of an evolved h), h from the
+    // density, then the yield limit (strength scenes). Also applied by the driver to the
+    // initial state.
     void finish_stage(Particles<Scene>& p) const {
+        apply_field_clamps(p);
+        if (!p.options.evolve_h) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                p.h[i] = std::clamp(h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D), p.options.h_min,
+                                    p.options.h_max);
+            }
+        }
         if constexpr (Scene::friction) {
-            limit_frictional_stresses(p, *eos_, friction_, strength_.u_melt);
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                double P, cs;
+                particle_pressure(p, *eos_, i, P, cs);
+                const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
+                limit_to_yield_surface(p.S[i], yield_strength(friction_, P, p.u[i], strength_.u_melt,
+                                                              p.damage[i], rate));
+            }
         } else if constexpr (Scene::strength) {
             limit_stresses(p, strength_);
         }
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            p.rho[i] = std::max(p.rho[i], rho_min_);
-            if (mode_ == SmoothingLength::from_density) {
-                p.h[i] = h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D);
-            }
-            p.h[i] = std::clamp(p.h[i], h_min_, h_max_);
-        }
     }
-
-    bool evolves_h() const { return mode_ == SmoothingLength::evolved; }
 
 private:
-    // The evolved quantities with their rates and half-step copies: the one list that a
-    // new module (stress, damage, distention) extends with its own field.
-    template <class F>
-    void for_each_evolved(Particles<Scene>& p, F&& f) {
-        f(p.v, p.dv_dt, v_half_);
-        f(p.rho, p.drho_dt, rho_half_);
-        f(p.u, p.du_dt, u_half_);
-        if (evolves_h()) f(p.h, p.dh_dt, h_half_);
-        if constexpr (Scene::strength) f(p.S, p.dS_dt, S_half_);
+    static void apply_field_clamps(Particles<Scene>& p) {
+        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
+            using T = typename std::decay_t<decltype(q)>::value_type;
+            if constexpr (sizeof...(rate) == 1 && std::is_same_v<T, double>) {
+                if (!s.evolved) return;
+                if (s.clamp_lo == -std::numeric_limits<double>::infinity() &&
+                    s.clamp_hi == std::numeric_limits<double>::infinity()) return;
+                for (double& value : q) value = std::clamp(value, s.clamp_lo, s.clamp_hi);
+            }
+        });
     }
 
-    SmoothingLength mode_;
-    double h_factor_, h_min_, h_max_, rho_min_;
+    // f(q, rate, half) for every evolved field of this run, in the order of particles.hpp
+    // (v first).
+    template <class F>
+    void for_each_evolved(Particles<Scene>& p, F&& f) {
+        halves_.restart();
+        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
+            if constexpr (sizeof...(rate) == 1) {
+                if (!s.evolved) return;
+                using T = typename std::decay_t<decltype(q)>::value_type;
+                f(q, (rate, ...), halves_.template next<T>());
+            }
+        });
+        halves_.restart();
+    }
+
+    double h_factor_;
     StrengthParameters strength_;
     FrictionParameters friction_;
     const typename Scene::Eos* eos_;
-    std::vector<Vec<D>> v_half_;
-    std::vector<double> rho_half_, u_half_, h_half_;
-    std::vector<Tensor3> S_half_;
+    HalfSteps<D> halves_;
 };
 
 }  // namespace shatter

@@ -1,33 +1,52 @@
-// particles.hpp -- the particle data of a scene, as a struct of arrays.
+// particles.hpp -- the particle data of a scene, as a struct of arrays, and the one list
+// that declares every per-particle field.
+//
+// Each field is declared once, in for_each_field() below, with what the rest of the code
+// needs to know of it (FieldSpec): its name and unit, whether the scene (or a run option)
+// allocates it, whether it is part of the state (what a snapshot or a restart must keep;
+// the rest is recomputed from it), whether it is a snapshot column, the values allowed at
+// t = 0, and, for an evolved field, its rate, the clamp after each integrator stage and
+// the time-step limiter on it. Sizing, reordering, the memory count, the non-finite guard
+// (diagnostics.hpp), the snapshot columns, the check of the initial state (simulation.hpp)
+// and the integrator (integrator.hpp) all walk this list, so a new field is one member
+// and one line here (lecture note 03, exercise 4).
 //
 // Fields (SI):
 //   id      [-]       label given at set-up; arrays are reordered for cache locality,
 //                     the id follows the particle
-//   x, v    [m, m/s]  position, velocity
+//   x, v    [m, m/s]  position, velocity (v evolved with dv_dt)
 //   m       [kg]      mass
-//   rho     [kg/m^3]  density (evolved with the continuity equation)
-//   u       [J/kg]    specific internal energy
-//   h       [m]       smoothing length (support radius 2h, kernels.hpp)
-//   dv_dt, drho_dt, du_dt, dh_dt   the rates computed by hydro.hpp
-//   P, cs   [Pa, m/s] pressure and sound speed from the EOS, each step
-//   signal  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
+//   rho     [kg/m^3]  density (evolved with the continuity equation, drho_dt)
+//   u       [J/kg]    specific internal energy (evolved, du_dt)
+//   h       [m]       smoothing length (support radius 2h, kernels.hpp); evolved with dh_dt
+//                     only when h_evolution=divergence, else set from the density
+//   P       [Pa]      pressure of the EOS (the damaged tension rule applied), each evaluation
+//   cs      [m/s]     sound speed of the EOS
+//   c_signal [m/s]    longitudinal (elastic) wave speed of a solid, sqrt(cs^2 + 4G/(3 rho)),
+//                     for the Courant step (hydro.hpp); strength scenes only, a gas's
+//                     signal speed is cs (signal_speed())
+//   mu_max  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
-//   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. 8), when it is on
+//   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. 8), when it is on;
+//                     lagged by one evaluation, so it is part of the state
 //   fixed   [-]       1 for a particle held in place (a clamped boundary: it takes part
-//                     in every sum, but its acceleration is zero), empty if none is
-//   S, dS_dt [Pa, Pa/s] deviatoric stress (3x3 in every dimension, strength.hpp), sized
-//                     only when Scene::strength
+//                     in every sum, but its acceleration is zero); set by the problem,
+//                     empty if none is
+//   S       [Pa]      deviatoric stress (3x3 in every dimension, strength.hpp), evolved
+//                     with dS_dt; strength scenes only
 //   damage  [-]       D in [0, 1], friction scenes (set by the problem; its growth by
 //                     tensile fracture comes with the damage module)
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
-// Fields of physics a scene does not use (S for strength, D for damage, alpha for
-// porosity, ...) are sized only when the scene enables them, so a hydro-only scene
-// carries none of their memory (bytes_per_particle() reports it).
+// Fields of physics a scene does not use are never sized, so a hydro-only scene carries
+// none of their memory (bytes_per_particle() reports it; tests/test_conservation.cpp
+// checks it).
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "scene.hpp"
@@ -35,6 +54,59 @@
 #include "vectors.hpp"
 
 namespace shatter {
+
+// Who sizes a field: the scene's compile-time physics, a run option, or the problem.
+enum class Sizing { scene, option, problem };
+
+// What the code knows of one per-particle field.
+struct FieldSpec {
+    const char* name;
+    const char* unit;
+    Sizing sizing = Sizing::scene;
+    bool on = true;           // sized in this scene / with these options
+    bool state = false;       // part of the state (a restart needs it; the rest is recomputed)
+    bool snapshot = false;    // a snapshot column (vectors and tensors: one per component)
+    // Allowed values at t = 0 (scalar state fields; checked before anything is written):
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+    bool lo_open = false;
+    // Evolved fields only (declared with their rate):
+    const char* rate_name = nullptr;  // the rate's name, e.g. "drho_dt"
+    bool evolved = false;             // integrated by the leapfrog in this run
+    const char* limiter = nullptr;    // time-step limiter label ("rate:rho"), nullptr if none
+    double limiter_floor = 0.0;       // dt <= C_rate (|q| + floor) / |dq/dt|
+    double clamp_lo = -std::numeric_limits<double>::infinity();  // after each stage (scalars)
+    double clamp_hi = std::numeric_limits<double>::infinity();
+
+    FieldSpec& clamped(double lower, double upper) {
+        clamp_lo = lower, clamp_hi = upper;
+        return *this;
+    }
+    FieldSpec& limited(const char* label, double floor) {
+        limiter = label, limiter_floor = floor;
+        return *this;
+    }
+
+    FieldSpec& allowed(double lower, double upper, bool open_below = false) {
+        lo = lower, hi = upper, lo_open = open_below;
+        return *this;
+    }
+    bool admits(double q) const {
+        return (lo_open ? q > lo : q >= lo) && q <= hi;
+    }
+};
+
+// The run options that size fields, and the bounds the integrator applies to them.
+struct FieldOptions {
+    bool balsara = false;        // the Balsara factor
+    bool grad_norm = false;      // c_i of the normalised gradient (hydro.hpp eq. 8)
+    bool shear_rate = false;     // |gamma_dot| for mu(I)
+    bool evolve_h = false;       // h by dh/dt (else from the density)
+    double rho_floor = 0.0;      // the density floor rho_min [kg/m^3], also the limiter's floor
+    double h_min = 0.0;          // bounds of h [m]
+    double h_max = std::numeric_limits<double>::infinity();
+    double u_floor = 0.0;        // limiter floor of u [J/kg]; 0: u is not limited
+};
 
 template <class Scene>
 struct Particles {
@@ -44,67 +116,106 @@ struct Particles {
     std::vector<long> id;
     std::vector<V> x, v, dv_dt;
     std::vector<double> m, rho, drho_dt, u, du_dt, h, dh_dt;
-    std::vector<double> P, cs, signal;
-    std::vector<double> balsara;    // empty unless the Balsara switch is on
-    std::vector<double> grad_norm;  // c_i of hydro.hpp eq. (8); empty for the standard gradient
+    std::vector<double> P, cs, c_signal, mu_max;
+    std::vector<double> balsara;    // the Balsara switch only
+    std::vector<double> grad_norm;  // c_i of hydro.hpp eq. (8); the normalised gradient only
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
     std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
     std::vector<double> damage;      // D in [0, 1] (friction.hpp): friction scenes only
     std::vector<double> shear_rate;  // |gamma_dot| [1/s] for mu(I); empty unless that law is used
     std::vector<double> phi;         // gravitational potential [J/kg]: self-gravity scenes only
 
+    FieldOptions options;  // set by configure(); the driver's run options
+
     std::size_t size() const { return x.size(); }
 
-    // Sizes every field the scene always uses. The fields of run-time options (balsara,
-    // grad_norm) are sized by the driver from the options (simulation.hpp), or stay empty.
-    void resize(std::size_t n) {
-        id.resize(n);
-        x.resize(n, V::Zero());
-        v.resize(n, V::Zero());
-        dv_dt.resize(n, V::Zero());
-        for (auto* f : {&m, &rho, &drho_dt, &u, &du_dt, &h, &dh_dt, &P, &cs, &signal}) {
-            f->resize(n, 0.0);
-        }
-        for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
-        if constexpr (Scene::strength) {
-            S.assign(n, Tensor3::Zero());
-            dS_dt.assign(n, Tensor3::Zero());
-        }
-        if constexpr (Scene::friction) damage.assign(n, 0.0);
-        if constexpr (Scene::gravity != GravityModel::none) phi.assign(n, 0.0);
+    // The fastest wave of particle i: the longitudinal speed of a solid, cs of a gas.
+    double signal_speed(std::size_t i) const {
+        if constexpr (Scene::strength) return c_signal[i];
+        else return cs[i];
     }
 
-    // Calls f(name, field) for every per-particle array; the one list that reordering,
-    // the non-finite guard and the memory count share, so none of them can miss a field.
+    // Every per-particle field, declared once. f(spec, field) for a field, f(spec, q, rate)
+    // for an evolved one. The order is the snapshot's column order.
     template <class F>
-    void for_each_field(F&& f) {
-        f("id", id);
-        f("x", x);
-        f("v", v);
-        f("dv_dt", dv_dt);
-        f("m", m);
-        f("rho", rho);
-        f("drho_dt", drho_dt);
-        f("u", u);
-        f("du_dt", du_dt);
-        f("h", h);
-        f("dh_dt", dh_dt);
-        f("P", P);
-        f("cs", cs);
-        f("signal", signal);
-        f("balsara", balsara);
-        f("grad_norm", grad_norm);
-        f("S", S);
-        f("dS_dt", dS_dt);
-        f("fixed", fixed);
-        f("damage", damage);
-        f("shear_rate", shear_rate);
-        f("phi", phi);
+    void for_each_field(F&& f) { declare_fields(*this, f); }
+    template <class F>
+    void for_each_field(F&& f) const { declare_fields(*this, f); }
+
+private:
+    template <class Self, class F>
+    static void declare_fields(Self& p, F&& f) {
+        constexpr bool strength = Scene::strength, friction = Scene::friction;
+        constexpr bool self_gravity = Scene::gravity != GravityModel::none;
+        const FieldOptions& o = p.options;
+        const double inf = std::numeric_limits<double>::infinity();
+        f(FieldSpec{"id", "1", Sizing::scene, true, true, true}, p.id);
+        f(FieldSpec{"x", "m", Sizing::scene, true, true, true}, p.x);
+        f(evolved_field("v", "m/s", "dv_dt"), p.v, p.dv_dt);
+        f(FieldSpec{"m", "kg", Sizing::scene, true, true, true}.allowed(0.0, inf, true), p.m);
+        f(evolved_field("rho", "kg/m^3", "drho_dt")
+              .allowed(0.0, inf, true).clamped(o.rho_floor, inf).limited("rate:rho", o.rho_floor),
+          p.rho, p.drho_dt);
+        f(evolved_field("u", "J/kg", "du_dt").limited(o.u_floor > 0.0 ? "rate:u" : nullptr, o.u_floor),
+          p.u, p.du_dt);
+        f(FieldSpec{"P", "Pa", Sizing::scene, true, false, true}, p.P);
+        f(FieldSpec{"cs", "m/s", Sizing::scene, true, false, true}, p.cs);
+        if (o.evolve_h) {
+            f(evolved_field("h", "m", "dh_dt", Sizing::option).clamped(o.h_min, o.h_max), p.h, p.dh_dt);
+        } else {
+            f(FieldSpec{"h", "m", Sizing::scene, true, true, true}, p.h);
+            f(FieldSpec{"dh_dt", "m/s", Sizing::option, false}, p.dh_dt);
+        }
+        f(FieldSpec{"damage", "1", Sizing::scene, friction, true, true}.allowed(0.0, 1.0), p.damage);
+        f(evolved_field("S", "Pa", "dS_dt", Sizing::scene, strength), p.S, p.dS_dt);
+        f(FieldSpec{"c_signal", "m/s", Sizing::scene, strength}, p.c_signal);
+        f(FieldSpec{"mu_max", "m/s", Sizing::scene, true}, p.mu_max);
+        f(FieldSpec{"balsara", "1", Sizing::option, o.balsara}, p.balsara);
+        f(FieldSpec{"grad_norm", "1", Sizing::option, o.grad_norm, true}, p.grad_norm);
+        f(FieldSpec{"fixed", "1", Sizing::problem, true, true}, p.fixed);
+        f(FieldSpec{"shear_rate", "1/s", Sizing::option, o.shear_rate, true}, p.shear_rate);
+        f(FieldSpec{"phi", "J/kg", Sizing::scene, self_gravity}, p.phi);
+    }
+
+
+public:
+    // Calls f(spec, field) for every array, rates included (the view of reordering, the
+    // memory count and the guard, which treat a rate as one more field).
+    template <class F>
+    void for_each_array(F&& f) {
+        for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
+            f(s, q);
+            (f(FieldSpec{s.rate_name, "per s", s.sizing, s.on && s.evolved}, rate), ...);
+        });
+    }
+
+    // Sizes every field the scene and the options (configure()) use; `fixed` is the
+    // problem's. Fields left off stay empty.
+    void resize(std::size_t n) {
+        for_each_array([&](const FieldSpec& s, auto& field) {
+            if (s.sizing != Sizing::problem && s.on) field.assign(n, initial_value(s, field));
+        });
+        for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
+    }
+
+    // Takes the run options, and sizes (or frees) the fields they switch.
+    void configure(const FieldOptions& o) {
+        options = o;
+        const std::size_t n = size();
+        for_each_array([&](const FieldSpec& s, auto& field) {
+            if (s.sizing != Sizing::option) return;
+            if (!s.on) {
+                field.clear();
+                field.shrink_to_fit();
+            } else if (field.size() != n) {
+                field.assign(n, initial_value(s, field));
+            }
+        });
     }
 
     // Permutes every field so that particle order[k] moves to slot k.
     void reorder(const std::vector<int>& order) {
-        for_each_field([&](const char*, auto& field) {
+        for_each_array([&](const FieldSpec&, auto& field) {
             if (field.empty()) return;
             auto sorted = field;
             for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
@@ -114,10 +225,33 @@ struct Particles {
 
     double bytes_per_particle() {
         std::size_t bytes = 0;
-        for_each_field([&](const char*, auto& field) {
+        for_each_array([&](const FieldSpec&, auto& field) {
             bytes += field.size() * sizeof(typename std::decay_t<decltype(field)>::value_type);
         });
         return size() ? static_cast<double>(bytes) / static_cast<double>(size()) : 0.0;
+    }
+
+private:
+    static FieldSpec evolved_field(const char* name, const char* unit, const char* rate_name,
+                                   Sizing sizing = Sizing::scene, bool on = true) {
+        FieldSpec s{name, unit, sizing, on, true, true};
+        s.rate_name = rate_name;
+        s.evolved = on;
+        return s;
+    }
+    template <class T>
+    static T zero_of(const std::vector<T>&) {
+        if constexpr (std::is_arithmetic_v<T>) return T(0);
+        else return T::Zero();
+    }
+    // The Balsara factor and c_i start at 1 (no limiting, the plain gradient).
+    template <class T>
+    static T initial_value(const FieldSpec& s, const std::vector<T>& field) {
+        if constexpr (std::is_same_v<T, double>) {
+            const std::string name = s.name;
+            if (name == "balsara" || name == "grad_norm") return 1.0;
+        }
+        return zero_of(field);
     }
 };
 

@@ -59,29 +59,33 @@ struct RunOptions {
     double t_end = 1.0, dt_out = 1.0;
     std::string kernel = "cubic";
     double h_factor = 1.2, h_min_ratio = 0.05, h_max_ratio = 5.0, rho_min_ratio = 1e-2;
-    SmoothingLength h_mode = SmoothingLength::from_density;
-    ViscosityOptions viscosity;
+    bool evolve_h = false;        // h by dh/dt (h_evolution=divergence), else from the density
+    HydroOptions hydro;           // viscosity, conductivity, gradient form (hydro.hpp)
     StrengthParameters strength;  // strength scenes: set by the problem (G, Y0, u_melt)
     FrictionParameters friction;  // friction scenes: set by the problem (friction.hpp)
     double gravity = 0.0;         // external_gravity scenes: g [m/s^2] along -y (2-D), -z (3-D)
     GravityOptions self_gravity;  // self-gravity scenes (gravity.hpp): G, softening, theta
     StepControl step;
+    double u_floor = 0.0;         // floor of the limiter on u [J/kg]; 0: u not limited
     long conserved_every = 10;
     long inject_nan_step = 0;
     long max_steps = 100000000;
     bool verbose = true;
 };
 
-// Defaults a problem chooses for the common parameters.
+// Defaults a problem chooses for the common parameters. Every member has a default, so a
+// problem names only those it changes, in any order: `RunDefaults d; d.t_end = 0.2;` or
+// designated initialisers (C++20 wants those in the order declared here).
 struct RunDefaults {
-    double t_end, dt_out;
-    std::string out;
+    double t_end = 1.0, dt_out = 1.0;
+    std::string out = "output/run";
     double h_factor = 1.2;
     double courant = 0.3;
     bool balsara = false;
     double alpha_u = 0.0;
     std::string gradient = "normalised";
     double alpha_visc = 1.0, beta_visc = 2.0;
+    std::string viscosity_speed = "longitudinal";
 };
 
 inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
@@ -97,6 +101,9 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_real("rho_min_ratio", 1e-2, "1", "density floor / smallest initial density", between(0.0, 1.0));
     par.add_real("alpha_visc", d.alpha_visc, "1", "artificial viscosity alpha", at_least(0.0));
     par.add_real("beta_visc", d.beta_visc, "1", "artificial viscosity beta", at_least(0.0));
+    par.add_choice("viscosity_speed", d.viscosity_speed, {"longitudinal", "bulk"},
+                   "sound speed in the viscosity of a solid: c_L = sqrt(c^2 + 4G/(3 rho)) or the "
+                   "bulk c of the EOS (Benz & Asphaug 1994); gases: c");
     par.add_bool("balsara", d.balsara, "Balsara switch on the artificial viscosity");
     par.add_choice("gradient", d.gradient, {"normalised", "standard", "corrected"},
                    "kernel gradient: normalised (hydro.hpp eq. 8), the plain SPH one, or "
@@ -126,6 +133,12 @@ inline ArtificialStress read_artificial_stress(const Parameters& par, double par
             par.text("stress_form") == "central"};
 }
 
+inline GradientForm gradient_form(const std::string& name) {
+    if (name == "standard") return GradientForm::standard;
+    if (name == "corrected") return GradientForm::corrected;
+    return GradientForm::normalised;
+}
+
 inline RunOptions read_run_options(const Parameters& par, const std::string& problem) {
     RunOptions o;
     o.problem = problem;
@@ -134,21 +147,21 @@ inline RunOptions read_run_options(const Parameters& par, const std::string& pro
     o.dt_out = par.real("dt_out");
     o.kernel = par.text("kernel");
     o.h_factor = par.real("h_factor");
-    o.h_mode = par.text("h_evolution") == "divergence" ? SmoothingLength::evolved
-                                                       : SmoothingLength::from_density;
+    o.evolve_h = par.text("h_evolution") == "divergence";
     o.h_min_ratio = par.real("h_min_ratio");
     o.h_max_ratio = par.real("h_max_ratio");
     o.rho_min_ratio = par.real("rho_min_ratio");
-    o.viscosity.alpha = par.real("alpha_visc");
-    o.viscosity.beta = par.real("beta_visc");
-    o.viscosity.balsara = par.flag("balsara");
-    o.viscosity.alpha_u = par.real("alpha_u");
-    o.viscosity.normalised_gradient = par.text("gradient") == "normalised";
-    o.viscosity.corrected_gradient = par.text("gradient") == "corrected";
+    ViscosityOptions& visc = o.hydro.viscosity;
+    visc.alpha = par.real("alpha_visc");
+    visc.beta = par.real("beta_visc");
+    visc.balsara = par.flag("balsara");
+    visc.alpha_u = par.real("alpha_u");
+    visc.speed = par.text("viscosity_speed") == "bulk" ? ViscositySpeed::bulk : ViscositySpeed::longitudinal;
+    o.hydro.gradient = gradient_form(par.text("gradient"));
     o.step.courant = par.real("courant");
     o.step.acceleration = par.real("accel_factor");
     o.step.rate = par.real("rate_factor");
-    o.step.u_floor = par.real("u_floor");
+    o.u_floor = par.real("u_floor");
     o.conserved_every = par.integer("conserved_every");
     o.inject_nan_step = par.integer("inject_nan_step");
     o.max_steps = par.integer("max_steps");
@@ -182,37 +195,44 @@ void hold_fixed_particles(Particles<Scene>& p) {
 
 inline double cpu_seconds_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-// Checks what the physics needs of the initial state, before anything is written.
+// Checks what the physics needs of the initial state, before anything is written: every
+// state field that particles.hpp declares is finite and within its allowed values.
 template <class Scene>
 void check_initial_state(const Particles<Scene>& p) {
     if (p.size() == 0) throw InputError("the scene has no particles");
-    if constexpr (Scene::friction) {
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!(p.damage[i] >= 0.0 && p.damage[i] <= 1.0)) {
-                throw InputError("particle " + std::to_string(p.id[i]) + " has damage " +
-                                 std::to_string(p.damage[i]) + "; allowed: 0 <= D <= 1");
+    p.for_each_field([&](const FieldSpec& s, const auto& q, const auto&...) {
+        if (!s.state || !s.on) return;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            using T = typename std::decay_t<decltype(q)>::value_type;
+            bool ok;
+            if constexpr (std::is_arithmetic_v<T>) {
+                ok = std::isfinite(static_cast<double>(q[i])) && s.admits(static_cast<double>(q[i]));
+            } else {
+                ok = q[i].allFinite();
             }
+            if (ok) continue;
+            std::ostringstream m;
+            m << "particle " << p.id[i] << " has an impossible initial " << s.name;
+            if constexpr (std::is_arithmetic_v<T>) m << " = " << static_cast<double>(q[i]);
+            m << " [" << s.unit << "]; allowed: finite";
+            if (std::isfinite(s.lo) || std::isfinite(s.hi)) {
+                m << ", " << (s.lo_open ? "> " : ">= ") << s.lo;
+                if (std::isfinite(s.hi)) m << " and <= " << s.hi;
+            }
+            throw InputError(m.str());
         }
-    }
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!(p.m[i] > 0.0) || !(p.rho[i] > 0.0) || !std::isfinite(p.u[i]) ||
-            !p.x[i].allFinite() || !p.v[i].allFinite()) {
-            throw InputError("particle " + std::to_string(p.id[i]) +
-                             " has an impossible initial state (needs m > 0, rho > 0, finite "
-                             "x, v, u)");
-        }
-    }
+    });
 }
 
 // Called after every step with (t, particles): for a problem's time series (a plate's tip).
 template <class Scene>
 using StepObserver = std::function<void(double, const Particles<Scene>&)>;
 
-template <class Scene, class Kernel>
-RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
+// Stage: the bounds of the run from the initial state (h from the density first), and
+// the run options that size fields. The periodic box must hold the kernel diameter.
+template <class Scene>
+FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, const RunOptions& opt) {
     constexpr int D = Scene::dim;
-
     double h_lo = std::numeric_limits<double>::infinity(), h_hi = 0.0;
     double rho_lo = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -233,35 +253,40 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
                          "4h = " + std::to_string(4 * h_hi) + " does not fit; use more particles "
                          "or a smaller h_factor");
     }
-    const double rho_min = opt.rho_min_ratio * rho_lo;
-    Leapfrog<Scene> integrator(opt.h_mode, opt.h_factor, opt.h_min_ratio * h_lo, h_max, rho_min,
-                               opt.strength, opt.friction, &eos);
-    const double gravity = Scene::external_gravity ? opt.gravity : 0.0;
-    // Every check on the input is above this line: only now is anything written.
-    std::filesystem::create_directories(opt.out);
-    par.write(opt.out + "/params.txt");
-    StepControl control = opt.step;
-    control.rho_floor = rho_min;
-    NeighbourSearch<D> search;
-    const bool evolve_h = integrator.evolves_h();
-    p.balsara.assign(opt.viscosity.balsara ? p.size() : 0, 1.0);
-    p.grad_norm.assign(opt.viscosity.normalised_gradient ? p.size() : 0, 1.0);
-    const bool inertial = Scene::friction && opt.friction.law == FrictionLaw::inertial;
-    p.shear_rate.assign(inertial ? p.size() : 0, 0.0);
+    FieldOptions f;
+    f.balsara = opt.hydro.viscosity.balsara;
+    f.grad_norm = opt.hydro.gradient == GradientForm::normalised;
+    f.shear_rate = Scene::friction && opt.friction.law == FrictionLaw::inertial;
+    f.evolve_h = opt.evolve_h;
+    f.rho_floor = opt.rho_min_ratio * rho_lo;
+    f.h_min = opt.h_min_ratio * h_lo;
+    f.h_max = h_max;
+    f.u_floor = opt.u_floor;
+    return f;
+}
 
+// Stage: one evaluation of every rate at the current state: neighbours, hydrodynamics
+// (and strength), external and self-gravity, the clamp.
+template <class Scene, class Kernel>
+struct RateEvaluation {
+    static constexpr int D = Scene::dim;
+    RateEvaluation(const Box<D>& b, const typename Scene::Eos& e, const RunOptions& o) : box(b), eos(e), opt(o) {}
+    const Box<D>& box;
+    const typename Scene::Eos& eos;
+    const RunOptions& opt;
+    NeighbourSearch<D> search;
     std::vector<Vec<D>> self_acceleration;  // self-gravity scenes only
     GravityTree<D> tree;
-    const double cpu_start = cpu_seconds_now();
-    double step_cpu = 0.0, pair_sum = 0.0;
+    double cpu = 0.0, pair_sum = 0.0;
     long evaluations = 0;
-    const auto compute_rates = [&] {
+
+    void operator()(Particles<Scene>& p) {
         const double t0 = cpu_seconds_now();
         search.build(p.x, p.h, box);
         pair_sum += static_cast<double>(search.pairs().size());
         ++evaluations;
-        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.viscosity, evolve_h,
-                                           opt.strength);
-        if constexpr (Scene::external_gravity) add_uniform_gravity(p, gravity);
+        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
+        if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.gravity);
         if constexpr (Scene::gravity != GravityModel::none) {
             if constexpr (Scene::gravity == GravityModel::direct) {
                 direct_gravity<D>(p.x, p.m, p.h, opt.self_gravity, self_acceleration, p.phi);
@@ -271,63 +296,97 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += self_acceleration[i];
         }
         hold_fixed_particles(p);
-        step_cpu += cpu_seconds_now() - t0;
-    };
+        cpu += cpu_seconds_now() - t0;
+    }
+};
 
+// Stage: what a run writes: params.txt once, the snapshots, conserved.dat (rewritten
+// whole with every snapshot and at the end, or at a failure up to the last good step).
+template <class Scene>
+class RunOutput {
+public:
+    RunOutput(const RunOptions& opt, const Parameters& par)
+        : opt_(opt), gravity_(Scene::external_gravity ? opt.gravity : 0.0),
+          conserved_text_("# shatter conserved quantities of " + opt.problem + "\n" +
+                          column_legend(conserved_columns())) {
+        std::filesystem::create_directories(opt.out);
+        par.write(opt.out + "/params.txt");
+    }
+    Conserved record(const Particles<Scene>& p, double t) {
+        const Conserved c = conserved_quantities(p, t, gravity_);
+        conserved_text_ += conserved_row(c);
+        return c;
+    }
+    void write_conserved() const { write_file_atomically(opt_.out + "/conserved.dat", conserved_text_); }
+    void snapshot(const Particles<Scene>& p, double t) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/snap_%04d.dat", number_++);
+        write_snapshot(opt_.out + name, p, t, opt_.problem);
+        write_conserved();
+    }
+    int snapshots() const { return number_; }
+    double gravity() const { return gravity_; }
+
+private:
+    const RunOptions& opt_;
+    double gravity_;
+    std::string conserved_text_;
+    int number_ = 0;
+};
+
+// Why the step collapsed, with the state of the particle that set it.
+template <class Scene>
+std::string step_collapse_message(const Particles<Scene>& p, const TimeStep& ts, double t, long step) {
+    const std::size_t i = ts.particle;
+    std::ostringstream s;
+    s << "time step collapsed to dt = " << ts.dt << " s at t = " << t << " (step " << step
+      << "), limited by " << ts.limited_by << " of particle id " << p.id[i] << " at x = "
+      << p.x[i].transpose() << ": rho = " << p.rho[i] << ", drho/dt = " << p.drho_dt[i]
+      << ", u = " << p.u[i] << ", h = " << p.h[i] << ", |a| = " << p.dv_dt[i].norm();
+    return s.str();
+}
+
+template <class Scene, class Kernel>
+RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
+                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
+    p.configure(run_field_options(p, box, opt));
+    Leapfrog<Scene> integrator(opt.h_factor, opt.strength, opt.friction, &eos);
+    RateEvaluation<Scene, Kernel> rates(box, eos, opt);
+    // Every check on the input is above this line: only now is anything written.
+    RunOutput<Scene> output(opt, par);
+
+    const double cpu_start = cpu_seconds_now();
     RunStats stats;
     stats.N = p.size();
     stats.bytes_per_particle = p.bytes_per_particle();
-    std::string conserved_text = "# shatter conserved quantities of " + opt.problem + "\n" +
-                                 column_legend(conserved_columns());
-    const auto write_conserved = [&] {
-        write_file_atomically(opt.out + "/conserved.dat", conserved_text);
-    };
-    int snapshot_number = 0;
-    const auto write_snap = [&](double t) {
-        char name[64];
-        std::snprintf(name, sizeof name, "/snap_%04d.dat", snapshot_number++);
-        write_snapshot(opt.out + name, p, t, opt.problem);
-        write_conserved();
-    };
-
-    double t = 0.0;
+    double t = 0.0, step_cpu = 0.0;
     long step = 0;
     integrator.finish_stage(p);  // the initial state obeys the same floor, yield and h bounds
     // A warm-up evaluation gathers c_i of eq. (8) (hydro.hpp) for the first real one.
-    if (opt.viscosity.normalised_gradient) compute_rates();
-    compute_rates();
+    if (opt.hydro.gradient == GradientForm::normalised) rates(p);
+    rates(p);
     check_finite(p, t, step);
-    stats.initial = conserved_quantities(p, t, gravity);
-    conserved_text += conserved_row(stats.initial);
-    write_snap(t);
+    stats.initial = output.record(p, t);
+    output.snapshot(p, t);
     double next_out = std::min(opt.dt_out, opt.t_end);
     const double t_tiny = 1e-12 * opt.t_end;
 
     try {
         while (t < opt.t_end - t_tiny) {
-            TimeStep ts = choose_time_step(p, control, opt.viscosity);
-            if (!(ts.dt > t_tiny)) {
-                const std::size_t i = ts.particle;
-                std::ostringstream s;
-                s << "time step collapsed to dt = " << ts.dt << " s at t = " << t << " (step "
-                  << step << "), limited by " << ts.limited_by << " of particle id " << p.id[i]
-                  << " at x = " << p.x[i].transpose() << ": rho = " << p.rho[i]
-                  << ", drho/dt = " << p.drho_dt[i] << ", u = " << p.u[i] << ", h = " << p.h[i]
-                  << ", |a| = " << p.dv_dt[i].norm();
-                write_conserved();
-                throw NonFiniteError(s.str());
-            }
+            TimeStep ts = choose_time_step(p, opt.step, opt.hydro.viscosity);
+            if (!(ts.dt > t_tiny)) throw NonFiniteError(step_collapse_message(p, ts, t, step));
             if (t + ts.dt > next_out - t_tiny) ts.dt = next_out - t;
             if (++step > opt.max_steps) {
                 throw NonFiniteError("more than max_steps = " + std::to_string(opt.max_steps) +
                                      " steps at t = " + std::to_string(t));
             }
 
+            // One step: kick, drift, predict; rates at the new state; kick.
             const double t0 = cpu_seconds_now();
-            p.reorder(search.cell_order());  // cache locality: neighbours close in memory
+            p.reorder(rates.search.cell_order());  // cache locality: neighbours close in memory
             integrator.kick_drift_predict(p, ts.dt, box);
             step_cpu += cpu_seconds_now() - t0;
-            compute_rates();
+            rates(p);
             const double t1 = cpu_seconds_now();
             integrator.kick(p, ts.dt);
             step_cpu += cpu_seconds_now() - t1;
@@ -336,30 +395,28 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             if (step == opt.inject_nan_step) p.v[p.size() / 2][0] = std::nan("");
             check_finite(p, t, step);
             if (observe) observe(t, p);
-            if (step % opt.conserved_every == 0) conserved_text += conserved_row(conserved_quantities(p, t, gravity));
-            if (t >= next_out - t_tiny) {
-                if (step % opt.conserved_every != 0) {
-                    conserved_text += conserved_row(conserved_quantities(p, t, gravity));
-                }
-                write_snap(t);
+            const bool snapshot_due = t >= next_out - t_tiny;
+            if (step % opt.conserved_every == 0 || snapshot_due) output.record(p, t);
+            if (snapshot_due) {
+                output.snapshot(p, t);
                 if (opt.verbose) {
                     std::printf("%s: t = %.6g  step %ld  dt = %.3g (%s)  snapshot %d\n",
-                                opt.problem.c_str(), t, step, ts.dt, ts.limited_by,
-                                snapshot_number - 1);
+                                opt.problem.c_str(), t, step, ts.dt, ts.limited_by, output.snapshots() - 1);
                 }
                 next_out = std::min(next_out + opt.dt_out, opt.t_end);
             }
         }
     } catch (const NonFiniteError&) {
-        write_conserved();  // up to the last good step; snapshots on disk are kept
+        output.write_conserved();  // up to the last good step; snapshots on disk are kept
         throw;
     }
+    step_cpu += rates.cpu;
     stats.steps = step;
     stats.cpu_seconds = cpu_seconds_now() - cpu_start;
     stats.step_cpu_seconds = step_cpu;
     stats.updates_per_second = step_cpu > 0.0 ? static_cast<double>(p.size()) * step / step_cpu : 0.0;
-    stats.final = conserved_quantities(p, t, gravity);
-    stats.pairs_per_particle = pair_sum / (evaluations * static_cast<double>(p.size()));
+    stats.final = conserved_quantities(p, t, output.gravity());
+    stats.pairs_per_particle = rates.pair_sum / (rates.evaluations * static_cast<double>(p.size()));
     return stats;
 }
 
@@ -370,7 +427,7 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
              const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe = {}) {
     check_scene<Scene>();
     check_initial_state(p);
-    if (opt.viscosity.corrected_gradient && !Scene::strength) {
+    if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
         throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
                          "standard");
     }

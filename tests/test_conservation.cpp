@@ -85,14 +85,14 @@ Drift run_cloud(double dt, int steps, bool normalised) {
     auto p = random_cloud<D>(D == 2 ? 400 : 1000, 42);
     const IdealGas eos(5.0 / 3.0);
     Box<D> box;  // open
-    ViscosityOptions visc;
-    visc.normalised_gradient = normalised;
-    if (normalised) p.grad_norm.assign(p.size(), 1.0);
-    Leapfrog<GasScene<D>> leapfrog(SmoothingLength::evolved, 1.3, 1e-6, 1e6, 0.0);
+    HydroOptions hydro;
+    hydro.gradient = normalised ? GradientForm::normalised : GradientForm::standard;
+    p.configure({.grad_norm = normalised, .evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
+    Leapfrog<GasScene<D>> leapfrog(1.3);
     NeighbourSearch<D> search;
     const auto rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, visc, true);
+        compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, hydro);
     };
     if (normalised) rates();  // warm-up: gathers c_i of eq. (8) for the first evaluation
     return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::total);
@@ -173,14 +173,14 @@ Drift run_solid_cloud(double dt, int steps, double& angular_drift, const SolidOp
     gsl_rng_free(rng);
     const Murnaghan eos(1000.0, 5e4);
     Box<D> box;
-    ViscosityOptions visc;
-    visc.normalised_gradient = false;
-    visc.corrected_gradient = o.corrected;
-    Leapfrog<SolidScene<D>> leapfrog(SmoothingLength::evolved, 1.3, 1e-6, 1e6, 0.0);
+    HydroOptions hydro;
+    hydro.gradient = o.corrected ? GradientForm::corrected : GradientForm::standard;
+    p.configure({.evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
+    Leapfrog<SolidScene<D>> leapfrog(1.3);
     NeighbourSearch<D> search;
     const auto rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<SolidScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, visc, true,
+        compute_hydro_rates<SolidScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, hydro,
                                                           strength);
     };
     const Drift drift = step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::kinetic);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "eos.hpp"
@@ -58,22 +59,47 @@ TEST(Tillotson, SoundSpeedIsTheThermodynamicDerivativeInEveryRegion) {
     }
 }
 
-TEST(Tillotson, ContinuousAcrossRegionBoundaries) {
+// Across rho = rho0 the two branches are different formulas that must meet (mu = z = 0);
+// an error in either one's thermal or cold term breaks this. (Across u = E_iv and E_cv the
+// blend is continuous by construction; the independent values below test the blend.)
+TEST(Tillotson, BranchesMeetAtTheReferenceDensity) {
     for (const char* name : {"basalt", "granite", "ice", "iron"}) {
         const Tillotson eos(tillotson_material(name));
         const auto& m = eos.material();
-        const double scale = m.A;
-        for (double u : {0.5 * m.Eiv, 0.5 * (m.Eiv + m.Ecv), 2 * m.Ecv}) {  // across rho = rho0
+        for (double u : {0.0, 0.5 * m.Eiv, 0.5 * (m.Eiv + m.Ecv), 2 * m.Ecv, 50 * m.Ecv}) {
+            const auto c = eos.compressed(m.rho0, u), e = eos.expanded(m.rho0, u);
+            EXPECT_NEAR(c.P, e.P, 1e-12 * (std::abs(c.P) + m.A)) << name << " u=" << u;
+            EXPECT_NEAR(c.dP_du, e.dP_du, 1e-12 * std::abs(c.dP_du)) << name << " u=" << u;
             EXPECT_NEAR(eos.pressure(m.rho0 * (1 - 1e-12), u), eos.pressure(m.rho0 * (1 + 1e-12), u),
-                        1e-9 * scale) << name;
-        }
-        for (double rho : {0.5 * m.rho0, 0.95 * m.rho0}) {  // across u = Eiv and u = Ecv
-            for (double u : {m.Eiv, m.Ecv}) {
-                EXPECT_NEAR(eos.pressure(rho, u * (1 - 1e-12)), eos.pressure(rho, u * (1 + 1e-12)),
-                            1e-9 * scale) << name << " u=" << u;
-            }
+                        1e-9 * m.A) << name;
         }
     }
+}
+
+// P and c^2 at 168 (rho, u) points of four materials (two with alpha != beta), computed by
+// a separate implementation of the published form (tests/reference/
+// 04b_tillotson_check_values.dat, whose header names it): P to 1e-9, c^2 (central differences
+// there, accurate to ~1e-5) to 1e-4 relative. c^2 is the unfloored formula.
+TEST(Tillotson, MatchesIndependentValuesInEveryRegion) {
+    std::ifstream in("tests/reference/04b_tillotson_check_values.dat");
+    ASSERT_TRUE(in) << "run from the project root";
+    std::string line;
+    std::map<std::string, int> rows;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        std::string name, region;
+        double eta, u, rho, P, c2;
+        ASSERT_TRUE(s >> name >> eta >> u >> rho >> P >> c2 >> region) << line;
+        const Tillotson eos(tillotson_material(name));
+        const double scale_P = std::abs(P) + 1e-6 * eos.material().A;  // P = 0 at (rho0, 0)
+        EXPECT_NEAR(eos.pressure(rho, u), P, 1e-9 * scale_P) << line;
+        EXPECT_NEAR(eos.sound_speed_squared_unfloored(rho, u), c2, 1e-4 * std::abs(c2)) << line;
+        ++rows[region];
+    }
+    EXPECT_EQ(rows["compressed"] + rows["cold_expanded"] + rows["blend"] + rows["hot_expanded"], 168);
+    EXPECT_GT(rows["blend"], 0);
+    EXPECT_GT(rows["hot_expanded"], 0);
 }
 
 TEST(Tillotson, SoundSpeedFloorInTension) {

@@ -153,15 +153,14 @@ double worst_linear_field_error(bool corrected) {
         p.h[i] = 1.3;
     }
     const StrengthParameters strength{1.0, 1e300, 1e300, {}};
-    ViscosityOptions visc;
-    visc.alpha = visc.beta = 0.0;
-    visc.normalised_gradient = false;
-    visc.corrected_gradient = corrected;
+    HydroOptions hydro;
+    hydro.viscosity.alpha = hydro.viscosity.beta = 0.0;
+    hydro.gradient = corrected ? GradientForm::corrected : GradientForm::standard;
     Box<2> box;
     NeighbourSearch<2> search;
     search.build(p.x, p.h, box);
-    compute_hydro_rates<BlockScene, CubicSpline<2>>(p, search.pairs(), box, Murnaghan(1.0, 10.0), visc,
-                                                    false, strength);
+    compute_hydro_rates<BlockScene, CubicSpline<2>>(p, search.pairs(), box, Murnaghan(1.0, 10.0), hydro,
+                                                    strength);
     const Tensor3 eps = strain_rate(embed<2>(A));
     const Tensor3 dS_exact = 2.0 * (eps - eps.trace() / 3.0 * Tensor3::Identity());
     double worst = 0.0;

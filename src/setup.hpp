@@ -1,0 +1,117 @@
+// setup.hpp -- the initial conditions several problems share: lattices filling a box or a
+// ball, their random perturbation, particles of uniform density placed on them, a
+// periodic box, and energy deposited at a point.
+//
+// Lattice points are the centres of the cubes of side dx that tile the region, so a
+// lattice of n^D points in a box of side n dx touches no wall and a periodic box closes
+// on itself. A particle on a lattice of spacing dx and density rho carries m = rho dx^D.
+// Box (neighbours.hpp): lo and hi matter only on periodic axes; an open axis extends to
+// infinity whatever lo and hi say, so a problem with open boundaries leaves the Box as it
+// is constructed.
+// Random numbers: GSL mt19937 with the seed given, and the seed is printed.
+#pragma once
+
+#include <gsl/gsl_rng.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "kernels.hpp"
+#include "neighbours.hpp"
+#include "particles.hpp"
+#include "vectors.hpp"
+
+namespace shatter {
+
+// Lattice points (cube centres, spacing dx) filling [lo, lo + n dx) along each axis.
+template <int D>
+std::vector<Vec<D>> cubic_lattice(const Vec<D>& lo, const std::array<long, D>& n, double dx) {
+    long total = 1;
+    for (int d = 0; d < D; ++d) total *= n[d];
+    std::vector<Vec<D>> x(static_cast<std::size_t>(total));
+    for (long k = 0; k < total; ++k) {
+        long rest = k;
+        for (int d = 0; d < D; ++d) {
+            x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;
+            rest /= n[d];
+        }
+    }
+    return x;
+}
+
+// The same lattice, n points per side of the cube [lo, lo + n dx)^D.
+template <int D>
+std::vector<Vec<D>> cubic_lattice(double lo, long n, double dx) {
+    std::array<long, D> counts;
+    counts.fill(n);
+    return cubic_lattice<D>(Vec<D>::Constant(lo), counts, dx);
+}
+
+// Lattice points of spacing dx with r_in <= |x - centre| < r_out: a ball, or a shell.
+template <int D>
+std::vector<Vec<D>> lattice_ball(double r_out, double dx, double r_in = 0.0,
+                                 const Vec<D>& centre = Vec<D>::Zero()) {
+    const long n = 2 * static_cast<long>(std::ceil(r_out / dx));
+    std::vector<Vec<D>> ball;
+    for (const Vec<D>& x : cubic_lattice<D>(-0.5 * n * dx, n, dx)) {
+        const double r = x.norm();
+        if (r >= r_in && r < r_out) ball.push_back(centre + x);
+    }
+    return ball;
+}
+
+// Displaces every point by an independent uniform amount in [-amplitude dx, amplitude dx]
+// per axis (GSL mt19937, seeded; the seed is printed with the problem's name).
+template <int D>
+void perturb_lattice(std::vector<Vec<D>>& x, double amplitude, double dx, unsigned long seed,
+                     const char* problem) {
+    if (!(amplitude > 0.0)) return;
+    std::printf("%s: lattice perturbed by +-%g dx, GSL mt19937 seed %lu\n", problem, amplitude, seed);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, seed);
+    for (Vec<D>& point : x) {
+        for (int d = 0; d < D; ++d) point[d] += amplitude * dx * (2.0 * gsl_rng_uniform(rng) - 1.0);
+    }
+    gsl_rng_free(rng);
+}
+
+// Particles of density rho and specific energy u on lattice points of spacing dx, at rest.
+template <class Scene>
+Particles<Scene> uniform_particles(const std::vector<Vec<Scene::dim>>& x, double dx, double rho, double u) {
+    Particles<Scene> p;
+    p.resize(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        p.x[i] = x[i];
+        p.m[i] = rho * std::pow(dx, Scene::dim);
+        p.rho[i] = rho;
+        p.u[i] = u;
+    }
+    return p;
+}
+
+// The box [lo, hi]^D, periodic on every axis.
+template <int D>
+Box<D> periodic_box(double lo, double hi) {
+    Box<D> box;
+    box.lo.setConstant(lo);
+    box.hi.setConstant(hi);
+    box.periodic.fill(true);
+    return box;
+}
+
+// Adds the energy E [J] (per length in 2-D) to the particles near `centre`, weighted by the
+// cubic-spline kernel of smoothing length h (those within 2h): a point explosion
+// resolved over the kernel, the usual SPH start of a blast.
+template <class Scene>
+void deposit_energy(Particles<Scene>& p, double E, double h, const Vec<Scene::dim>& centre = Vec<Scene::dim>::Zero()) {
+    std::vector<double> weight(p.size());
+    double weight_sum = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        weight[i] = CubicSpline<Scene::dim>::W((p.x[i] - centre).norm(), h);
+        weight_sum += weight[i];
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) p.u[i] += E * weight[i] / (weight_sum * p.m[i]);
+}
+
+}  // namespace shatter

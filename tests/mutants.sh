@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# tests/mutants.sh -- `make mutants`: the mutation check. Each mutant is one deliberate
+# physics error (a flipped sign, a dropped term, a swapped parameter) applied to a copy of
+# the project; the test suite must then fail. A mutant that survives is a hole in the tests.
+#
+# Usage: bash tests/mutants.sh [NAME ...]   (default: every mutant below)
+# Each mutant: a copy of the tracked files in a temporary directory, one exact text
+# replacement (which must match exactly once, so a mutant cannot rot into a no-op),
+# `make build/tests` plus the problem binaries, and the tests with --gtest_fail_fast.
+# Prints one line per mutant (killed / SURVIVED, with the first failing test) and a summary
+# "mutants: N passed, M failed" (passed = killed); exits 1 if any survived.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+
+# name | file | text | replacement   (python string literals, one mutant a line)
+read -r -d '' MUTANTS <<'EOF'
+signal_speed_no_shear|src/hydro.hpp|"return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));"|"return std::sqrt(cs * cs);"
+jaumann_sign|src/strength.hpp|"return 2.0 * G * deviator + omega * S + S * omega.transpose();"|"return 2.0 * G * deviator - omega * S - S * omega.transpose();"
+tillotson_alpha_beta_swapped|src/eos.hpp|"const double decay_alpha = std::exp(-m_.alpha * z * z);\n        const double decay_beta = std::exp(-m_.beta * z);"|"const double decay_alpha = std::exp(-m_.beta * z * z);\n        const double decay_beta = std::exp(-m_.alpha * z);"
+shear_modulus_scaled|src/strength.hpp|"return 2.0 * G * deviator"|"return 2.0 * (0.8 * G) * deviator"
+von_mises_no_melt|src/strength.hpp|"return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);"|"return m.Y0;"
+collins_no_melt|src/friction.hpp|"return Y * std::max(0.0, 1.0 - u / u_melt);"|"return Y;"
+collins_no_internal_friction|src/friction.hpp|"Y = std::isinf(f.Y_M) ? f.Y0 + f.mu_i * P"|"Y = std::isinf(f.Y_M) ? f.Y0 + 0.0 * P"
+damaged_tension_kept|src/friction.hpp|"return P < 0.0 ? (1.0 - damage) * P : P;"|"return P;"
+work_term_sign|src/strength.hpp|"return (S.array() * strain_rate(grad_v).array()).sum() / rho;"|"return -(S.array() * strain_rate(grad_v).array()).sum() / rho;"
+tree_monopole_only|src/gravity.hpp|"if (!o.quadrupole) return;"|"return;"
+continuity_sign|src/hydro.hpp|"out.drho_i = v_dot_grad;                                          // (1), per m_j"|"out.drho_i = -v_dot_grad;"
+viscous_heat_doubled|src/hydro.hpp|"out.du_i = (pr2_i + 0.5 * Pi) * v_dot_grad;"|"out.du_i = (pr2_i + Pi) * v_dot_grad;"
+viscosity_no_quadratic|src/hydro.hpp|"return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;"|"return (-opt.alpha * cbar * mu) * denominator * inverse;"
+normalisation_inverted|src/hydro.hpp|"const double c = sum > 0.0 ? D / sum : 1.0;"|"const double c = sum > 0.0 ? sum / D : 1.0;"
+conductivity_sign|src/hydro.hpp|"return alpha_u * v_u * (u_i - u_j) / rhobar * dW;"|"return -alpha_u * v_u * (u_i - u_j) / rhobar * dW;"
+balsara_curl_dropped|src/hydro.hpp|"return a / (a + curl_v + 1e-4 * cs / h);"|"return a / (a + 1e-4 * cs / h);"
+smoothing_length_sign|src/hydro.hpp|"p.dh_dt[i] = -p.h[i] / (D * p.rho[i]) * p.drho_dt[i];"|"p.dh_dt[i] = p.h[i] / (D * p.rho[i]) * p.drho_dt[i];"
+corrected_gradient_j_side|src/hydro.hpp|"g.j = w.L[j] * g.plain;"|"g.j = L_i * g.plain;"
+artificial_stress_compression|src/strength.hpp|"tension[a] = tension[a] > 0.0 ? -epsilon * tension[a] / (rho * rho) : 0.0;"|"tension[a] = -epsilon * tension[a] / (rho * rho);"
+stress_force_sign|src/hydro.hpp|"return S_over_rho2_i * g.i + S_over_rho2_j * g.j;"|"return -(S_over_rho2_i * g.i + S_over_rho2_j * g.j);"
+mu_of_I_limit|src/friction.hpp|"return f.mu_s + (f.mu_2 - f.mu_s) / (f.I0 / I + 1.0);"|"return f.mu_s + (f.mu_2 - f.mu_s) / (I / f.I0 + 1.0);"
+damage_blend_sign|src/friction.hpp|"return std::min((1.0 - damage) * Y_i + damage * Y_d, Y_i);"|"return std::min((damage - 1.0) * Y_i + damage * Y_d, Y_i);"
+softening_kernel_force|src/gravity.hpp|"force = 1.0 / (r * r);"|"force = 1.0 / (r * r * 1.01);"
+rate_limiter_dropped|src/integrator.hpp|"if (r > 0.0) take(ctl.rate * (std::abs(q[i]) + s.limiter_floor) / r, s.limiter, i);"|"(void)r;"
+density_floor_dropped|src/particles.hpp|".allowed(0.0, inf, true).clamped(o.rho_floor, inf)"|".allowed(0.0, inf, true)"
+particle_l1_scale|src/compare.hpp|"return q.empty() ? 0.0 : err / (static_cast<double>(q.size()) * scale);"|"return q.empty() ? 0.0 : err / static_cast<double>(q.size());"
+lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;"|"x[k][d] = lo[d] + static_cast<double>(rest % n[d]) * dx;"
+EOF
+
+selected=("$@")
+work=$(mktemp -d /tmp/shatter-mutants.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+killed=0; survived=0; failed_names=()
+while IFS='|' read -r name file text replacement; do
+    [ -z "$name" ] && continue
+    if [ ${#selected[@]} -gt 0 ] && [[ ! " ${selected[*]} " == *" $name "* ]]; then continue; fi
+    copy="$work/$name"
+    mkdir -p "$copy"
+    git ls-files -z | xargs -0 -I{} cp --parents {} "$copy/" 2>/dev/null
+    if ! python3 - "$copy/$file" "$text" "$replacement" <<'PY'
+import ast, sys
+path, text, new = sys.argv[1], ast.literal_eval(sys.argv[2]), ast.literal_eval(sys.argv[3])
+src = open(path).read()
+n = src.count(text)
+if n != 1:
+    sys.exit(f"pattern found {n} times in {path}")
+open(path, "w").write(src.replace(text, new))
+PY
+    then
+        echo "mutant $name: ERROR (its pattern no longer matches $file exactly once)"
+        survived=$((survived + 1)); failed_names+=("$name"); continue
+    fi
+    mkdir -p "$copy/build" && cp "$root/build/.deps-ok" "$copy/build/" 2>/dev/null
+    if ! (cd "$copy" && make -s build/tests all > build.log 2>&1); then
+        echo "mutant $name: killed (does not compile)"; killed=$((killed + 1)); rm -rf "$copy"; continue
+    fi
+    if (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast > test.log 2>&1); then
+        echo "mutant $name: SURVIVED (every test passed)"
+        survived=$((survived + 1)); failed_names+=("$name")
+    else
+        first=$(grep -m1 '^\[  FAILED  \]' "$copy/test.log" | sed 's/\[  FAILED  \] //')
+        echo "mutant $name: killed by $first"
+        killed=$((killed + 1))
+    fi
+    rm -rf "$copy"
+done <<< "$MUTANTS"
+echo "mutants: $killed passed, $survived failed"
+[ $survived -eq 0 ] || { echo "survivors: ${failed_names[*]}"; exit 1; }
