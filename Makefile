@@ -9,6 +9,7 @@
 #   make test-debug      the tests under the sanitizers
 #   make bench           work-precision tables and plots, particle-updates per second
 #   make stress          Courant sweep, perturbed lattices, the non-finite guard
+#   make mutants         the mutation check: deliberate physics errors the tests must catch
 #   make deps            install missing Debian packages (as root), or print the command
 #
 # Dependencies (Debian packages): libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
@@ -31,7 +32,7 @@ HEADERS  := $(wildcard src/*.hpp)
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
 
-.PHONY: all deps test debug test-debug bench stress clean $(PROBLEMS)
+.PHONY: all deps test debug test-debug bench stress mutants clean $(PROBLEMS)
 .DELETE_ON_ERROR:
 
 all: $(addprefix build/,$(PROBLEMS))
@@ -110,6 +111,11 @@ bench: all
 
 stress: all
 	bash tests/stress.sh
+
+# the mutation check: every deliberate physics error in tests/mutants.sh must fail the tests
+# (about 3 minutes a mutant; MUTANTS='name ...' for a subset)
+mutants: build/.deps-ok
+	bash tests/mutants.sh $(MUTANTS)
 
 clean:
 	rm -rf build build-debug output

@@ -68,7 +68,7 @@ Parameters cliff_parameters() {
     par.add_real("rho0", 2600.0, "kg/m^3", "density", positive());
     par.add_real("sound_factor", 15.0, "1", "c0 / sqrt(g H0)", between(2.0, 1000.0));
     par.add_real("nu", 0.3, "1", "Poisson's ratio", between(0.0, 0.49));
-    par.add_choice("friction", "constant", {"constant", "inertial"}, "mu_d, or mu(I) (friction.hpp eq. 4)");
+    par.add_choice("friction", "constant", {"constant", "inertial"}, "mu_d, or mu(I) (friction.hpp eq. F4)");
     par.add_real("mu_d", std::tan(20.9 * std::numbers::pi / 180.0), "1", "friction coefficient (constant law)",
                  at_least(0.0));
     par.add_real("mu_s", std::tan(20.9 * std::numbers::pi / 180.0), "1", "mu(I): static friction", at_least(0.0));
@@ -221,7 +221,7 @@ int cliff(const Parameters& par) {
     opt.strength = {G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     read_artificial_stress(par, dx)};
     const double tan_s = par.real("mu_s"), mu_d = par.real("mu_d");
-    opt.friction = {.Y0 = 0.0, .Y_M = std::numeric_limits<double>::infinity(),
+    opt.friction = {.cohesion = 0.0, .Y_M = std::numeric_limits<double>::infinity(),
                     .mu_i = 10.0 * std::max({mu_d, tan_s, par.real("mu_2"), 1.0}),  // Y_i >= Y_d always
                     .mu_d = mu_d,
                     .law = par.text("friction") == "inertial" ? FrictionLaw::inertial : FrictionLaw::constant,

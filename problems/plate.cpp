@@ -17,8 +17,8 @@
 //           particles of the last column).
 // Output:   output/plate/{params.txt, snap_*.dat, conserved.dat, tip.dat}, `result: ...
 //           period= period_exact= period_err= ...`.
-// Numerics: corrected gradient (hydro.hpp eq. 12) and central artificial stress
-//           (strength.hpp eq. 10, epsilon = 0.3) by default.
+// Numerics: corrected gradient (hydro.hpp eq. H12) and central artificial stress
+//           (strength.hpp eq. S10, epsilon = 0.3) by default.
 // Measured (Vf = 0.01; lecture note 04 sec. 4.7): period error +26.8% / +9.3% / +4.4% at
 //           H/dx = ny = 5 / 10 / 20, about first order in dx (Richardson: 0.5% below
 //           theory). Total energy conserved to 3e-7. Without the artificial stress the

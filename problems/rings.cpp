@@ -2,7 +2,7 @@
 //
 // What it shows: the tensile instability and its cure. Where a solid is stretched, SPH
 // particles attract and clump; without a correction the rings crack and break up soon
-// after contact. With the artificial stress (strength.hpp eqs. 7-9) they rebound whole.
+// after contact. With the artificial stress (strength.hpp eqs. S7-S9) they rebound whole.
 // Run:      make rings                       (artificial stress on; plot plots/rings.png)
 //           make rings ARGS='stress_eps=0'   (off: the instability shows)
 // Set-up:   (Monaghan 2000; Gray, Monaghan & Swift 2001; as coded in pysph and miluphcuda,

@@ -4,16 +4,16 @@
 // gravitational energy W = (1/2) sum_i m_i phi_i can be followed.
 //
 // Newtonian point masses (in 2-D: points in a plane with the 3-D 1/r law), softened:
-//   Plummer   phi_ij = -G m_j / sqrt(r^2 + eps^2),  a_i = -G m_j r_ij / (r^2 + eps^2)^(3/2)   (1)
+//   Plummer   phi_ij = -G m_j / sqrt(r^2 + eps^2),  a_i = -G m_j r_ij / (r^2 + eps^2)^(3/2)   (G1)
 //   kernel    the potential of a cubic-spline mass distribution of smoothing length
 //             eps_ij = (h_i + h_j)/2 (Price & Monaghan 2007, eqs. A1-A2; Hernquist & Katz
 //             1989); Newtonian beyond r = 2 eps_ij. With q = r/eps:
 //     force  f(q) eps^2 = 4/3 q - 6/5 q^3 + 1/2 q^4                        q < 1
 //                       = 8/3 q - 3 q^2 + 6/5 q^3 - 1/6 q^4 - 1/(15 q^2)   1 <= q < 2
-//                       = 1/q^2                                           q >= 2           (2)
+//                       = 1/q^2                                           q >= 2           (G2)
 //     potential phi(q) eps = 2/3 q^2 - 3/10 q^4 + 1/10 q^5 - 7/5                q < 1
 //                          = 4/3 q^2 - q^3 + 3/10 q^4 - 1/30 q^5 - 8/5 + 1/(15 q)   1 <= q < 2
-//                          = -1/q                                                 q >= 2   (3)
+//                          = -1/q                                                 q >= 2   (G3)
 //     a_i = -G m_j f r_ij/|r_ij|,  phi_i = G m_j phi. (The extra terms of an adaptive
 //     softening length are left out: with h varying, energy is conserved only to the
 //     accuracy with which h is constant over a step.)
@@ -26,8 +26,8 @@
 //   is opened. A leaf is summed directly. About its centre
 //   of mass (no dipole), with M and Q = sum m (3 x x^T - |x|^2 I):
 //     phi = -G [M/r + r^T Q r / (2 r^5)]
-//     a   = -G [M r/r^3 - Q r/r^5 + (5/2) (r^T Q r) r/r^7]                                  (4)
-//   (Plummer: the monopole is softened as (1).) theta -> 0 opens every cell: the tree sum
+//     a   = -G [M r/r^3 - Q r/r^5 + (5/2) (r^T Q r) r/r^7]                                  (G4)
+//   (Plummer: the monopole is softened as (G1).) theta -> 0 opens every cell: the tree sum
 //   is then direct summation, in another order.
 // Parameters: G [m^3 kg^-1 s^-2], softening (plummer | kernel), eps [m] (Plummer), theta,
 //   quadrupole (bool), leaf_size.
@@ -55,7 +55,7 @@ struct GravityOptions {
     int leaf_size = 8;             // tree: particles per leaf at most
 };
 
-// (2) and (3) of the kernel softening: f such that a = -G m f r_hat, and phi per G m.
+// (G2) and (G3) of the kernel softening: f such that a = -G m f r_hat, and phi per G m.
 inline void kernel_softened(double r, double eps, double& force, double& potential) {
     const double q = r / eps;
     if (q >= 2.0) {
@@ -192,7 +192,7 @@ private:
         int begin = 0, end = 0, first_child = -1;
     };
 
-    // (4): the cell as a whole, r = x_i - centre of mass.
+    // (G4): the cell as a whole, r = x_i - centre of mass.
     static void add_multipole(const Cell& c, const Vec<D>& r, double d, const GravityOptions& o, Vec<D>& a,
                               double& phi) {
         if (o.softening == Softening::plummer) {

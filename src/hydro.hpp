@@ -4,14 +4,14 @@
 // Kernel between i and j at the mean smoothing length hbar = (h_i + h_j)/2, so that
 // grad_i W_ij = -grad_j W_ji exactly and every pair term below acts equally and
 // oppositely: momentum and total energy are conserved to round-off by the pair sums.
-//   continuity   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij                  (1)
-//   momentum     dv_i/dt   = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij  (2)
-//   energy       du_i/dt   =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) (v_i - v_j) . grad_i W_ij  (3)
+//   continuity   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij                  (H1)
+//   momentum     dv_i/dt   = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij  (H2)
+//   energy       du_i/dt   =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) (v_i - v_j) . grad_i W_ij  (H3)
 //   viscosity    Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar   if v_ij . r_ij < 0,
-//                mu_ij = hbar v_ij . r_ij / (r_ij^2 + eta^2 hbar^2),  eta^2 = 0.01    (4)
-//   Balsara      Pi_ij *= (f_i + f_j)/2, f = |div v| / (|div v| + |curl v| + 1e-4 c/h)  (5)
+//                mu_ij = hbar v_ij . r_ij / (r_ij^2 + eta^2 hbar^2),  eta^2 = 0.01    (H4)
+//   Balsara      Pi_ij *= (f_i + f_j)/2, f = |div v| / (|div v| + |curl v| + 1e-4 c/h)  (H5)
 //   gradient     grad_i W_ij -> (c_i + c_j)/2 grad_i W_ij, optional ("normalised"), with
-//                c_i = D / sum_j (m_j/rho_j) r_ij |dW_ij/dr| if in [2/3, 3/2], else 1  (8)
+//                c_i = D / sum_j (m_j/rho_j) r_ij |dW_ij/dr| if in [2/3, 3/2], else 1  (H6)
 //                On any regular arrangement sum_j V_j (x_j - x_i) (x) grad_i W_ij is c_i^-1 I,
 //                not I: the plain SPH divergence of a linear field is off by a factor that
 //                depends on h/dx and does NOT fall with resolution (cubic spline, 1-D:
@@ -26,25 +26,25 @@
 //                no extra pass. At t = 0 the driver makes one warm-up evaluation (with c = 1)
 //                to gather it.
 //   conductivity du_i/dt += sum_j (m_j/rhobar) alpha_u v_u (u_i - u_j) dW_ij/dr,
-//                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (7)
+//                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (H7)
 //                A pairwise-antisymmetric diffusion of u that acts only where the pressure
 //                jumps: it removes the spurious pressure jump ("surface tension") that a
 //                contact discontinuity otherwise keeps, which with the continuity equation
 //                (density never smoothed) biases the whole Sod star state by ~3%.
-//   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (6)
+//   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (H8)
 // Strength scenes (Scene::strength, strength.hpp) use the full stress sigma = -P I + S:
-//   momentum   dv_i/dt += sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij          (9)
-//   gradient   (grad v)_i = -(1/rho_i) sum_j m_j (v_i - v_j) (x) grad_i W_ij            (10)
-//   stress     dS_i/dt from (grad v)_i (strength.hpp eq. 3)
-//   energy     du_i/dt += S_i : (grad v)_i / rho_i                                       (11)
-//   artificial stress (optional; strength.hpp eqs. 7-9) in the same loop
-// (10) uses m_j/rho_i (the continuity form), which makes (9) and (11) conserve total
-// energy exactly, as (2) and (3) do.
+//   momentum   dv_i/dt += sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij          (H9)
+//   gradient   (grad v)_i = -(1/rho_i) sum_j m_j (v_i - v_j) (x) grad_i W_ij            (H10)
+//   stress     dS_i/dt from (grad v)_i (strength.hpp eq. S3)
+//   energy     du_i/dt += S_i : (grad v)_i / rho_i                                       (H11)
+//   artificial stress (optional; strength.hpp eqs. S7-S9) in the same loop
+// (H10) uses m_j/rho_i (the continuity form), which makes (H9) and (H11) conserve total
+// energy exactly, as (H2) and (H3) do.
 // Linear gradient correction (optional, strength scenes; Randles & Libersky 1996, Bonet &
 // Lok 1999), gradient = corrected:
-//   K_i = sum_j (m_j/rho_i) grad_i W_ij (x) (x_j - x_i),   L_i = K_i^-1                   (12)
+//   K_i = sum_j (m_j/rho_i) grad_i W_ij (x) (x_j - x_i),   L_i = K_i^-1                   (H12)
 //   and every i-side grad_i W_ij above becomes L_i grad_i W_ij (the j-side one L_j grad_i W_ij;
-//   the viscosity keeps the plain one). Then (10) is exact for a linear velocity field
+//   the viscosity keeps the plain one). Then (H10) is exact for a linear velocity field
 //   also at a free surface, where the plain sum misses up to half of the neighbours and
 //   so up to half of the strain rate: for a bending plate, whose surface fibres carry the
 //   stiffness, that is a soft plate. Momentum stays antisymmetric pair by pair, energy is
@@ -73,10 +73,10 @@
 
 namespace shatter {
 
-// Which kernel gradient the sums use: the plain SPH one, eq. (8), or eq. (12).
+// Which kernel gradient the sums use: the plain SPH one, eq. (H6), or eq. (H12).
 enum class GradientForm { standard, normalised, corrected };
 
-// Which sound speed the artificial viscosity (4) uses in a solid. A gas has only cs.
+// Which sound speed the artificial viscosity (H4) uses in a solid. A gas has only cs.
 //   bulk          c_EOS, as Benz & Asphaug 1994 (sec. 2.1)
 //   longitudinal  c_L = sqrt(c_EOS^2 + 4G/(3 rho)), the fastest wave
 // The Courant step uses c_L in both cases.
@@ -141,7 +141,7 @@ PairGeometry<D> pair_geometry(const Vec<D>& x_i, const Vec<D>& x_j, double h_i, 
     return g;
 }
 
-// --- the linear gradient correction (12) ------------------------------------------------
+// --- the linear gradient correction (H12) ------------------------------------------------
 
 // L = K^-1, or the identity (the plain gradient) where K is ill-conditioned.
 template <int D>
@@ -176,9 +176,9 @@ std::vector<Mat<Scene::dim>> gradient_corrections(const Particles<Scene>& p, con
     return K;
 }
 
-// --- the normalised gradient (8) -------------------------------------------------------
+// --- the normalised gradient (H6) -------------------------------------------------------
 
-// c_i of eq. (8) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i where
+// c_i of eq. (H6) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i where
 // that is well conditioned, i.e. within [2/3, 3/2]; otherwise 1, the plain gradient.
 // Inside a body c is within a few per cent of 1. Where the neighbour set is one-sided
 // or nearly empty, or a neighbour's continuity density is far from its true one (a
@@ -190,9 +190,9 @@ inline double gradient_normalisation(double sum, int D) {
     return (c > 2.0 / 3.0 && c < 1.5) ? c : 1.0;
 }
 
-// --- artificial viscosity (4), (5) -------------------------------------------------------
+// --- artificial viscosity (H4), (H5) -------------------------------------------------------
 
-// Pi_ij of (4); mu_ij returned through mu. Written without a branch (mu = 0 for receding
+// Pi_ij of (H4); mu_ij returned through mu. Written without a branch (mu = 0 for receding
 // pairs gives Pi = 0): about half the pairs approach, and the branch would mispredict.
 inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,
                                    double rhobar, const ViscosityOptions& opt, double& mu) {
@@ -202,7 +202,7 @@ inline double artificial_viscosity(double v_dot_r, double r2, double hbar, doubl
     return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;
 }
 
-// Balsara factor f of eq. (5) from div v and |curl v|.
+// Balsara factor f of eq. (H5) from div v and |curl v|.
 inline double balsara_factor(double div_v, double curl_v, double cs, double h) {
     const double a = std::abs(div_v);
     return a / (a + curl_v + 1e-4 * cs / h);
@@ -245,9 +245,9 @@ void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene:
     }
 }
 
-// --- the pair terms of (1)-(3), (7), (9), (10) and the artificial stress --------------------
+// --- the pair terms of (H1)-(H3), (H7), (H9), (H10) and the artificial stress --------------------
 
-// The gradients a pair uses: i's side L_i grad, j's side L_j grad (12), and the plain one
+// The gradients a pair uses: i's side L_i grad, j's side L_j grad (H12), and the plain one
 // (the viscosity's). Without the correction all three are the plain gradient.
 template <int D>
 struct PairGradients {
@@ -262,7 +262,7 @@ struct PairRates {
     Vec<D> force = Vec<D>::Zero();  // dv_i/dt += m_j force, dv_j/dt -= m_i force
 };
 
-// (1)-(3) with the viscosity Pi: continuity, pressure and viscous force, PdV and viscous
+// (H1)-(H3) with the viscosity Pi: continuity, pressure and viscous force, PdV and viscous
 // heat (shared equally by the pair). Corrected: each side's pressure term with its own
 // gradient; the viscosity with the plain one (equal to the others when not corrected, and
 // then factored, which is faster and the form of the equations).
@@ -271,10 +271,10 @@ void pressure_viscosity_terms(const Vec<D>& dv, double pr2_i, double pr2_j, doub
                               const PairGradients<D>& g, PairRates<D>& out) {
     if constexpr (!Corrected) {
         const double v_dot_grad = dv.dot(g.plain);
-        out.drho_i = v_dot_grad;                                          // (1), per m_j
+        out.drho_i = v_dot_grad;                                          // (H1), per m_j
         out.drho_j = v_dot_grad;
-        out.force = -(pr2_i + pr2_j + Pi) * g.plain;                      // (2)
-        out.du_i = (pr2_i + 0.5 * Pi) * v_dot_grad;                       // (3)
+        out.force = -(pr2_i + pr2_j + Pi) * g.plain;                      // (H2)
+        out.du_i = (pr2_i + 0.5 * Pi) * v_dot_grad;                       // (H3)
         out.du_j = (pr2_j + 0.5 * Pi) * v_dot_grad;
     } else {
         out.drho_i = dv.dot(g.i);
@@ -286,23 +286,23 @@ void pressure_viscosity_terms(const Vec<D>& dv, double pr2_i, double pr2_j, doub
     }
 }
 
-// (9): the deviatoric stress force of the pair (per m_j on i).
+// (H9): the deviatoric stress force of the pair (per m_j on i).
 template <int D>
 Vec<D> stress_force(const Mat<D>& S_over_rho2_i, const Mat<D>& S_over_rho2_j, const PairGradients<D>& g) {
     return S_over_rho2_i * g.i + S_over_rho2_j * g.j;
 }
 
-// strength.hpp (8)-(10): the artificial stress force of the pair (per m_j on i) and its
+// strength.hpp (S8)-(S10): the artificial stress force of the pair (per m_j on i) and its
 // heat (per m_j on i, per m_i on j), so that total energy stays conserved.
 template <int D>
 void artificial_stress_terms(const ArtificialStress& as, double fn, const Mat<D>& R_i, const Mat<D>& R_j,
                              const PairGeometry<D>& geo, const Vec<D>& dv, const PairGradients<D>& g,
                              Vec<D>& force, double& heat_i, double& heat_j) {
-    if (as.central) {  // (10): along r_ij only, the work shared equally
+    if (as.central) {  // strength.hpp (S10): along r_ij only, the work shared equally
         const Vec<D> e = geo.inv_r * geo.dx;
         force = (fn * (e.dot(R_i * e) + e.dot(R_j * e))) * g.plain;
         heat_i = heat_j = -0.5 * dv.dot(force);
-    } else {  // (8), (9)
+    } else {  // strength.hpp (S8), (S9)
         const Vec<D> R_i_grad = fn * (R_i * g.i), R_j_grad = fn * (R_j * g.j);
         force = R_i_grad + R_j_grad;
         heat_i = -dv.dot(R_i_grad);
@@ -310,7 +310,7 @@ void artificial_stress_terms(const ArtificialStress& as, double fn, const Mat<D>
     }
 }
 
-// (7): the conductive flux of u from i to j (per m_j on i; -per m_i on j).
+// (H7): the conductive flux of u from i to j (per m_j on i; -per m_i on j).
 inline double conductivity_flux(double alpha_u, double P_i, double P_j, double u_i, double u_j,
                                 double rhobar, double dW) {
     const double v_u = std::sqrt(std::abs(P_i - P_j) / rhobar);
@@ -327,7 +327,7 @@ struct ParticleTerms {
 };
 
 // Stage 1: P, cs and the signal speeds of every particle; P/rho^2, V = m/rho, S/rho^2 and
-// the artificial stress R (strength.hpp eq. 7); the rates set to zero.
+// the artificial stress R (strength.hpp eq. S7); the rates set to zero.
 template <class Scene>
 void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const HydroOptions& opt,
                     const StrengthParameters& strength, ParticleTerms<Scene::dim>& w) {
@@ -358,7 +358,7 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
             if (as.on()) {
                 w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
             }
-            p.c_signal[i] = longitudinal_speed(p.cs[i], strength.G, p.rho[i]);
+            p.c_signal[i] = longitudinal_speed(p.cs[i], strength.shear_modulus, p.rho[i]);
             w.visc_speed[i] = longitudinal ? p.c_signal[i] : p.cs[i];
         }
     }
@@ -403,7 +403,7 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
             const int j = pairs[k].j;
             PairGeometry<D> geo = pair_geometry<Kernel, D>(x_i, p.x[j], h_i, h[j], box);
             if (!geo.valid()) continue;  // coincident particles exert no kernel force
-            if (normalised) {  // (8): use c from the last evaluation, gather the next
+            if (normalised) {  // (H6): use c from the last evaluation, gather the next
                 norm_sum_i += V[j] * (-geo.r * geo.dW);
                 norm_sum[j] += V_i * (-geo.r * geo.dW);
                 geo.dW *= 0.5 * (norm_i + norm[j]);
@@ -418,14 +418,14 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
             }
             const Vec<D> dv = v_i - p.v[j];
 
-            double mu;  // (4), (5)
+            double mu;  // (H4), (H5)
             double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (c_i + c[j]),
                                              0.5 * (rho_i + rho[j]), visc, mu);
             if (visc.balsara) Pi *= 0.5 * (balsara_i + p.balsara[j]);
             mu_max_i = std::max(mu_max_i, -mu);
             p.mu_max[j] = std::max(p.mu_max[j], -mu);
 
-            PairRates<D> pair;  // (1)-(3)
+            PairRates<D> pair;  // (H1)-(H3)
             pressure_viscosity_terms<Corrected>(dv, pr2_i, pr2[j], Pi, g, pair);
             drho_i += m[j] * pair.drho_i;
             p.drho_dt[j] += m_i * pair.drho_j;
@@ -435,12 +435,12 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
             p.du_dt[j] += m_i * pair.du_j;
 
             if constexpr (Scene::strength) {
-                const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (9)
+                const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (H9)
                 dv_i += m[j] * f_S;
                 p.dv_dt[j] -= m_i * f_S;
-                grad_v_i += m[j] * (dv * g.i.transpose());  // (10)
+                grad_v_i += m[j] * (dv * g.i.transpose());  // (H10)
                 w.grad_v_sum[j] += m_i * (dv * g.j.transpose());
-                if (as.on()) {  // strength.hpp (8)-(10)
+                if (as.on()) {  // strength.hpp (S8)-(S10)
                     const double f = Kernel::W(geo.r, geo.hbar) / Kernel::W(as.spacing, geo.hbar);
                     const double fn = as.n == 4.0 ? (f * f) * (f * f) : std::pow(f, as.n);
                     Vec<D> f_R;
@@ -452,7 +452,7 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
                     p.du_dt[j] += m_i * heat_j;
                 }
             }
-            if (visc.alpha_u > 0.0) {  // (7)
+            if (visc.alpha_u > 0.0) {  // (H7)
                 const double flux = conductivity_flux(visc.alpha_u, p.P[i], p.P[j], p.u[i], p.u[j],
                                                       0.5 * (rho_i + rho[j]), geo.dW);
                 du_i += m[j] * flux;
@@ -468,7 +468,7 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
     }
 }
 
-// Stage 5: the normalisation of the next evaluation (8), dh/dt (6).
+// Stage 5: the normalisation of the next evaluation (H6), dh/dt (H8).
 template <class Scene>
 void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTerms<Scene::dim>& w) {
     constexpr int D = Scene::dim;
@@ -476,21 +476,21 @@ void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTe
         for (std::size_t i = 0; i < p.size(); ++i) p.grad_norm[i] = gradient_normalisation(w.norm_sum[i], D);
     }
     if (p.options.evolve_h) {
-        for (std::size_t i = 0; i < p.size(); ++i) p.dh_dt[i] = -p.h[i] / (D * p.rho[i]) * p.drho_dt[i];  // (6)
+        for (std::size_t i = 0; i < p.size(); ++i) p.dh_dt[i] = -p.h[i] / (D * p.rho[i]) * p.drho_dt[i];  // (H8)
     }
 }
 
-// Stage 6, solids: from the velocity gradient (10), dS/dt (strength.hpp eq. 3), the work
-// (11) and the shear rate of mu(I). After drho/dt and du/dt are complete (a porous solid's
+// Stage 6, solids: from the velocity gradient (H10), dS/dt (strength.hpp eq. S3), the work
+// (H11) and the shear rate of mu(I). After drho/dt and du/dt are complete (a porous solid's
 // dS/dt will need them).
 template <class Scene>
 void solid_rates(Particles<Scene>& p, const StrengthParameters& strength, const ParticleTerms<Scene::dim>& w) {
     constexpr int D = Scene::dim;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (10)
-        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, strength.G);
+        const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (H10)
+        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, strength.shear_modulus);
         if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
-        p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (11)
+        p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (H11)
     }
 }
 
@@ -504,7 +504,7 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs, const Box<S
     const bool corrected = Scene::strength && opt.gradient == GradientForm::corrected;
     if (corrected) w.L = gradient_corrections<Scene, Kernel>(p, pairs, box);  // 2
     if (opt.viscosity.balsara) update_balsara<Scene, Kernel>(p, pairs, box);   // 3
-    if constexpr (Scene::strength) {                                        // 4 (solids only: eq. 12)
+    if constexpr (Scene::strength) {                                        // 4 (solids only: eq. H12)
         if (corrected) accumulate_pair_rates<Scene, Kernel, true>(p, pairs, box, opt, strength, w);
         else accumulate_pair_rates<Scene, Kernel, false>(p, pairs, box, opt, strength, w);
     } else {

@@ -11,7 +11,7 @@
 // new quantity declares it there and the integrator carries it. After each stage the state
 // is finished in one place (finish_stage): the clamps declared with the fields (the density
 // floor; the bounds of an evolved h), h from the density, and the yield limit
-// (strength.hpp eq. 5, with the strength of friction.hpp in friction scenes).
+// (strength.hpp eq. S5, with the strength of friction.hpp in friction scenes).
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
@@ -26,7 +26,7 @@
 //   centre of a blast, a fragment's edge) keeps a drho/dt set by its neighbours' mass, not
 //   by its own rho, so its continuity density falls to ~0 in a few steps and would collapse
 //   the step; the floor ends that, at a density that is vacuum for the problem.
-// Smoothing length: either evolved by dh/dt (hydro.hpp eq. 6) or set from the density,
+// Smoothing length: either evolved by dh/dt (hydro.hpp eq. H8) or set from the density,
 //   h = h_factor (m/rho)^(1/D); in both cases bounded to [h_min, h_max].
 #pragma once
 

@@ -27,7 +27,7 @@
 //                     signal speed is cs (signal_speed())
 //   mu_max  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
-//   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. 8), when it is on;
+//   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. H6), when it is on;
 //                     lagged by one evaluation, so it is part of the state
 //   fixed   [-]       1 for a particle held in place (a clamped boundary: it takes part
 //                     in every sum, but its acceleration is zero); set by the problem,
@@ -99,7 +99,7 @@ struct FieldSpec {
 // The run options that size fields, and the bounds the integrator applies to them.
 struct FieldOptions {
     bool balsara = false;        // the Balsara factor
-    bool grad_norm = false;      // c_i of the normalised gradient (hydro.hpp eq. 8)
+    bool grad_norm = false;      // c_i of the normalised gradient (hydro.hpp eq. H6)
     bool shear_rate = false;     // |gamma_dot| for mu(I)
     bool evolve_h = false;       // h by dh/dt (else from the density)
     double rho_floor = 0.0;      // the density floor rho_min [kg/m^3], also the limiter's floor
@@ -118,7 +118,7 @@ struct Particles {
     std::vector<double> m, rho, drho_dt, u, du_dt, h, dh_dt;
     std::vector<double> P, cs, c_signal, mu_max;
     std::vector<double> balsara;    // the Balsara switch only
-    std::vector<double> grad_norm;  // c_i of hydro.hpp eq. (8); the normalised gradient only
+    std::vector<double> grad_norm;  // c_i of hydro.hpp eq. H6; the normalised gradient only
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
     std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
     std::vector<double> damage;      // D in [0, 1] (friction.hpp): friction scenes only

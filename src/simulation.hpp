@@ -16,9 +16,9 @@
 //                                (h_max also below a quarter of the shortest periodic axis)
 //   rho_min_ratio [1]            density floor (vacuum) relative to the smallest initial rho
 //   alpha_visc, beta_visc [1], balsara   artificial viscosity (hydro.hpp)
-//   alpha_u [1]                  artificial conductivity (hydro.hpp eq. 7), 0 = off
-//   gradient                     normalised (hydro.hpp eq. 8, default) | standard |
-//                                corrected (eq. 12; strength scenes only)
+//   alpha_u [1]                  artificial conductivity (hydro.hpp eq. H7), 0 = off
+//   gradient                     normalised (hydro.hpp eq. H6, default) | standard |
+//                                corrected (eq. H12; strength scenes only)
 //   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (integrator.hpp)
 //   conserved_every              steps between rows of conserved.dat
 //   inject_nan_step              debugging aid for the guard: at this step the velocity
@@ -106,8 +106,8 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
                    "bulk c of the EOS (Benz & Asphaug 1994); gases: c");
     par.add_bool("balsara", d.balsara, "Balsara switch on the artificial viscosity");
     par.add_choice("gradient", d.gradient, {"normalised", "standard", "corrected"},
-                   "kernel gradient: normalised (hydro.hpp eq. 8), the plain SPH one, or "
-                   "corrected (eq. 12, solids only)");
+                   "kernel gradient: normalised (hydro.hpp eq. H6), the plain SPH one, or "
+                   "corrected (eq. H12, solids only)");
     par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", at_least(0.0));
     par.add_real("courant", d.courant, "1", "Courant factor C_cour", between(1e-4, 2.0));
     par.add_real("accel_factor", 0.25, "1", "acceleration step factor C_acc", between(1e-4, 2.0));
@@ -119,13 +119,13 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_int("max_steps", 100000000, "steps", "stop with an error after this many steps", at_least(1));
 }
 
-// Artificial stress (strength.hpp eqs. 7-9) for a solid problem: its default epsilon.
+// Artificial stress (strength.hpp eqs. S7-S9) for a solid problem: its default epsilon.
 inline void add_artificial_stress_parameters(Parameters& par, double epsilon) {
-    par.add_real("stress_eps", epsilon, "1", "artificial stress epsilon (strength.hpp eq. 7), 0 = off",
+    par.add_real("stress_eps", epsilon, "1", "artificial stress epsilon (strength.hpp eq. S7), 0 = off",
                  between(0.0, 2.0));
-    par.add_real("stress_n", 4.0, "1", "artificial stress exponent n (eq. 8)", between(1.0, 16.0));
+    par.add_real("stress_n", 4.0, "1", "artificial stress exponent n (strength.hpp eq. S8)", between(1.0, 16.0));
     par.add_choice("stress_form", "central", {"central", "gray"},
-                   "artificial stress: its part along r_ij (strength.hpp eq. 10) or as Gray et al. (eq. 8)");
+                   "artificial stress: its part along r_ij (strength.hpp eq. S10) or as Gray et al. (eq. S8)");
 }
 
 inline ArtificialStress read_artificial_stress(const Parameters& par, double particle_spacing) {
@@ -362,7 +362,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     double t = 0.0, step_cpu = 0.0;
     long step = 0;
     integrator.finish_stage(p);  // the initial state obeys the same floor, yield and h bounds
-    // A warm-up evaluation gathers c_i of eq. (8) (hydro.hpp) for the first real one.
+    // A warm-up evaluation gathers c_i of eq. H6 (hydro.hpp) for the first real one.
     if (opt.hydro.gradient == GradientForm::normalised) rates(p);
     rates(p);
     check_finite(p, t, step);

@@ -7,16 +7,16 @@
 // 2-D means plane strain (S_zz evolves from the in-plane compression); the momentum
 // equation uses the D x D block.
 // Rates, from the velocity gradient (grad v)_ab = dv_a/dx_b:
-//   strain rate     eps_dot = (grad v + grad v^T)/2                                    (1)
-//   rotation rate   Omega   = (grad v - grad v^T)/2                                    (2)
-//   Hooke + Jaumann dS/dt = 2 G (eps_dot - tr(eps_dot)/3 I) + Omega S + S Omega^T      (3)
+//   strain rate     eps_dot = (grad v + grad v^T)/2                                    (S1)
+//   rotation rate   Omega   = (grad v - grad v^T)/2                                    (S2)
+//   Hooke + Jaumann dS/dt = 2 G (eps_dot - tr(eps_dot)/3 I) + Omega S + S Omega^T      (S3)
 //                   (Omega S - S Omega: the stress turns with the material, so a rigid
 //                   rotation leaves every invariant of S unchanged)
-//   work            du/dt += S : eps_dot / rho  (positive for a sheared solid: it heats) (4)
+//   work            du/dt += S : eps_dot / rho  (positive for a sheared solid: it heats) (S4)
 // Yield (von Mises): the measure of the stress state is sqrt(J2), J2 = S:S/2, as in the
 //   seed (Jutzi 2015 sec. 2.2), so that the pressure-dependent yield of issue 4 compares
-//   the same quantity. Where sqrt(J2) > Y, S is scaled by Y/sqrt(J2) onto the surface   (5)
-//   Y = Y0 (1 - u/u_melt) for u < u_melt, 0 above                                         (6)
+//   the same quantity. Where sqrt(J2) > Y, S is scaled by Y/sqrt(J2) onto the surface   (S5)
+//   Y = Y0 (1 - u/u_melt) for u < u_melt, 0 above                                         (S6)
 //   NB: Benz & Asphaug write f = min(Y^2/(3 J2), 1), i.e. they cap sqrt(3 J2): their Y is
 //   sqrt(3) times ours for the same material.
 // Parameters: G shear modulus [Pa], Y0 yield strength [Pa], u_melt melt energy [J/kg]
@@ -28,23 +28,23 @@
 // the kernel's inflection point. A small repulsive stress that acts only on tensile
 // principal directions holds them apart:
 //   in the principal frame of sigma_i (SelfAdjointEigenSolver):
-//     R'_aa = -epsilon sigma'_aa / rho_i^2  where sigma'_aa > 0 (tension), else 0       (7)
+//     R'_aa = -epsilon sigma'_aa / rho_i^2  where sigma'_aa > 0 (tension), else 0       (S7)
 //   R_i = Q R' Q^T, rotated back;
 //   momentum  dv_i/dt += sum_j m_j f_ij^n (R_i + R_j) . grad_i W_ij,
-//             f_ij = W(r_ij, hbar) / W(dp, hbar), dp the initial particle spacing          (8)
-//   energy    du_i/dt -= sum_j m_j f_ij^n (v_i - v_j) . R_i grad_i W_ij                 (9)
-// (9) is not in Gray et al.: it books the work of (8) as heat, so that total energy stays
-// conserved exactly (as for eq. 9-11 of hydro.hpp) and its drift remains a check. f^n
+//             f_ij = W(r_ij, hbar) / W(dp, hbar), dp the initial particle spacing          (S8)
+//   energy    du_i/dt -= sum_j m_j f_ij^n (v_i - v_j) . R_i grad_i W_ij                 (S9)
+// (S9) is not in Gray et al.: it books the work of (S8) as heat, so that total energy stays
+// conserved exactly (as for eqs. H9-H11 of hydro.hpp) and its drift remains a check. f^n
 // is largest for close pairs (f = 1 at r = dp) and falls fast beyond: the repulsion acts
 // at the clumping scale only.
-//   central form (the default of the problems): only the part of (8) along r_ij,
-//     dv_i/dt += sum_j m_j f_ij^n (e.R_i.e + e.R_j.e) grad_i W_ij,  e = r_ij/|r_ij|       (10)
+//   central form (the default of the problems): only the part of (S8) along r_ij,
+//     dv_i/dt += sum_j m_j f_ij^n (e.R_i.e + e.R_j.e) grad_i W_ij,  e = r_ij/|r_ij|       (S10)
 //     du_i/dt -= (1/2) sum_j m_j f_ij^n (e.R_i.e + e.R_j.e) (v_i - v_j) . grad_i W_ij
 //     (the work shared equally by the pair, as for the viscosity).
-//   Clumping is a radial attraction of a pair, which (10) opposes just as (8) does; the
-//   tangential rest of (8) exerts a torque, so (8) does not conserve angular momentum
-//   (a glancing ring collision: 4e-4 of its scale) and (10) does (3e-16, with the
-//   corrected gradient of hydro.hpp eq. 12).
+//   Clumping is a radial attraction of a pair, which (S10) opposes just as (S8) does; the
+//   tangential rest of (S8) exerts a torque, so (S8) does not conserve angular momentum
+//   (a glancing ring collision: 4e-4 of its scale) and (S10) does (3e-16, with the
+//   corrected gradient of hydro.hpp eq. H12).
 // Parameters: epsilon [1] (0.3 in 2-D), n [1] (4), dp [m], central (bool).
 #pragma once
 
@@ -62,15 +62,15 @@ struct ArtificialStress {
     double epsilon = 0.0;   // strength [1]; 0 = off
     double n = 4.0;         // exponent of f_ij [1]
     double spacing = 0.0;   // initial particle spacing dp [m], set by the problem
-    bool central = false;   // eq. (10): only the part along r_ij
+    bool central = false;   // eq. (S10): only the part along r_ij
     bool on() const { return epsilon > 0.0; }
 };
 
 struct StrengthParameters {
-    double G = 0.0;                                          // shear modulus [Pa]
+    double shear_modulus = 0.0;                              // G [Pa]
     double Y0 = std::numeric_limits<double>::infinity();     // yield strength [Pa]
     double u_melt = std::numeric_limits<double>::infinity(); // melt energy [J/kg]
-    ArtificialStress artificial_stress;                      // eqs. (7)-(9); off by default
+    ArtificialStress artificial_stress;                      // eqs. (S7)-(S9); off by default
 };
 
 // A D x D velocity gradient in the upper-left block of a 3 x 3 one.
@@ -81,17 +81,17 @@ Tensor3 embed(const Mat<D>& grad_v) {
     return g;
 }
 
-inline Tensor3 strain_rate(const Tensor3& grad_v) { return 0.5 * (grad_v + grad_v.transpose()); }  // (1)
-inline Tensor3 rotation_rate(const Tensor3& grad_v) { return 0.5 * (grad_v - grad_v.transpose()); } // (2)
+inline Tensor3 strain_rate(const Tensor3& grad_v) { return 0.5 * (grad_v + grad_v.transpose()); }  // (S1)
+inline Tensor3 rotation_rate(const Tensor3& grad_v) { return 0.5 * (grad_v - grad_v.transpose()); } // (S2)
 
-// (3): dS/dt from Hooke's law for the deviator and the Jaumann rotation terms.
+// (S3): dS/dt from Hooke's law for the deviator and the Jaumann rotation terms.
 inline Tensor3 deviatoric_stress_rate(const Tensor3& S, const Tensor3& grad_v, double G) {
     const Tensor3 eps = strain_rate(grad_v), omega = rotation_rate(grad_v);
     const Tensor3 deviator = eps - eps.trace() / 3.0 * Tensor3::Identity();
     return 2.0 * G * deviator + omega * S + S * omega.transpose();
 }
 
-// (4): specific work rate of the deviatoric stress [W/kg].
+// (S4): specific work rate of the deviatoric stress [W/kg].
 inline double deviatoric_work_rate(const Tensor3& S, const Tensor3& grad_v, double rho) {
     return (S.array() * strain_rate(grad_v).array()).sum() / rho;
 }
@@ -99,13 +99,13 @@ inline double deviatoric_work_rate(const Tensor3& S, const Tensor3& grad_v, doub
 // J2 = S:S/2, the second invariant of the deviator.
 inline double second_invariant(const Tensor3& S) { return 0.5 * S.squaredNorm(); }
 
-// (6): von Mises strength with melt softening.
+// (S6): von Mises strength with melt softening.
 inline double von_mises_yield_strength(const StrengthParameters& m, double u) {
     if (!(u < m.u_melt)) return 0.0;
     return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);
 }
 
-// (5): scales S onto the yield surface sqrt(J2) = Y if it lies outside; inside, S is
+// (S5): scales S onto the yield surface sqrt(J2) = Y if it lies outside; inside, S is
 // returned as it is. Returns the factor applied (1 inside).
 inline double limit_to_yield_surface(Tensor3& S, double Y) {
     const double measure = std::sqrt(second_invariant(S));
@@ -115,7 +115,7 @@ inline double limit_to_yield_surface(Tensor3& S, double Y) {
     return f;
 }
 
-// (5) and (6) for every particle of a container with fields S and u.
+// (S5) and (S6) for every particle of a container with fields S and u.
 template <class Particles>
 void limit_stresses(Particles& p, const StrengthParameters& m) {
     for (std::size_t i = 0; i < p.S.size(); ++i) {
@@ -123,7 +123,7 @@ void limit_stresses(Particles& p, const StrengthParameters& m) {
     }
 }
 
-// (7): the artificial stress R of a particle with in-plane stress sigma (D x D block).
+// (S7): the artificial stress R of a particle with in-plane stress sigma (D x D block).
 template <int D>
 Mat<D> artificial_stress(const Mat<D>& sigma, double rho, double epsilon) {
     if constexpr (D == 1) {

@@ -6,7 +6,8 @@
 # Usage: bash tests/mutants.sh [NAME ...]   (default: every mutant below)
 # Each mutant: a copy of the tracked files in a temporary directory, one exact text
 # replacement (which must match exactly once, so a mutant cannot rot into a no-op),
-# `make build/tests` plus the problem binaries, and the tests with --gtest_fail_fast.
+# the unit tests (--gtest_fail_fast), and only if they all pass, the problem binaries and
+# the problem tests.
 # Prints one line per mutant (killed / SURVIVED, with the first failing test) and a summary
 # "mutants: N passed, M failed" (passed = killed); exits 1 if any survived.
 set -uo pipefail
@@ -21,11 +22,11 @@ tillotson_alpha_beta_swapped|src/eos.hpp|"const double decay_alpha = std::exp(-m
 shear_modulus_scaled|src/strength.hpp|"return 2.0 * G * deviator"|"return 2.0 * (0.8 * G) * deviator"
 von_mises_no_melt|src/strength.hpp|"return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);"|"return m.Y0;"
 collins_no_melt|src/friction.hpp|"return Y * std::max(0.0, 1.0 - u / u_melt);"|"return Y;"
-collins_no_internal_friction|src/friction.hpp|"Y = std::isinf(f.Y_M) ? f.Y0 + f.mu_i * P"|"Y = std::isinf(f.Y_M) ? f.Y0 + 0.0 * P"
+collins_no_internal_friction|src/friction.hpp|"Y = std::isinf(f.Y_M) ? f.cohesion + f.mu_i * P"|"Y = std::isinf(f.Y_M) ? f.cohesion + 0.0 * P"
 damaged_tension_kept|src/friction.hpp|"return P < 0.0 ? (1.0 - damage) * P : P;"|"return P;"
 work_term_sign|src/strength.hpp|"return (S.array() * strain_rate(grad_v).array()).sum() / rho;"|"return -(S.array() * strain_rate(grad_v).array()).sum() / rho;"
 tree_monopole_only|src/gravity.hpp|"if (!o.quadrupole) return;"|"return;"
-continuity_sign|src/hydro.hpp|"out.drho_i = v_dot_grad;                                          // (1), per m_j"|"out.drho_i = -v_dot_grad;"
+continuity_sign|src/hydro.hpp|"out.drho_i = v_dot_grad;                                          // (H1), per m_j"|"out.drho_i = -v_dot_grad;"
 viscous_heat_doubled|src/hydro.hpp|"out.du_i = (pr2_i + 0.5 * Pi) * v_dot_grad;"|"out.du_i = (pr2_i + Pi) * v_dot_grad;"
 viscosity_no_quadratic|src/hydro.hpp|"return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;"|"return (-opt.alpha * cbar * mu) * denominator * inverse;"
 normalisation_inverted|src/hydro.hpp|"const double c = sum > 0.0 ? D / sum : 1.0;"|"const double c = sum > 0.0 ? sum / D : 1.0;"
@@ -68,15 +69,25 @@ PY
         survived=$((survived + 1)); failed_names+=("$name"); continue
     fi
     mkdir -p "$copy/build" && cp "$root/build/.deps-ok" "$copy/build/" 2>/dev/null
-    if ! (cd "$copy" && make -s build/tests all > build.log 2>&1); then
+    # the unit tests first (seconds, one binary to build), then, only if they all pass,
+    # the problem binaries and the problem runs (minutes)
+    if ! (cd "$copy" && make -s build/tests > build.log 2>&1); then
         echo "mutant $name: killed (does not compile)"; killed=$((killed + 1)); rm -rf "$copy"; continue
     fi
-    if (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast > test.log 2>&1); then
+    verdict=survived
+    if ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter='-Problems.*' > test.log 2>&1); then
+        verdict=killed
+    elif ! (cd "$copy" && make -s all >> build.log 2>&1); then
+        verdict=killed
+    elif ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter='Problems.*' >> test.log 2>&1); then
+        verdict=killed
+    fi
+    if [ $verdict = survived ]; then
         echo "mutant $name: SURVIVED (every test passed)"
         survived=$((survived + 1)); failed_names+=("$name")
     else
         first=$(grep -m1 '^\[  FAILED  \]' "$copy/test.log" | sed 's/\[  FAILED  \] //')
-        echo "mutant $name: killed by $first"
+        echo "mutant $name: killed by ${first:-a build failure}"
         killed=$((killed + 1))
     fi
     rm -rf "$copy"

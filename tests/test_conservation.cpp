@@ -94,7 +94,7 @@ Drift run_cloud(double dt, int steps, bool normalised) {
         search.build(p.x, p.h, box);
         compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, hydro);
     };
-    if (normalised) rates();  // warm-up: gathers c_i of eq. (8) for the first evaluation
+    if (normalised) rates();  // warm-up: gathers c_i of hydro.hpp eq. H6 for the first evaluation
     return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::total);
 }
 
@@ -138,8 +138,8 @@ struct SolidScene : Scene<D, Murnaghan> {
 };
 
 struct SolidOptions {
-    bool corrected = false;           // hydro.hpp eq. (12)
-    double stress_epsilon = 0.0;      // artificial stress (strength.hpp eqs. 7-10)
+    bool corrected = false;           // hydro.hpp eq. H12
+    double stress_epsilon = 0.0;      // artificial stress (strength.hpp eqs. S7-S10)
     bool central = true;
     bool lattice = false;  // perturbed lattice (every K well-conditioned) instead of random points
 };
@@ -195,7 +195,7 @@ void check_solid_conservation() {
     const Drift coarse = run_solid_cloud<D>(T / 50, 50, l_coarse);
     const Drift fine = run_solid_cloud<D>(T / 100, 100, l_fine);
     EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
-    // Energy relative to the kinetic energy: the work term (11) must balance the stress force (9).
+    // Energy relative to the kinetic energy: the work term (H11) must balance the stress force (H9).
     EXPECT_LT(coarse.energy, 1e-2) << "D=" << D;
     EXPECT_GT(coarse.energy / fine.energy, 3.0)
         << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
@@ -209,10 +209,10 @@ void check_solid_conservation() {
 TEST(Conservation, SolidCloud2DWithStrength) { check_solid_conservation<2>(); }
 TEST(Conservation, SolidCloud3DWithStrength) { check_solid_conservation<3>(); }
 
-// With the corrected gradient (hydro.hpp eq. 12) the torque of every particle's stress
+// With the corrected gradient (hydro.hpp eq. H12) the torque of every particle's stress
 // vanishes (eps : sigma_i L_i K_i = eps : sigma_i = 0), so angular momentum is conserved
-// to round-off, as momentum is; so it is with the central artificial stress (eq. 10),
-// and not with Gray's form (eq. 8), which is the negative control. On a perturbed lattice:
+// to round-off, as momentum is; so it is with the central artificial stress (strength.hpp eq. S10),
+// and not with Gray's form (eq. S8), which is the negative control. On a perturbed lattice:
 // in a random cloud some particles have too few neighbours for an invertible K, fall back
 // to L = I, and their torque is not cancelled (drift ~5e-4 there).
 template <int D>

@@ -102,11 +102,17 @@ TEST(Tillotson, MatchesIndependentValuesInEveryRegion) {
     EXPECT_GT(rows["hot_expanded"], 0);
 }
 
+// Where the formula's c^2 is negative (strongly expanded and cold) the floor c_min is what
+// the EOS returns; where c^2 > c_min^2 the floor leaves c alone.
 TEST(Tillotson, SoundSpeedFloorInTension) {
     const Tillotson eos(tillotson_material("basalt"));
-    const double rho = 0.5 * eos.material().rho0;  // strongly expanded and cold: c^2 < 0 formula
-    EXPECT_GE(eos.sound_speed(rho, 0.0), eos.cs_min());
-    EXPECT_TRUE(std::isfinite(eos.sound_speed(rho, 0.0)));
+    const double rho0 = eos.material().rho0;
+    ASSERT_LT(eos.sound_speed_squared_unfloored(0.5 * rho0, 0.0), 0.0);
+    EXPECT_EQ(eos.sound_speed(0.5 * rho0, 0.0), eos.cs_min());
+    EXPECT_DOUBLE_EQ(eos.cs_min(), 0.01 * std::sqrt(eos.material().A / rho0));
+    const double c2 = eos.sound_speed_squared_unfloored(rho0, 1e6);
+    ASSERT_GT(c2, eos.cs_min() * eos.cs_min());
+    EXPECT_DOUBLE_EQ(eos.sound_speed(rho0, 1e6), std::sqrt(c2));
 }
 
 TEST(Tillotson, MaterialTableMatchesReferenceFile) {

@@ -16,7 +16,7 @@ const double inf = std::numeric_limits<double>::infinity();
 
 FrictionParameters rock() {
     FrictionParameters f;
-    f.Y0 = 1e7;    // [Pa]
+    f.cohesion = 1e7;    // [Pa]
     f.Y_M = 3.5e9; // [Pa]
     f.mu_i = 1.5;
     f.mu_d = 0.6;
@@ -33,6 +33,11 @@ TEST(Friction, IntactStrengthByHand) {
     // tension: linear down to zero at P = -Y0/mu_i, then zero
     EXPECT_DOUBLE_EQ(intact_yield_strength(f, -4e6, 0.0, inf), 1e7 - 6e6);
     EXPECT_DOUBLE_EQ(intact_yield_strength(f, -1e7, 0.0, inf), 0.0);
+    FrictionParameters constant = f;  // miluphcuda's choice: Y_i = Y0 in tension
+    constant.tension = IntactTension::constant;
+    EXPECT_DOUBLE_EQ(intact_yield_strength(constant, -4e6, 0.0, inf), 1e7);
+    EXPECT_DOUBLE_EQ(intact_yield_strength(constant, -1e9, 0.0, inf), 1e7);
+    EXPECT_DOUBLE_EQ(intact_yield_strength(constant, -1e9, 2.5e5, 1e6), 0.75e7);
     // melt softening
     EXPECT_DOUBLE_EQ(intact_yield_strength(f, 0.0, 2.5e5, 1e6), 0.75e7);
     EXPECT_DOUBLE_EQ(intact_yield_strength(f, 0.0, 2e6, 1e6), 0.0);

@@ -43,16 +43,72 @@ TEST(Problems, SodPlanarTubeIn2DAnd3D) {
     EXPECT_LT(three.value("L1_rho"), 5e-2);
 }
 
-// Two thresholds (as for Sod): the error at the finer resolution, and that it falls.
-// Measured: R_err = +5.9% at 96^2, +2.9% at 192^2 (first order: the shell runs ~h ahead).
+// Two thresholds (as for Sod): the error at the finer resolution, and that it falls
+// (first order: the shell runs ~h ahead). Measured values: README table, make bench.
 TEST(Problems, SedovShockRadiusWithinThreePercentAndConverging) {
     const auto coarse = run_ok("sedov", "dim=2 N=96 t_end=0.09 out=" + fresh_dir("sedov96"));
     const auto fine = run_ok("sedov", "dim=2 N=192 t_end=0.09 out=" + fresh_dir("sedov192"));
     EXPECT_LT(std::abs(fine.value("R_err")), 0.03)
         << "R_mass " << fine.value("R_mass") << " exact " << fine.value("R_exact");
-    EXPECT_LT(std::abs(fine.value("R_err")), 0.7 * std::abs(coarse.value("R_err")));
-    EXPECT_LT(fine.value("L1_rho"), 0.7 * coarse.value("L1_rho"));
+    EXPECT_LT(std::abs(fine.value("R_err")), 0.5 * std::abs(coarse.value("R_err")));
+    EXPECT_LT(fine.value("L1_rho"), 0.5 * coarse.value("L1_rho"));
     EXPECT_NEAR(fine.value("R_exact"), 1.1537870875 * std::sqrt(0.09), 1e-6);
+}
+
+// The blast at gamma = 1.4 (a thinner shell, compression 6): the default tuned on 5/3 must
+// hold here too. R = 1.0040 sqrt(t) (tests/reference/08b_sedov_constants.dat).
+TEST(Problems, SedovAtGammaOnePointFourConverges) {
+    const std::string args = "dim=2 t_end=0.09 gamma=1.4 out=";
+    const auto coarse = run_ok("sedov", "N=96 " + args + fresh_dir("sedov14-96"));
+    const auto fine = run_ok("sedov", "N=192 " + args + fresh_dir("sedov14-192"));
+    EXPECT_NEAR(fine.value("R_exact"), 1.0040216061 * std::sqrt(0.09), 1e-6);
+    EXPECT_LT(std::abs(fine.value("R_err")), 0.06);
+    EXPECT_LT(std::abs(fine.value("R_err")), 0.75 * std::abs(coarse.value("R_err")));
+    EXPECT_LT(fine.value("L1_rho"), 0.8 * coarse.value("L1_rho"));
+}
+
+// 3-D: the all-particle L1 and the shock radius at 32^3 (energy in the 8 central particles).
+TEST(Problems, SedovThreeDimensional) {
+    const auto r = run_ok("sedov", "N=32 out=" + fresh_dir("sedov3d"));
+    EXPECT_LT(r.value("L1_rho_particles"), 0.2);
+    EXPECT_LT(std::abs(r.value("R_err")), 0.05);
+    EXPECT_GT(r.value("R_err"), 0.0);  // the shell runs ahead, it does not lag
+}
+
+// A strong planar shock (Toro 1997 test 3: pressure ratio 1e5, one lattice): first order
+// in the velocity with the normalised gradient (the plain gradient does not converge here).
+TEST(Problems, StrongPlanarShockConverges) {
+    const std::string args = "p_left=1000 p_right=0.01 rho_right=1 spacing_ratio=1 t_end=0.012 dt_out=0.012 out=";
+    const auto coarse = run_ok("sod", "N=400 " + args + fresh_dir("strong400"));
+    const auto fine = run_ok("sod", "N=1600 " + args + fresh_dir("strong1600"));
+    const double order = std::log(coarse.value("L1_v") / fine.value("L1_v")) / std::log(4.0);
+    EXPECT_GT(order, 0.7) << coarse.value("L1_v") << " -> " << fine.value("L1_v");
+    EXPECT_LT(fine.value("L1_v"), 0.06);  // of u* = 19.6
+    EXPECT_LT(fine.value("L1_P"), 6.0);   // of p* = 461
+}
+
+// The Noh implosion (2-D): the shocked density 16 and the shock radius t/3. The normalised
+// gradient over-compresses here, and more at higher resolution (lecture note 01 sec. 1.6):
+// this bound holds the present bias, it does not bless it.
+TEST(Problems, NohImplosion) {
+    const auto r = run_ok("noh", "N=50 out=" + fresh_dir("noh"));
+    EXPECT_NEAR(r.value("rho_err"), 0.0, 0.06);
+    EXPECT_NEAR(r.value("R_err"), 0.0, 0.08);
+}
+
+// A planar impact with Tillotson and strength (basalt on basalt at 4 km/s, and iron at
+// 3 km/s): the shocked state against the Rankine-Hugoniot jump conditions (hugoniot.hpp).
+// The deviatoric stress at yield is ~3% of sigma_xx here (melt-softened), so the bound on
+// sigma_err also checks the yield strength.
+TEST(Problems, FlyerPlateMatchesTheJumpConditions) {
+    for (const std::string args : {"", "material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000"}) {
+        const auto r = run_ok("flyer", args + " out=" + fresh_dir("flyer"));
+        EXPECT_LT(std::abs(r.value("rho_err")), 0.01) << args;
+        EXPECT_LT(std::abs(r.value("P_err")), 0.015) << args;
+        EXPECT_LT(std::abs(r.value("sigma_err")), 0.015) << args;
+        EXPECT_LT(std::abs(r.value("U_err")), 0.03) << args;
+        EXPECT_LT(std::abs(r.value("energy_drift")), 1e-4) << args;
+    }
 }
 
 // Each bad input: non-zero exit, a message that names the problem, no output directory.
@@ -97,7 +153,7 @@ TEST(Problems, RingsConserveMomentumAngularMomentumAndEnergy) {
                                             fresh_dir("rings-conserve"));
     EXPECT_LT(r.value("momentum_drift"), 1e-13);
     EXPECT_LT(r.value("angular_drift"), 1e-13);
-    EXPECT_LT(std::abs(r.value("energy_drift")), 1e-2);
+    EXPECT_LT(std::abs(r.value("energy_drift")), 2e-5);
 }
 
 // Through contact and rebound at dx = 1.5 mm: with artificial stress the rings come back
@@ -169,7 +225,7 @@ TEST(Problems, GranularHeapRestsWithFrictionAndSpreadsWithout) {
     const auto fluid = run_ok("cliff", args + fresh_dir("heap-fluid") + " mu_d=0");
     EXPECT_LT(rest.value("max_speed_over_sqrt_gH"), 1e-2);
     EXPECT_LT(std::abs(rest.value("height_change_over_H0")), 1e-3);
-    EXPECT_LT(std::abs(rest.value("spread_over_L0")), 0.05);
+    EXPECT_LT(std::abs(rest.value("spread_over_L0")), 5e-3);
     EXPECT_GT(fluid.value("spread_over_L0"), 0.3);
     EXPECT_LT(std::abs(rest.value("energy_drift")), 1e-3);
 }
@@ -181,8 +237,8 @@ TEST(Problems, SteepHeapSettlesNearTheFrictionAngle) {
     const std::string args = "shape=heap a=0.4 n=10 slope=35 out=";
     const auto slumps = run_ok("cliff", args + fresh_dir("heap-steep"));
     const auto holds = run_ok("cliff", args + fresh_dir("heap-rough") + " mu_d=0.7");
-    EXPECT_GT(slumps.value("flank_slope_deg"), 0.6 * slumps.value("repose_deg"));
-    EXPECT_LT(slumps.value("flank_slope_deg"), 1.05 * slumps.value("repose_deg"));
+    EXPECT_GT(slumps.value("flank_slope_deg"), 0.72 * slumps.value("repose_deg"));
+    EXPECT_LT(slumps.value("flank_slope_deg"), 0.96 * slumps.value("repose_deg"));
     EXPECT_NEAR(holds.value("flank_slope_deg"), 35.0, 2.0);
     EXPECT_LT(slumps.value("max_speed_over_sqrt_gH"), 2e-2);
 }
@@ -211,12 +267,11 @@ TEST(Problems, CollapseConservesEnergyToTheIntegratorsAccuracy) {
                 coarse.value("energy_drift_max"), fine.value("energy_drift_max"));
     EXPECT_LT(coarse.value("energy_drift_max"), 2e-3);
     EXPECT_GT(coarse.value("energy_drift_max") / fine.value("energy_drift_max"), 3.0);
-    EXPECT_NEAR(coarse.value("E_int0"), 0.05, 1e-12);
 }
 
 // The static sphere: the tree at theta = 0.5 with quadrupoles against direct summation.
 TEST(Problems, GravityTreeErrorAtThetaHalf) {
     const auto r = run_ok("gravity", "N=3000 thetas=0.5 out=" + fresh_dir("gravity"));
-    EXPECT_LT(r.value("tree_err_theta05"), 2e-3);
-    EXPECT_LT(r.value("a_err_analytic"), 0.2);  // Poisson noise of 3000 random points
+    EXPECT_LT(r.value("tree_err_theta05"), 1.5e-3);
+    EXPECT_LT(r.value("a_err_analytic"), 0.13);  // Poisson noise of 3000 random points (seeds 1-4: 0.096-0.109)
 }

@@ -119,7 +119,7 @@ TEST(Strength, ShearWorkHeatsTheSolid) {
     EXPECT_GT(deviatoric_work_rate(Sc, compress, 1000.0), 0.0);
 }
 
-// Artificial stress (strength.hpp eq. 7): zero under compression, -eps sigma/rho^2 along
+// Artificial stress (strength.hpp eq. S7): zero under compression, -eps sigma/rho^2 along
 // the tensile principal direction, turned with the stress.
 TEST(Strength, ArtificialStressActsOnTensilePrincipalDirectionsOnly) {
     const double rho = 2.0, eps = 0.3;
@@ -133,7 +133,7 @@ TEST(Strength, ArtificialStressActsOnTensilePrincipalDirectionsOnly) {
     EXPECT_NEAR(artificial_stress<3>(sigma3, 1.0, eps).trace(), -eps * 3.0, 1e-14);
 }
 
-// The corrected gradient (hydro.hpp eq. 12) is exact for a linear velocity field at every
+// The corrected gradient (hydro.hpp eq. H12) is exact for a linear velocity field at every
 // particle of a block, edges and corners included: drho/dt = -rho tr(A) and, with S = 0,
 // dS/dt = 2 G dev(sym A). The plain gradient misses up to half of it at the surface.
 struct BlockScene : Scene<2, Murnaghan> {

@@ -1,0 +1,17 @@
+# plots/noh.gp -- Noh implosion: particle densities and radial velocities against the exact
+# solution. Usage: gnuplot -e "dir='output/noh'" plots/noh.gp
+if (!exists("dir")) dir = 'output/noh'
+if (!exists("png")) png = 'plots/noh.png'
+set terminal pngcairo size 1200,500 font ",11"
+set output png
+set multiplot layout 1,2 title "Noh implosion: SPH particles (points) and exact solution (line)"
+set xlabel "r"
+set key top right
+set ylabel "density"
+plot dir.'/profile.dat' u 1:2 w p pt 7 ps 0.2 lc rgb "#1f77b4" t "SPH", \
+     dir.'/profile.dat' u 1:5 smooth unique w l lw 2 lc rgb "black" t "exact"
+set ylabel "radial velocity"
+set key bottom right
+plot dir.'/profile.dat' u 1:3 w p pt 7 ps 0.2 lc rgb "#1f77b4" t "SPH", \
+     dir.'/profile.dat' u 1:($1 < 0.2 ? 0 : -1) smooth unique w l lw 2 lc rgb "black" t "exact (t = 0.6)"
+unset multiplot

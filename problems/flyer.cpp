@@ -1,0 +1,111 @@
+// flyer.cpp -- a planar impact (flyer plate) of basalt on basalt in uniaxial strain (1-D):
+// the shocked state against the Rankine-Hugoniot jump conditions with the Tillotson EOS
+// and von Mises strength (src/hugoniot.hpp).
+//
+// What it shows: the Tillotson EOS, the deviatoric stress and its melt softening together
+// in a strong shock whose answer is known; the first check of an impact.
+// Run:      make flyer                         (v = 4 km/s, 400 particles per plate)
+//           make flyer ARGS='v_impact=6000 Y=0'
+// Set-up:   two plates of thickness L = 1 cm meet at x = 0, in the centre-of-mass frame:
+//           the flyer (x < 0) moves at +v/2, the target at -v/2. basalt_BA99 (Tillotson,
+//           tests/reference/04_tillotson_eos_SI.dat); G = 22.7 GPa, Y = 3.5 GPa and
+//           u_melt = 3.4 MJ/kg (tests/reference/04_strength_fracture_SI.dat). Y is the
+//           published von Mises stress sqrt(3 J2); this code caps sqrt(J2) (strength.hpp),
+//           so it uses Y/sqrt(3) = 2.02 GPa. Open ends; the run ends at 0.6 L/U, before the
+//           shocks reach the free back surfaces.
+// Exact:    the shocked material is at rest with u = (v/2)^2/2 and -sigma_xx = rho0 U v/2
+//           (hugoniot.hpp; printed as rho_exact, P_exact, U_exact). The shock must be
+//           overdriven (U > c_L: no elastic precursor runs ahead), else the input is refused.
+// Measured: the median rho, P and sigma_xx of the particles between 0.2 and 0.8 of the way
+//           from the contact to the shock front (the contact itself is spoiled by the
+//           start-up heating), and the shock speed U from the front (where |v| falls through
+//           v/4), against the jump conditions: rho_err, P_err, sigma_err, U_err.
+// Output:   output/flyer/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
+#include <cmath>
+#include <vector>
+
+#include "compare.hpp"
+#include "eos.hpp"
+#include "hugoniot.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace shatter;
+
+// --- 1. parameters --------------------------------------------------------------
+Parameters flyer_parameters() {
+    Parameters par("flyer");
+    par.add_int("N", 400, "-", "particles per plate", between(20, 100000));
+    par.add_real("L", 0.01, "m", "plate thickness", positive());
+    par.add_real("v_impact", 4000.0, "m/s", "impact speed (flyer against target)", between(1000.0, 20000.0));
+    par.add_choice("material", "basalt_BA99", tillotson_material_names(), "Tillotson material of both plates");
+    par.add_real("G", 2.27e10, "Pa", "shear modulus", positive());
+    par.add_real("Y", 3.5e9, "Pa", "von Mises yield stress sqrt(3 J2) as published (0: a fluid)", at_least(0.0));
+    par.add_real("u_melt", 3.4e6, "J/kg", "melt energy of the softening Y (1 - u/u_melt)", positive());
+    par.add_real("run_to", 0.6, "L/U", "end time in units of the shock's transit time L/U", between(0.1, 0.9));
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/flyer", .gradient = "standard"});
+    return par;
+}
+
+// --- 2. scene: a 1-D solid with strength, Tillotson EOS -------------------------------
+struct FlyerScene : Scene<1, Tillotson> {
+    static constexpr bool strength = true;
+};
+
+int flyer(const Parameters& par) {
+    const Tillotson eos(tillotson_material(par.text("material")));
+    const double rho0 = eos.material().rho0, L = par.real("L"), u_p = 0.5 * par.real("v_impact");
+    const long N = par.integer("N");
+    const double dx = L / static_cast<double>(N);
+    RunOptions opt = read_run_options(par, "flyer");
+    if (par.given("t_end") || par.given("dt_out")) throw InputError("flyer: set the end time with run_to (in L/U)");
+    // The published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3).
+    opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
+    const ShockedState exact = hugoniot_state(eos, rho0, u_p, opt.strength);
+    const double c_L = longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0);
+    if (!(exact.U > c_L)) {
+        throw InputError("flyer: at this speed the shock (U = " + std::to_string(exact.U) + " m/s) is slower than "
+                         "the elastic precursor (c_L = " + std::to_string(c_L) + " m/s); use a larger v_impact");
+    }
+    opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U;
+    auto p = uniform_particles<FlyerScene>(cubic_lattice<1>(-L, 2 * N, dx), dx, rho0, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
+
+    // --- 3. run ----------------------------------------------------------------------
+    const RunStats stats = run(p, Box<1>(), eos, opt, par);
+
+    // --- 4. compare with the jump conditions ---------------------------------------------
+    const double front = (exact.U - u_p) * opt.t_end;  // the shock fronts at +-front
+    double front_measured = 0.0;
+    std::vector<double> rho, P, sigma;
+    AtomicFile profile(opt.out + "/profile.dat");
+    profile.stream() << "# flyer at t = " << opt.t_end << " s; jump conditions: rho = " << exact.rho
+                     << ", P = " << exact.P << ", sigma_xx = " << exact.sigma_xx << ", U = " << exact.U << "\n"
+                     << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "sigma_xx [Pa]", "u [J/kg]"});
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double x = p.x[i][0], s_xx = -p.P[i] + p.S[i](0, 0);
+        if (std::abs(p.v[i][0]) < 0.25 * u_p) front_measured = std::max(front_measured, std::abs(x));
+        if (std::abs(x) > 0.2 * front && std::abs(x) < 0.8 * front) {
+            rho.push_back(p.rho[i]), P.push_back(p.P[i]), sigma.push_back(s_xx);
+        }
+        profile.stream() << x << ' ' << p.v[i][0] << ' ' << p.rho[i] << ' ' << p.P[i] << ' ' << s_xx << ' '
+                         << p.u[i] << '\n';
+    }
+    profile.commit();
+    const double U_measured = front_measured / opt.t_end + u_p;
+    print_result(opt, stats,
+                 {{"rho", median(rho)}, {"rho_exact", exact.rho}, {"rho_err", median(rho) / exact.rho - 1.0},
+                  {"P", median(P)}, {"P_exact", exact.P}, {"P_err", median(P) / exact.P - 1.0},
+                  {"sigma_err", median(sigma) / exact.sigma_xx - 1.0}, {"U", U_measured}, {"U_exact", exact.U},
+                  {"U_err", U_measured / exact.U - 1.0},
+                  {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.total()}},
+                 {{"material", par.text("material")}});
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return guarded_main("flyer", [&] {
+        Parameters par = flyer_parameters();
+        if (par.parse(argc, argv)) flyer(par);
+    });
+}

@@ -1,0 +1,168 @@
+// tests/test_core.cpp -- the core that new modules plug into: the field declarations of
+// particles.hpp (what a scene allocates, so that physics left off costs no memory; the
+// snapshot columns; the check of the initial state), the signal speed of a solid in the
+// Courant step, and rates that do not depend on the order of the particles.
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "diagnostics.hpp"
+#include "eos.hpp"
+#include "hydro.hpp"
+#include "integrator.hpp"
+#include "kernels.hpp"
+#include "simulation.hpp"
+
+using namespace shatter;
+
+namespace {
+struct Solid2 : Scene<2, Murnaghan> {
+    static constexpr bool strength = true;
+};
+struct Granular2 : Scene<2, Murnaghan> {
+    static constexpr bool strength = true;
+    static constexpr bool friction = true;
+};
+struct Gravitating3 : Scene<3, IdealGas> {
+    static constexpr GravityModel gravity = GravityModel::tree;
+};
+}  // namespace
+
+// Bytes per particle, counted by hand from the declarations: a field of physics that a
+// scene leaves off must cost nothing. 3-D gas: id (8), x, v, dv_dt (3 x 24), m, rho,
+// drho_dt, u, du_dt, h, P, cs, mu_max (9 x 8) = 152; the normalised gradient adds c_i (8),
+// an evolved h its rate (8), the Balsara switch its factor (8).
+TEST(Fields, AScenePaysOnlyForWhatItUses) {
+    Particles<Scene<3, IdealGas>> gas;
+    gas.resize(10);
+    EXPECT_EQ(gas.bytes_per_particle(), 152.0);
+    EXPECT_TRUE(gas.S.empty() && gas.damage.empty() && gas.phi.empty() && gas.c_signal.empty());
+    EXPECT_TRUE(gas.dh_dt.empty() && gas.grad_norm.empty() && gas.balsara.empty());
+    gas.configure({.grad_norm = true});
+    EXPECT_EQ(gas.bytes_per_particle(), 160.0);
+    gas.configure({.balsara = true, .grad_norm = true, .evolve_h = true});
+    EXPECT_EQ(gas.bytes_per_particle(), 176.0);
+    gas.configure({});  // and off again: the option fields are freed
+    EXPECT_EQ(gas.bytes_per_particle(), 152.0);
+    // 2-D solid: 8 + 3 x 16 + 9 x 8 = 128, with S and dS_dt (2 x 72) and c_signal (8) = 280
+    Particles<Solid2> solid;
+    solid.resize(10);
+    EXPECT_EQ(solid.bytes_per_particle(), 280.0);
+    Particles<Granular2> granular;  // + damage
+    granular.resize(10);
+    EXPECT_EQ(granular.bytes_per_particle(), 288.0);
+    Particles<Gravitating3> self_gravitating;  // + phi
+    self_gravitating.resize(10);
+    EXPECT_EQ(self_gravitating.bytes_per_particle(), 160.0);
+}
+
+TEST(Fields, SnapshotColumnsFollowTheDeclarations) {
+    Particles<Scene<1, IdealGas>> gas;
+    gas.resize(2);
+    const std::vector<std::string> columns = snapshot_columns(gas);
+    const std::vector<std::string> expected = {"id", "x [m]", "v_x [m/s]", "m [kg]", "rho [kg/m^3]",
+                                               "u [J/kg]", "P [Pa]", "cs [m/s]", "h [m]"};
+    EXPECT_EQ(columns, expected);
+    Particles<Granular2> granular;
+    granular.resize(2);
+    const std::vector<std::string> solid = snapshot_columns(granular);
+    ASSERT_EQ(solid.size(), 11u + 1u + 7u);
+    EXPECT_EQ(solid[11], "damage [1]");
+    EXPECT_EQ(solid[12], "S_xx [Pa]");
+    EXPECT_EQ(solid.back(), "sqrt_J2 [Pa]");
+}
+
+// The initial state is checked against the declared bounds, with the field named.
+TEST(Fields, InitialStateOutsideItsBoundsIsRefusedByName) {
+    Particles<Granular2> p;
+    p.resize(3);
+    for (int i = 0; i < 3; ++i) p.m[i] = p.rho[i] = 1.0;
+    EXPECT_NO_THROW(check_initial_state(p));
+    p.damage[1] = 1.5;
+    try {
+        check_initial_state(p);
+        FAIL() << "damage 1.5 accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("initial damage = 1.5 [1]; allowed: finite, >= 0 and <= 1"),
+                  std::string::npos) << e.what();
+    }
+    p.damage[1] = 0.0;
+    p.rho[2] = 0.0;
+    EXPECT_THROW(check_initial_state(p), InputError);
+    p.rho[2] = 1.0;
+    p.u[0] = std::nan("");
+    EXPECT_THROW(check_initial_state(p), InputError);
+}
+
+// The Courant step of a solid uses the longitudinal speed c_L^2 = K/rho + 4G/(3 rho)
+// (Benz & Asphaug 1994 sec. 2.5): for one particle at rest, dt = C h / (c_L (1 + 1.2 alpha)).
+TEST(Fields, SolidCourantStepUsesTheLongitudinalSpeed) {
+    const double rho0 = 2000.0, K = 8e9, G = 3e9;
+    Particles<Solid2> p;
+    p.resize(1);
+    p.m[0] = 1.0, p.rho[0] = rho0, p.h[0] = 0.01;
+    HydroOptions hydro;
+    hydro.gradient = GradientForm::standard;
+    StrengthParameters strength;
+    strength.shear_modulus = G;
+    compute_hydro_rates<Solid2, CubicSpline<2>>(p, PairList{}, Box<2>(), Murnaghan(rho0, K), hydro, strength);
+    const double c_L = std::sqrt((K + 4.0 * G / 3.0) / rho0);
+    EXPECT_NEAR(p.c_signal[0], c_L, 1e-9 * c_L);
+    EXPECT_NEAR(p.cs[0], std::sqrt(K / rho0), 1e-9 * c_L);  // cs stays the bulk speed
+    StepControl control;
+    const TimeStep step = choose_time_step(p, control, hydro.viscosity);
+    EXPECT_NEAR(step.dt, control.courant * 0.01 / (c_L * (1.0 + 1.2 * hydro.viscosity.alpha)), 1e-15);
+    EXPECT_STREQ(step.limited_by, "courant");
+}
+
+// The rates of a particle are the same, to round-off, whatever the order of the particles
+// (the pair loop's order and the cell sort must not matter): a shuffled copy of a random
+// gas cloud, with the normalised gradient, Balsara and conductivity on.
+TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
+    using Gas = Scene<3, IdealGas>;
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 11);
+    const int n = 800;
+    Particles<Gas> p;
+    p.resize(n);
+    for (int i = 0; i < n; ++i) {
+        for (int d = 0; d < 3; ++d) {
+            p.x[i][d] = gsl_rng_uniform(rng);
+            p.v[i][d] = gsl_rng_uniform(rng) - 0.5;
+        }
+        p.m[i] = (0.5 + gsl_rng_uniform(rng)) / n;
+        p.rho[i] = 0.7 + 0.6 * gsl_rng_uniform(rng);
+        p.u[i] = 0.5 + gsl_rng_uniform(rng);
+        p.h[i] = 1.3 * std::cbrt(1.0 / n) * (0.8 + 0.4 * gsl_rng_uniform(rng));
+    }
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    for (int i = n - 1; i > 0; --i) std::swap(order[i], order[gsl_rng_uniform_int(rng, i + 1)]);
+    gsl_rng_free(rng);
+    Particles<Gas> q = p;
+    q.reorder(order);  // slot k of q holds particle order[k] of p
+    HydroOptions hydro;
+    hydro.viscosity.balsara = true;
+    hydro.viscosity.alpha_u = 1.0;
+    const IdealGas eos(1.4);
+    const auto rates = [&](Particles<Gas>& s) {
+        s.configure({.balsara = true, .grad_norm = true});
+        NeighbourSearch<3> search;
+        search.build(s.x, s.h, Box<3>());
+        compute_hydro_rates<Gas, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);  // c_i
+        compute_hydro_rates<Gas, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);
+    };
+    rates(p);
+    rates(q);
+    double worst = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const int i = order[k];
+        EXPECT_EQ(q.id[k], p.id[i]);
+        worst = std::max({worst, (q.dv_dt[k] - p.dv_dt[i]).norm() / p.dv_dt[i].norm(),
+                          std::abs(q.du_dt[k] - p.du_dt[i]) / (std::abs(p.du_dt[i]) + 1e-3),
+                          std::abs(q.drho_dt[k] - p.drho_dt[i]) / (std::abs(p.drho_dt[i]) + 1e-3)});
+    }
+    EXPECT_LT(worst, 1e-11);
+}
