@@ -20,6 +20,11 @@
 //           from the contact to the shock front (the contact itself is spoiled by the
 //           start-up heating), and the shock speed U from the front (where |v| falls through
 //           v/4), against the jump conditions: rho_err, P_err, sigma_err, U_err.
+// Strength: `strength=collins` takes the pressure-dependent strength of friction.hpp
+//           instead, Y = (1 - D) Y_i(P) + D min(mu_d P, Y_i) with Collins' Y_i (cohesion,
+//           mu_i, Y_M) and a uniform damage D (`damage`), melt-softened; the reference then
+//           uses the same formula, written out in this file (collins_yield), so that the
+//           run checks friction.hpp.
 // Output:   output/flyer/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
 #include <cmath>
 #include <vector>
@@ -42,16 +47,35 @@ Parameters flyer_parameters() {
     par.add_real("G", 2.27e10, "Pa", "shear modulus", positive());
     par.add_real("Y", 3.5e9, "Pa", "von Mises yield stress sqrt(3 J2) as published (0: a fluid)", at_least(0.0));
     par.add_real("u_melt", 3.4e6, "J/kg", "melt energy of the softening Y (1 - u/u_melt)", positive());
+    par.add_choice("strength", "von_mises", {"von_mises", "collins"},
+                   "von Mises (strength.hpp), or pressure dependent (friction.hpp: Collins, damage)");
+    par.add_real("cohesion", 1e7, "Pa", "collins: cohesion Y0 of intact rock", at_least(0.0));
+    par.add_real("mu_i", 1.5, "1", "collins: internal friction of intact rock", at_least(0.0));
+    par.add_real("Y_M", 3.5e9, "Pa", "collins: limiting strength (von Mises stress, as Y)", positive());
+    par.add_real("mu_d", 0.6, "1", "collins: friction of damaged rock", at_least(0.0));
+    par.add_real("damage", 0.0, "1", "collins: damage D of both plates", between(0.0, 1.0));
     par.add_real("run_to", 0.6, "L/U", "end time in units of the shock's transit time L/U", between(0.1, 0.9));
     add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/flyer", .gradient = "standard"});
     return par;
 }
 
-// --- 2. scene: a 1-D solid with strength, Tillotson EOS -------------------------------
+// --- 2. scenes: a 1-D solid with strength (or with pressure-dependent strength), Tillotson
 struct FlyerScene : Scene<1, Tillotson> {
     static constexpr bool strength = true;
 };
+struct FlyerFrictionScene : FlyerScene {
+    static constexpr bool friction = true;
+};
 
+// The reference's pressure-dependent strength (Collins et al. 2004; Jutzi 2015 eqs. as in
+// friction.hpp F1-F3, compression only), written out independently of friction.hpp.
+double collins_yield(const FrictionParameters& f, double D, double u_melt, double P, double u) {
+    const double intact = f.cohesion + f.mu_i * P / (1.0 + f.mu_i * P / (f.Y_M - f.cohesion));
+    const double damaged = std::min(f.mu_d * P, intact);
+    return ((1.0 - D) * intact + D * damaged) * std::max(0.0, 1.0 - u / u_melt);
+}
+
+template <class S>
 int flyer(const Parameters& par) {
     const Tillotson eos(tillotson_material(par.text("material")));
     const double rho0 = eos.material().rho0, L = par.real("L"), u_p = 0.5 * par.real("v_impact");
@@ -61,15 +85,23 @@ int flyer(const Parameters& par) {
     if (par.given("t_end") || par.given("dt_out")) throw InputError("flyer: set the end time with run_to (in L/U)");
     // The published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3).
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
-    const ShockedState exact = hugoniot_state(eos, rho0, u_p, opt.strength);
+    opt.friction = {.cohesion = par.real("cohesion") / std::sqrt(3.0), .Y_M = par.real("Y_M") / std::sqrt(3.0),
+                    .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+    const double D = par.real("damage");
+    const ShockedState exact =
+        S::friction ? hugoniot_state(eos, rho0, u_p, [&](double P, double u) {
+                          return collins_yield(opt.friction, D, opt.strength.u_melt, P, u);
+                      })
+                    : von_mises_hugoniot_state(eos, rho0, u_p, opt.strength);
     const double c_L = longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0);
     if (!(exact.U > c_L)) {
         throw InputError("flyer: at this speed the shock (U = " + std::to_string(exact.U) + " m/s) is slower than "
                          "the elastic precursor (c_L = " + std::to_string(c_L) + " m/s); use a larger v_impact");
     }
     opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U;
-    auto p = uniform_particles<FlyerScene>(cubic_lattice<1>(-L, 2 * N, dx), dx, rho0, 0.0);
+    auto p = uniform_particles<S>(cubic_lattice<1>(-L, 2 * N, dx), dx, rho0, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
+    if constexpr (S::friction) p.damage.assign(p.size(), D);
 
     // --- 3. run ----------------------------------------------------------------------
     const RunStats stats = run(p, Box<1>(), eos, opt, par);
@@ -99,13 +131,15 @@ int flyer(const Parameters& par) {
                   {"sigma_err", median(sigma) / exact.sigma_xx - 1.0}, {"U", U_measured}, {"U_exact", exact.U},
                   {"U_err", U_measured / exact.U - 1.0},
                   {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.total()}},
-                 {{"material", par.text("material")}});
+                 {{"material", par.text("material")}, {"strength", par.text("strength")}});
     return 0;
 }
 
 int main(int argc, char** argv) {
     return guarded_main("flyer", [&] {
         Parameters par = flyer_parameters();
-        if (par.parse(argc, argv)) flyer(par);
+        if (!par.parse(argc, argv)) return;
+        if (par.text("strength") == "collins") flyer<FlyerFrictionScene>(par);
+        else flyer<FlyerScene>(par);
     });
 }

@@ -6,27 +6,31 @@
 //           make sedov ARGS='dim=2 N=128 t_end=0.09'
 // Set-up:   a cubic (square) lattice of N^D particles in the periodic box [-0.5, 0.5]^D,
 //           rho0 = 1, gamma = 5/3, background pressure 1e-6 (cold: p0/p_shock ~ 1e-7),
-//           energy E = 1 given to the particles within 2h of the centre, weighted by the
-//           kernel. Exact shock radius R = xi0 (E t^2/rho0)^(1/(D+2)), xi0 = 1.15167 (3-D)
-//           and 1.15379 (2-D), from src/sedov.hpp (GSL quadrature).
-//           Defaults put the shock at R = 0.347 (3-D, t = 0.05); in 2-D use t_end = 0.09. `perturb` displaces the
-//           lattice randomly (GSL mt19937, `seed`, printed) for the stress tests.
+//           energy E = 1 given to the particles within 2 deposit_h of the centre, weighted
+//           by the kernel; the default deposit_h = 0.6 dx puts it into the 2^D particles
+//           around the centre of the lattice, the nearest to a point explosion. (Spread
+//           over the kernel of the particles, 2h = 2.4 dx, the shell ran ahead by several
+//           per cent and the 3-D error did not fall with N: lecture note 01, sec. 1.5.)
+//           Exact shock radius R = xi0 (E t^2/rho0)^(1/(D+2)) from src/sedov.hpp (GSL
+//           quadrature); the defaults put it at R = 0.347 (3-D, t = 0.05); in 2-D use
+//           t_end = 0.09. `perturb` displaces the lattice randomly (GSL mt19937, `seed`,
+//           printed) for the stress tests.
 // Measured: R_mass (gives R_err): the radius that held, at t = 0, the mass the shock has
-//           swept up, i.e. the particles whose entropy P/rho^gamma is above the geometric
-//           mean of its background and post-shock values. Lagrangian, so it does not
-//           depend on how SPH smooths the jump.
+//           swept up, i.e. the particles whose entropy P/rho^gamma is above half its
+//           post-shock value. Lagrangian, so it does not depend on how SPH smooths the jump.
 //           R_front (R_front_err): the outermost radius where the binned density falls
 //           through half way between its peak and rho0. SPH spreads the jump over about
-//           +-2h, so this lies further out (measured +11.8%, +4.6%, +4.2% at 64^2, 128^2,
-//           192^2, where R_mass gives +9.2%, +3.4%, +2.9%).
+//           +-2h, so this lies further out.
 //           L1_rho: the binned profile against the exact one, weighted by shell volume,
 //           over r < 1.2 R (particle volumes m/rho are not used: a particle at the density
 //           floor would count with up to 1000x its share).
-// Correct:  R_err +4.6% at 32^3 (3-D), +2.9% at 192^2 (2-D), falling with N: the shell
-//           runs about h ahead (the energy starts in a region of radius 2h); rho_peak
-//           below the exact jump of 4 (the thin shell is smeared over 2h), rising with N.
+//           L1_rho_particles: (1/N) sum_i |rho_i - rho_exact(r_i)| / rho0 over every
+//           particle, the figure other codes quote for this problem.
+// Correct:  R_err a few per cent, positive (the shell runs ahead) and falling with N;
+//           rho_peak below the exact jump of 4 (the thin shell is smeared over 2h), rising
+//           with N. Measured values: README table and `make bench`.
 // Output:   output/sedov/{params.txt, snap_*.dat, conserved.dat, profile.dat, radial.dat,
-//           exact.dat} and `result: ... R_err R_front R_exact L1_rho ...`.
+//           exact.dat} and `result: ... R_err R_front R_exact L1_rho L1_rho_particles ...`.
 #include <algorithm>
 #include <cstdio>
 #include <numbers>

@@ -54,12 +54,22 @@
 //   semi-definite; where it is ill-conditioned (smallest eigenvalue below 0.1 or a
 //   condition number above 20: a particle with very few, one-sided neighbours) L = I, the
 //   plain gradient, for that particle. K is summed in a pass of its own before the rates
-//   (not a step late, as c_i is: the torque identity needs the K of the same positions). The signal speed of a solid is the longitudinal one,
-// c_i^2 = c_EOS^2 + 4 G / (3 rho_i), in the viscosity and the Courant step.
+//   (not a step late, as c_i is: the torque identity needs the K of the same positions).
+// Signal speed of a solid: the longitudinal one, c_L^2 = c_EOS^2 + 4 G / (3 rho_i)
+// (c_signal), for the Courant step; the viscosity (H4) takes c_L or the bulk c_EOS
+// (ViscositySpeed; Benz & Asphaug 1994 use the bulk speed there; lecture note 04 sec. 4.3
+// has the measured difference). cs stays the EOS's speed.
 // Friction scenes: the pressure of a damaged particle in tension is (1 - D) P
-// (friction.hpp), and the shear rate is stored for mu(I).
-// Reads: x, v, m, rho, u, h, grad_norm, S, damage (+ EOS).
-// Writes: P, cs, drho_dt, dv_dt, du_dt, dh_dt, signal, grad_norm, dS_dt, shear_rate.
+// (friction.hpp); particle_pressure() is the one place any module takes P from. The shear
+// rate is stored for mu(I).
+// Stages of compute_hydro_rates (one function each): particle_terms, gradient_corrections
+// (H12), update_balsara (H5), accumulate_pair_rates (the pair loop: pair_geometry, then
+// pressure_viscosity_terms for H1-H3, artificial_viscosity for H4, stress_force for H9,
+// artificial_stress_terms, conductivity_flux for H7), finish_rates (H6, H8), solid_rates
+// (H10, H11, strength.hpp S3).
+// Reads: x, v, m, rho, u, h, grad_norm, balsara, S, damage (+ EOS).
+// Writes: P, cs, c_signal, mu_max, drho_dt, dv_dt, du_dt, dh_dt, grad_norm, balsara, dS_dt,
+// shear_rate.
 #pragma once
 
 #include <algorithm>

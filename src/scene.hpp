@@ -8,7 +8,7 @@
 // off is still compiled and type-checked but costs no time, and the particle container
 // (particles.hpp) allocates no memory for its fields.
 //
-// The slots of the roadmap (DEVELOPERS.md). Each is off in the base scene; a slot whose
+// The slots of the physics roadmap (README). Each is off in the base scene; a slot whose
 // module is not written yet is refused at compile time by check_scene() rather than
 // silently ignored.
 #pragma once

@@ -12,7 +12,9 @@
 //   Hooke + Jaumann dS/dt = 2 G (eps_dot - tr(eps_dot)/3 I) + Omega S + S Omega^T      (S3)
 //                   (Omega S - S Omega: the stress turns with the material, so a rigid
 //                   rotation leaves every invariant of S unchanged)
-//   work            du/dt += S : eps_dot / rho  (positive for a sheared solid: it heats) (S4)
+//   work            du/dt += S : eps_dot / rho                                       (S4)
+//                   (the elastic work: stored as u while the solid is loaded, given back
+//                   on unloading; only the part the yield limit (S5) removes is lost as heat)
 // Yield (von Mises): the measure of the stress state is sqrt(J2), J2 = S:S/2, as in the
 //   seed (Jutzi 2015 sec. 2.2), so that the pressure-dependent yield of issue 4 compares
 //   the same quantity. Where sqrt(J2) > Y, S is scaled by Y/sqrt(J2) onto the surface   (S5)

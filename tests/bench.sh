@@ -6,12 +6,47 @@
 # output/bench/*.dat, plots/bench_{sod,sedov,plate,cliff}.png and the table
 # output/bench/table.txt; self-gravity (tree error against CPU for theta 0.3-1.0 and direct
 # summation at N = 1e3, 1e4, 1e5; tree cost against N up to 1e6 with its fitted slope,
-# plots/bench_gravity.png). Takes ~32 minutes.
+# plots/bench_gravity.png); the shock tests that decide the default kernel gradient (blast
+# at gamma 5/3 and 1.4 in 2-D and 3-D, the strong planar shock, Noh; normalised against
+# standard) and the flyer plate (output/bench/shocks.txt). Takes ~40 minutes.
+# `bash tests/bench.sh shocks` runs only the shock section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
 mkdir -p "$out"
 get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
+# The shock tests, normalised against standard gradient: what decides the default.
+shocks() {
+    local f=$out/shocks.txt
+    echo "# shocks: problem args gradient | R_err L1_rho L1_rho_particles | L1_v L1_P | rho_err (noh, flyer) cpu_s" | tee $f
+    srow() {  # problem gradient args...
+        local problem=$1 g=$2; shift 2
+        local line
+        line=$(./build/$problem "$@" gradient=$g out=$out/run | grep '^result:')
+        echo "$problem $* gradient=$g | R_err=$(echo "$line" | get R_err) L1_rho=$(echo "$line" | get L1_rho) L1_rho_particles=$(echo "$line" | get L1_rho_particles) | L1_v=$(echo "$line" | get L1_v) L1_P=$(echo "$line" | get L1_P) | rho_err=$(echo "$line" | get rho_err) cpu_s=$(echo "$line" | get cpu_s)" | tee -a $f
+    }
+    for g in normalised standard; do
+        for N in 24 32 40 48; do srow sedov $g N=$N; done
+        srow sedov $g N=32 gamma=1.4
+        for N in 64 128 192; do srow sedov $g dim=2 N=$N t_end=0.09; done
+        for N in 96 128 192; do srow sedov $g dim=2 N=$N t_end=0.09 gamma=1.4; done
+        for N in 400 1600 6400; do
+            srow sod $g N=$N p_left=1000 p_right=0.01 rho_right=1 spacing_ratio=1 t_end=0.012 dt_out=0.012
+        done
+        for N in 25 50 100; do srow noh $g N=$N; done
+        srow noh $g dim=3 N=30
+    done
+    echo "# energy deposition of the 3-D blast (32^3): deposit_h 0.6 (8 particles), 1.2, 2.4 dx" | tee -a $f
+    for dh in 0.6 1.2 2.4; do srow sedov normalised N=32 deposit_h=$dh; done
+    echo "# flyer plate (basalt, 4 km/s; iron 3 km/s): errors against the Rankine-Hugoniot state" | tee -a $f
+    for N in 100 400 1600; do
+        line=$(./build/flyer N=$N out=$out/run | grep '^result:')
+        echo "flyer N=$N rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err) cpu_s=$(echo "$line" | get cpu_s)" | tee -a $f
+    done
+    line=$(./build/flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000 out=$out/run | grep '^result:')
+    echo "flyer iron 3 km/s rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err)" | tee -a $f
+}
+if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
 row() {  # problem label args...
     local problem=$1 label=$2; shift 2
     local line
@@ -34,9 +69,9 @@ cat $out/sod.dat >> $out/table.txt
 : > $out/sedov.dat
 for N in 24 32 48; do
     line=$(./build/sedov N=$N out=$out/run | grep '^result:')
-    echo "sedov 3-D N=$N^3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err)" | tee -a $out/sedov.dat
+    echo "sedov 3-D N=$N^3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err) $(echo "$line" | get L1_rho_particles)" | tee -a $out/sedov.dat
 done
-echo "# sedov: label N steps cpu_s updates_per_s bytes_per_particle L1_rho R_err" >> $out/table.txt
+echo "# sedov: label N steps cpu_s updates_per_s bytes_per_particle L1_rho R_err L1_rho_particles" >> $out/table.txt
 cat $out/sedov.dat >> $out/table.txt
 # Solids: plate (Vf = 0.01, one period and a half) and rings; pairs per particle for the
 # cost per pair against the hydro-only scenes.
@@ -114,4 +149,6 @@ set title 'One tree evaluation (theta = 0.5, quadrupole): slope $slope';
 set xlabel 'N'; set ylabel 'CPU seconds';
 plot '$out/gravity-scaling.dat' u 1:2 w lp pt 7 lw 2 t 'tree', '$out/gravity.dat' u 1:(\$2==0.5?\$7:1/0) w p pt 5 ps 1.5 t 'direct summation';
 unset multiplot"
+shocks
+cat $out/shocks.txt >> $out/table.txt
 echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png"

@@ -16,6 +16,8 @@
 #include "kernels.hpp"
 #include "neighbours.hpp"
 #include "scene.hpp"
+#include "gravity.hpp"
+#include "setup.hpp"
 #include "strength.hpp"
 
 using namespace shatter;
@@ -105,11 +107,12 @@ void check_conservation(bool normalised) {
     const Drift fine = run_cloud<D>(T / 80, 80, normalised);
     EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
     EXPECT_LT(coarse.angular, 1e-13) << "D=" << D;
-    EXPECT_LT(coarse.energy, 1e-3) << "D=" << D;
-    EXPECT_GT(coarse.energy, 0.0);
+    EXPECT_LT(coarse.energy, D == 2 ? 6e-5 : 6e-6) << "D=" << D << " energy " << coarse.energy;  // ~3x the measured
     // second order: halving dt divides the energy error by ~4 (>= 3 allowed)
     EXPECT_GT(coarse.energy / fine.energy, 3.0)
         << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
+    std::printf("gas cloud D=%d %s: energy %.3e -> %.3e\n", D, normalised ? "normalised" : "standard",
+                coarse.energy, fine.energy);
 }
 
 TEST(Conservation, RandomCloud2DStandardGradient) { check_conservation<2>(false); }
@@ -195,8 +198,9 @@ void check_solid_conservation() {
     const Drift coarse = run_solid_cloud<D>(T / 50, 50, l_coarse);
     const Drift fine = run_solid_cloud<D>(T / 100, 100, l_fine);
     EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
-    // Energy relative to the kinetic energy: the work term (H11) must balance the stress force (H9).
-    EXPECT_LT(coarse.energy, 1e-2) << "D=" << D;
+    // Energy relative to the kinetic energy: the work term (H11) must balance the stress force
+    // (H9). Bounds ~3x the measured (printed below).
+    EXPECT_LT(coarse.energy, D == 2 ? 1.5e-2 : 2.5e-3) << "D=" << D;
     EXPECT_GT(coarse.energy / fine.energy, 3.0)
         << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
     // Angular momentum: the stress force (S_i/rho_i^2 + S_j/rho_j^2) . grad W is not along
@@ -223,7 +227,7 @@ void check_corrected_solid(double stress_epsilon, bool central, bool expect_roun
     const Drift coarse = run_solid_cloud<D>(T / 100, 100, l_coarse, o);
     const Drift fine = run_solid_cloud<D>(T / 200, 200, l_fine, o);
     EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
-    EXPECT_LT(coarse.energy, 1e-2) << "D=" << D;
+    EXPECT_LT(coarse.energy, D == 2 ? 3e-3 : 1e-3) << "D=" << D;  // ~3x the measured (printed below)
     EXPECT_GT(coarse.energy / fine.energy, 3.0) << "D=" << D << " " << coarse.energy << " -> " << fine.energy;
     if (expect_round_off) {
         EXPECT_LT(l_coarse, 1e-12) << "D=" << D;
@@ -260,4 +264,75 @@ TEST(Diagnostics, SolidSnapshotCarriesTheStress) {
     gas.resize(3);
     EXPECT_EQ(gas.S.size(), 0u);  // a hydro scene carries no stress
     EXPECT_EQ(p.S.size(), 3u);
+}
+
+// Self-gravity together with strength: a solid ball (lattice, radius 1, random velocities
+// and deviatoric stresses) under its own gravity by direct summation, Plummer-softened
+// (fixed eps, so that the softened force is the gradient of a fixed potential). Momentum
+// to round-off; E_kin + E_int + W conserved to the integrator's accuracy, second order in
+// dt, relative to |W|.
+struct SelfGravitatingSolid : Scene<3, Murnaghan> {
+    static constexpr bool strength = true;
+    static constexpr GravityModel gravity = GravityModel::direct;
+};
+
+Drift run_gravitating_solid(double dt, int steps) {
+    const double dx = 0.25, rho0 = 1.0;
+    auto lattice = lattice_ball<3>(1.0, dx);
+    perturb_lattice(lattice, 0.2, dx, 5, "test");
+    Particles<SelfGravitatingSolid> p = uniform_particles<SelfGravitatingSolid>(lattice, dx, rho0, 0.1);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 9);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (int d = 0; d < 3; ++d) p.v[i][d] = 0.3 * (gsl_rng_uniform(rng) - 0.5);
+        const Tensor3 A = Tensor3::Random() * 0.05;
+        const Tensor3 sym = 0.5 * (A + A.transpose());
+        p.S[i] = sym - sym.trace() / 3.0 * Tensor3::Identity();
+        p.h[i] = 1.3 * dx;
+    }
+    gsl_rng_free(rng);
+    const Murnaghan eos(rho0, 2.0);
+    const StrengthParameters strength{1.0, 1e300, 1e300, {}};
+    GravityOptions gravity;
+    gravity.G = 1.0;
+    gravity.softening = Softening::plummer;
+    gravity.epsilon = 0.2;
+    HydroOptions hydro;
+    hydro.gradient = GradientForm::standard;
+    p.configure({.evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
+    Leapfrog<SelfGravitatingSolid> leapfrog(1.3);
+    NeighbourSearch<3> search;
+    std::vector<Vec<3>> a;
+    const Box<3> box;
+    const auto rates = [&] {
+        search.build(p.x, p.h, box);
+        compute_hydro_rates<SelfGravitatingSolid, CubicSpline<3>>(p, search.pairs(), box, eos, hydro, strength);
+        direct_gravity<3>(p.x, p.m, p.h, gravity, a, p.phi);
+        for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += a[i];
+    };
+    rates();
+    const Conserved c0 = conserved_quantities(p, 0.0);
+    double p_scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) p_scale += p.m[i] * p.v[i].norm();
+    Drift drift{0, 0, 0};
+    for (int s = 0; s < steps; ++s) {
+        leapfrog.kick_drift_predict(p, dt, box);
+        rates();
+        leapfrog.kick(p, dt);
+        const Conserved c = conserved_quantities(p, (s + 1) * dt);
+        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm() / p_scale);
+        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / std::abs(c0.potential));
+    }
+    return drift;
+}
+
+TEST(Conservation, SelfGravitatingSolidBall) {
+    const double T = 0.4;  // a fraction of the free-fall time sqrt(R^3/(G M)) ~ 0.5
+    const Drift coarse = run_gravitating_solid(T / 40, 40);
+    const Drift fine = run_gravitating_solid(T / 80, 80);
+    std::printf("self-gravitating solid: momentum %.2e, energy %.3e -> %.3e (of |W|)\n", coarse.momentum,
+                coarse.energy, fine.energy);
+    EXPECT_LT(coarse.momentum, 1e-13);
+    EXPECT_LT(coarse.energy, 3e-4);
+    EXPECT_GT(coarse.energy / fine.energy, 3.0);
 }

@@ -96,12 +96,14 @@ TEST(Problems, NohImplosion) {
     EXPECT_NEAR(r.value("R_err"), 0.0, 0.08);
 }
 
-// A planar impact with Tillotson and strength (basalt on basalt at 4 km/s, and iron at
-// 3 km/s): the shocked state against the Rankine-Hugoniot jump conditions (hugoniot.hpp).
-// The deviatoric stress at yield is ~3% of sigma_xx here (melt-softened), so the bound on
-// sigma_err also checks the yield strength.
+// A planar impact with Tillotson and strength (basalt on basalt at 4 km/s, iron at 3 km/s,
+// and basalt at 2 km/s with Collins' pressure-dependent strength and damage D = 0.5): the
+// shocked state against the Rankine-Hugoniot jump conditions (hugoniot.hpp). The
+// deviatoric stress at yield is 3-25% of sigma_xx here (melt-softened), so the bound on
+// sigma_err also checks the yield strength, its melt softening, Collins and the blend.
 TEST(Problems, FlyerPlateMatchesTheJumpConditions) {
-    for (const std::string args : {"", "material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000"}) {
+    for (const std::string args : {"", "material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000",
+                                   "strength=collins v_impact=2000 damage=0.5 mu_d=0.1"}) {
         const auto r = run_ok("flyer", args + " out=" + fresh_dir("flyer"));
         EXPECT_LT(std::abs(r.value("rho_err")), 0.01) << args;
         EXPECT_LT(std::abs(r.value("P_err")), 0.015) << args;
@@ -252,6 +254,35 @@ TEST(Problems, CliffCollapseStopsAndRunsFurtherWithLessFriction) {
     EXPECT_LT(base.value("kinetic_left"), 1e-3);
     EXPECT_GT(base.value("runout"), rough.value("runout") + 0.2);
     EXPECT_LT(std::abs(base.value("energy_drift")), 1e-3);
+}
+
+// mu(I) (friction=inertial) is mu_s at rest and more where the flow shears: the same column
+// runs out less than with the constant mu_s, and still comes to rest with its energy books
+// closed. The 3-D slab (periodic across its width) does the same.
+TEST(Problems, CliffWithInertialFrictionAndInThreeDimensions) {
+    const auto constant = run_ok("cliff", "a=1 n=12 out=" + fresh_dir("cliff-const"));
+    const auto inertial = run_ok("cliff", "a=1 n=12 friction=inertial out=" + fresh_dir("cliff-muI"));
+    EXPECT_LT(inertial.value("runout"), constant.value("runout") - 0.02);
+    EXPECT_GT(inertial.value("runout"), 0.7 * constant.value("runout"));
+    EXPECT_LT(inertial.value("kinetic_left"), 1e-3);
+    EXPECT_LT(std::abs(inertial.value("energy_drift")), 1e-3);
+    const auto slab = run_ok("cliff", "a=1 n=8 dim=3 width=6 out=" + fresh_dir("cliff-3d"));
+    EXPECT_LT(slab.value("kinetic_left"), 1e-3);
+    EXPECT_LT(std::abs(slab.value("energy_drift")), 1e-3);
+    EXPECT_GT(slab.value("runout"), 0.8);
+    EXPECT_LT(slab.value("runout"), 1.8);
+}
+
+// The options no other run uses: Balsara, conductivity, an evolved h and the Wendland
+// kernels, on the Sod tube (each must keep its accuracy near the default's).
+TEST(Problems, SodWithTheOtherOptions) {
+    const auto a = run_ok("sod", "N=400 balsara=true alpha_u=1 h_evolution=divergence kernel=wendland2 "
+                                 "h_factor=1.6 out=" + fresh_dir("sod-options"));
+    EXPECT_LT(a.value("L1_rho"), 2.5e-2);
+    EXPECT_LT(a.value("L1_v"), 6e-2);
+    const auto b = run_ok("sod", "N=400 kernel=wendland4 h_factor=1.9 out=" + fresh_dir("sod-w4"));
+    EXPECT_LT(b.value("L1_rho"), 2.5e-2);
+    EXPECT_LT(b.value("L1_v"), 6e-2);
 }
 
 // Self-gravitating collapse (Evrard 1988), direct summation, Plummer softening with a fixed
