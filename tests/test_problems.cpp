@@ -105,10 +105,10 @@ TEST(Problems, FlyerPlateMatchesTheJumpConditions) {
     for (const std::string args : {"", "material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000",
                                    "strength=collins v_impact=2000 damage=0.5 mu_d=0.1"}) {
         const auto r = run_ok("flyer", args + " out=" + fresh_dir("flyer"));
-        EXPECT_LT(std::abs(r.value("rho_err")), 0.01) << args;
-        EXPECT_LT(std::abs(r.value("P_err")), 0.015) << args;
-        EXPECT_LT(std::abs(r.value("sigma_err")), 0.015) << args;
-        EXPECT_LT(std::abs(r.value("U_err")), 0.03) << args;
+        EXPECT_LT(std::abs(r.value("rho_err")), 3e-3) << args;
+        EXPECT_LT(std::abs(r.value("P_err")), 1e-2) << args;
+        EXPECT_LT(std::abs(r.value("sigma_err")), 1e-2) << args;
+        EXPECT_LT(std::abs(r.value("U_err")), 1.2e-2) << args;
         EXPECT_LT(std::abs(r.value("energy_drift")), 1e-4) << args;
     }
 }
