@@ -32,9 +32,9 @@
 //           t = tau = sqrt(H0/g) and t_end. `perturb` and `seed` displace the lattice
 //           (GSL mt19937; the seed is printed; 0.1 dx by default) for an ensemble: the
 //           runout of one run scatters by up to ~20% with the particle arrangement.
-// Measured (n = 20, seeds 1-3; lecture note 05): runout 0.80 +- 0.17 / 1.80 +- 0.30 /
-//           3.74 +- 0.05 / 6.15 +- 0.57 at a = 0.5 / 1 / 2 / 3 (Lajeunesse 0.90 / 1.80 /
-//           3.60 / 4.78); height 0.50 / 0.74 / 0.95 / 1.10 (law 0.50 / 1.00 / 1.32 / 1.55).
+// Correct:  the runout near Lajeunesse's law up to a = 2, above it at a = 3; the height
+//           below the height law above a = 0.5 (the measured ensembles: lecture note 05,
+//           README table).
 // Heap:     shape=heap: a trapezoid of height H0 = a L0, top 2 L0 wide, side slopes `slope`
 //           [deg], 2 L0 of floor on either side. A slope below atan(mu_d) must stay at rest
 //           (max speed near t_end), mu_d = 0 spreads; a steeper heap settles to a flank slope

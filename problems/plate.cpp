@@ -19,11 +19,11 @@
 //           period= period_exact= period_err= ...`.
 // Numerics: corrected gradient (hydro.hpp eq. H12) and central artificial stress
 //           (strength.hpp eq. S10, epsilon = 0.3) by default.
-// Measured (Vf = 0.01; lecture note 04 sec. 4.7): period error +26.8% / +9.3% / +4.4% at
-//           H/dx = ny = 5 / 10 / 20, about first order in dx (Richardson: 0.5% below
-//           theory). Total energy conserved to 3e-7. Without the artificial stress the
-//           stretched surface softens the plate (+27.9% at ny = 10); with the plain gradient
-//           the surface misses half its strain rate (+18%).
+// Correct:  the period a few to tens of per cent long, falling at about first order in dx
+//           (Richardson extrapolation lands on thin-plate theory); energy conserved to ~1e-6.
+//           Without the artificial stress the stretched surface softens the plate; with the
+//           plain gradient the surface misses half its strain rate. The measured values:
+//           lecture note 04 sec. 4.7 and the README table.
 #include <cmath>
 #include <numbers>
 #include <set>

@@ -14,10 +14,10 @@
 //           `spacing_ratio` sets it for other states (1: one lattice, for equal densities).
 //           The jumps are smoothed over w = 0.5 dx_right (parameter `smoothing`), with the
 //           layers placed so that each particle's density matches its spacing.
-// Correct:  at N = 800 the L1 density error on [0, 1] is 6.4e-3 and falls as 1/N
-//           (measured order 0.94-1.00 from N = 200 to 3200: shocks and contacts are first
-//           order in any shock-capturing scheme); the plot shows the particles on the exact
-//           curves, with a small pressure blip at the contact.
+// Correct:  the L1 density error on [0, 1] falls as 1/N (shocks and contacts are first
+//           order in any shock-capturing scheme; the measured values: README table); the
+//           plot shows the particles on the exact curves, with a small pressure blip at the
+//           contact.
 // Output:   output/sod/{params.txt, snap_*.dat, conserved.dat, profile.dat, exact.dat},
 //           the line `result: ...` with L1_rho, L1_v, L1_P.
 #include <algorithm>

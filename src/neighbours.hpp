@@ -35,6 +35,8 @@
 
 namespace shatter {
 
+// The domain. lo and hi matter only on periodic axes: an open axis extends to infinity
+// whatever they say (a problem with open boundaries leaves the Box as constructed).
 template <int D>
 struct Box {
     Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Ones();

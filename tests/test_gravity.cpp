@@ -109,8 +109,8 @@ TEST(Gravity, DirectSummationMatchesTheUniformSphere) {
     const double err_a = std::sqrt(sum_a / count), err_phi = std::sqrt(sum_phi / count);
     std::printf("uniform sphere N=%zu: rms relative error a %.3e, phi %.3e (0.3 < r/R < 0.8)\n", c.x.size(),
                 err_a, err_phi);
-    EXPECT_LT(err_a, 0.02);     // measured 3.6e-3
-    EXPECT_LT(err_phi, 0.01);   // measured 7.1e-3: the softening shifts phi by ~ (h/R)^2 / 2
+    EXPECT_LT(err_a, 0.01);     // ~3x the measured (make gravity prints it)
+    EXPECT_LT(err_phi, 0.01);   // the softening shifts phi by ~ (h/R)^2 / 2
     EXPECT_LT(momentum.norm() / scale, 1e-14);
     // outside: a test mass far away sees a point mass
     Cloud probe = c;

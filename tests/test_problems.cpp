@@ -31,7 +31,7 @@ TEST(Problems, SodConvergesAtFirstOrder) {
     const auto fine = run_ok("sod", "N=800 out=" + fresh_dir("sod800"));
     const double order = std::log(coarse.value("L1_rho") / fine.value("L1_rho")) / std::log(4.0);
     EXPECT_GE(order, 0.8) << "L1_rho " << coarse.value("L1_rho") << " -> " << fine.value("L1_rho");
-    EXPECT_LT(fine.value("L1_rho"), 8e-3);  // measured 6.4e-3 at N = 800
+    EXPECT_LT(fine.value("L1_rho"), 8e-3);  // measured: README table
     EXPECT_LT(fine.value("L1_v"), 2e-2);
     EXPECT_LT(fine.value("L1_P"), 8e-3);
 }
@@ -149,7 +149,7 @@ TEST(Problems, BadInputIsRejectedWithAMessage) {
 
 // A glancing collision (offset in y, so the rings carry angular momentum), coarse and
 // short: momentum and angular momentum to round-off (corrected gradient, central
-// artificial stress), energy to 1%. Measured: 5e-16, 3e-16, 3.7e-6.
+// artificial stress), energy to ~5x the measured (README table).
 TEST(Problems, RingsConserveMomentumAngularMomentumAndEnergy) {
     const auto r = run_ok("rings", "dx=2e-3 offset_y=0.03 t_end=1e-4 dt_out=1e-4 out=" +
                                             fresh_dir("rings-conserve"));
@@ -159,8 +159,8 @@ TEST(Problems, RingsConserveMomentumAngularMomentumAndEnergy) {
 }
 
 // Through contact and rebound at dx = 1.5 mm: with artificial stress the rings come back
-// whole and no pair closes below half a spacing (measured 0.75 dx); without it the
-// tensile instability pulls particles together (measured 0.16 dx; at dx = 1 mm the rings
+// whole and no pair closes below half a spacing; without it the tensile instability
+// pulls particles together (the measured values: lecture note 04; at dx = 1 mm the rings
 // break into 10 pieces, see the note of lecture 04).
 TEST(Problems, RingsReboundWholeOnlyWithArtificialStress) {
     const std::string args = "dx=1.5e-3 t_end=3e-4 dt_out=3e-4 out=";
@@ -203,8 +203,8 @@ TEST(Problems, NonFiniteGuardStopsAndKeepsLastGoodSnapshot) {
 }
 
 // The cantilever plate (Vf = 0.01: small amplitude, where thin-plate theory holds), one
-// and a half periods. The error falls at about first order with H/dx (measured +26.8%,
-// +9.3%, +4.4% at H/dx = 5, 10, 20; make bench): here the bound at H/dx = 10 and the fall.
+// and a half periods. The error falls at about first order with H/dx (README table,
+// make bench): here the bound at H/dx = 10 and the fall.
 TEST(Problems, PlatePeriodWithinTenPercentAndConverging) {
     const std::string args = "Vf=0.01 t_end=0.35 dt_out=0.35 out=";
     const auto coarse = run_ok("plate", "ny=5 " + args + fresh_dir("plate5"));
@@ -219,8 +219,8 @@ TEST(Problems, PlatePeriodWithinTenPercentAndConverging) {
 
 // A granular heap (D = 1, Y = mu P) with 15 degree sides on a frictional floor under
 // gravity: with mu = tan 20.9 deg it stays at rest; with mu = 0 (a fluid) it spreads.
-// Measured (lattice perturbed by 0.1 dx, seed 1): max speed 2.9e-3 sqrt(g H0) over the last
-// 10% of the run, spread 1.4e-3 L0; mu = 0: 3.3 sqrt(g H0), spread 0.6 L0.
+// Bounds about 3x what lecture note 05 reports for this set-up (lattice perturbed by
+// 0.1 dx, seed 1).
 TEST(Problems, GranularHeapRestsWithFrictionAndSpreadsWithout) {
     const std::string args = "shape=heap a=0.25 n=10 slope=15 out=";
     const auto rest = run_ok("cliff", args + fresh_dir("heap-rest"));
@@ -232,9 +232,9 @@ TEST(Problems, GranularHeapRestsWithFrictionAndSpreadsWithout) {
     EXPECT_LT(std::abs(rest.value("energy_drift")), 1e-3);
 }
 
-// A heap steeper than the friction angle fails and settles to a flank near it (measured
-// 17.5 deg for atan(mu_d) = 20.9 deg, from 35 deg); with mu_d = 0.7 (35 deg) the same heap
-// keeps its slope (measured 35.8 deg).
+// A heap steeper than the friction angle fails and settles to a flank a little below it
+// (from 35 deg, for atan(mu_d) = 20.9 deg); with mu_d = 0.7 (35 deg) the same heap keeps
+// its slope (lecture note 05 has the measured flanks).
 TEST(Problems, SteepHeapSettlesNearTheFrictionAngle) {
     const std::string args = "shape=heap a=0.4 n=10 slope=35 out=";
     const auto slumps = run_ok("cliff", args + fresh_dir("heap-steep"));
@@ -289,7 +289,7 @@ TEST(Problems, SodWithTheOtherOptions) {
 // eps: the total energy (kinetic + internal + gravitational) is conserved to the accuracy
 // of the integrator, and that error falls at second order with the step. (With kernel
 // softening eps_ij = (h_i + h_j)/2 it drifts by ~3% of |W|: the terms of an adaptive
-// softening length are not in the code; lecture note 06.) Measured: 5.8e-4 and 1.4e-4.
+// softening length are not in the code; lecture note 06.) The test prints both drifts.
 TEST(Problems, CollapseConservesEnergyToTheIntegratorsAccuracy) {
     const std::string args = "n=10 gravity=direct softening=plummer t_end=1.2 dt_out=1.2 out=";
     const auto coarse = run_ok("collapse", args + fresh_dir("collapse-c") + " courant=0.3 accel_factor=0.3");
