@@ -15,7 +15,8 @@
 //           shocks reach the free back surfaces.
 // Exact:    the shocked material is at rest with u = (v/2)^2/2 and -sigma_xx = rho0 U v/2
 //           (hugoniot.hpp; printed as rho_exact, P_exact, U_exact). The shock must be
-//           overdriven (U > c_L: no elastic precursor runs ahead), else the input is refused.
+//           overdriven (U > c_L: no elastic precursor runs ahead; with Y = 0, U above the
+//           sound speed), else the input is refused.
 // Measured: the median rho, P and sigma_xx of the particles between 0.2 and 0.8 of the way
 //           from the contact to the shock front (the contact itself is spoiled by the
 //           start-up heating), and the shock speed U from the front (where |v| falls through
@@ -87,13 +88,19 @@ int flyer(const Parameters& par) {
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.friction = {.cohesion = par.real("cohesion") / std::sqrt(3.0), .Y_M = par.real("Y_M") / std::sqrt(3.0),
                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+    if (S::friction && !(par.real("Y_M") > par.real("cohesion"))) {
+        throw InputError("flyer: the limiting strength Y_M must exceed the cohesion");
+    }
     const double D = par.real("damage");
     const ShockedState exact =
         S::friction ? hugoniot_state(eos, rho0, u_p, [&](double P, double u) {
                           return collins_yield(opt.friction, D, opt.strength.u_melt, P, u);
                       })
                     : von_mises_hugoniot_state(eos, rho0, u_p, opt.strength);
-    const double c_L = longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0);
+    // The elastic precursor runs at c_L; a strengthless plate (Y = 0) has none, only sound.
+    const double c_L = par.real("Y") > 0.0 || S::friction
+                           ? longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0)
+                           : eos.sound_speed(rho0, 0.0);
     if (!(exact.U > c_L)) {
         throw InputError("flyer: at this speed the shock (U = " + std::to_string(exact.U) + " m/s) is slower than "
                          "the elastic precursor (c_L = " + std::to_string(c_L) + " m/s); use a larger v_impact");

@@ -145,6 +145,10 @@ TEST(Problems, BadInputIsRejectedWithAMessage) {
     expect_rejected("cliff", "a=-1", "parameter a=-1 is invalid");
     expect_rejected("gravity", "thetas=0.5,x", "thetas: 'x' is not an angle");
     expect_rejected("collapse", "gravity=fmm", "allowed: tree|direct");
+    expect_rejected("flyer", "Y=1e8 v_impact=1000", "slower than the elastic precursor");
+    expect_rejected("flyer", "strength=collins Y_M=1e6", "Y_M must exceed the cohesion");
+    expect_rejected("flyer", "t_end=1", "set the end time with run_to");
+    expect_rejected("noh", "N=5", "parameter N=5 is invalid");
 }
 
 // A glancing collision (offset in y, so the rings carry angular momentum), coarse and
