@@ -13,6 +13,8 @@
 #include "hydro.hpp"
 #include "integrator.hpp"
 #include "kernels.hpp"
+#include "compare.hpp"
+#include "setup.hpp"
 #include "simulation.hpp"
 
 using namespace shatter;
@@ -165,4 +167,94 @@ TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
                           std::abs(q.drho_dt[k] - p.drho_dt[i]) / (std::abs(p.drho_dt[i]) + 1e-3)});
     }
     EXPECT_LT(worst, 1e-11);
+}
+
+// The Balsara factor (hydro.hpp H5) on a 2-D lattice, for v = spin (-y, x) - squeeze (x, y):
+// div v = -2 squeeze, |curl v| = 2 spin, so f = |div| / (|div| + |curl| + 1e-4 c/h). Pure
+// compression gives ~1, a rotation with a little compression ~ squeeze / (squeeze + spin).
+TEST(Fields, BalsaraFactorTellsShearFromCompression) {
+    using Gas = Scene<2, IdealGas>;
+    const double dx = 0.05, h = 1.2 * dx;
+    auto p = uniform_particles<Gas>(cubic_lattice<2>(-0.5, 20, dx), dx, 1.0, 1.0);
+    p.configure({.balsara = true});
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.h[i] = h;
+        p.cs[i] = 1.0;
+    }
+    const auto worst_error = [&](double spin, double squeeze) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.v[i] = spin * Vec<2>(-p.x[i][1], p.x[i][0]) - squeeze * p.x[i];
+        }
+        NeighbourSearch<2> search;
+        search.build(p.x, p.h, Box<2>());
+        update_balsara<Gas, CubicSpline<2>>(p, search.pairs(), Box<2>());
+        const double div = 2.0 * squeeze, curl = 2.0 * spin;
+        const double expected = div / (div + curl + 1e-4 / h);
+        double worst = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (p.x[i].norm() < 0.25) worst = std::max(worst, std::abs(p.balsara[i] - expected));  // inside
+        }
+        return worst;
+    };
+    EXPECT_LT(worst_error(0.0, 1.0), 1e-3);   // compression: f = 1
+    EXPECT_LT(worst_error(1.0, 0.1), 1e-2);   // f = 0.2 / 2.2 = 0.09
+    EXPECT_LT(worst_error(1.0, 0.0), 1e-3);   // rotation: f = 0
+}
+
+// The rate limiter (integrator.hpp): a particle whose density changes fast sets the step,
+// C_rate (rho + rho_min)/|drho/dt|, and says so.
+TEST(Fields, RateLimiterOnTheDensitySetsTheStep) {
+    using Gas = Scene<1, IdealGas>;
+    Particles<Gas> p;
+    p.resize(2);
+    p.configure({.rho_floor = 0.01});
+    for (int i = 0; i < 2; ++i) p.m[i] = p.rho[i] = 1.0, p.h[i] = 0.1, p.cs[i] = 1.0;
+    p.drho_dt[1] = -1e4;
+    StepControl control;
+    const TimeStep step = choose_time_step(p, control, ViscosityOptions{});
+    EXPECT_STREQ(step.limited_by, "rate:rho");
+    EXPECT_EQ(step.particle, 1u);
+    EXPECT_NEAR(step.dt, control.rate * (1.0 + 0.01) / 1e4, 1e-15);
+}
+
+// The shared comparison helpers (compare.hpp) and lattices (setup.hpp), by hand.
+TEST(Fields, ComparisonAndSetUpHelpers) {
+    EXPECT_DOUBLE_EQ(particle_l1({1.0, 3.0}, {2.0, 2.0}, 2.0), 0.5);  // (1 + 1) / (2 x 2)
+    EXPECT_DOUBLE_EQ(median({5.0, 1.0, 3.0}), 3.0);
+    EXPECT_DOUBLE_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+    const RadialProfile profile = radial_profile({0.05, 0.15, 0.16, 0.35}, {2.0, 4.0, 6.0, 1.0}, 4, 0.4);
+    EXPECT_DOUBLE_EQ(profile.mean[0], 2.0);
+    EXPECT_DOUBLE_EQ(profile.mean[1], 5.0);
+    EXPECT_EQ(profile.count[2], 0);
+    // the front: the outermost fall through (peak 5 + ambient 1)/2 = 3, between bins 1 and 2
+    EXPECT_NEAR(front_radius(profile, 1.0), (1.5 + (5.0 - 3.0) / (5.0 - 0.0)) * 0.1, 1e-12);
+    EXPECT_NEAR(shell_l1(profile, [](double) { return 2.0; }, 0.2, 1), (0.0 * 1 + 3.0 * 1) / 2.0, 1e-12);
+    const auto lattice = cubic_lattice<2>(-1.0, 4, 0.5);  // cell centres of [-1, 1]^2
+    ASSERT_EQ(lattice.size(), 16u);
+    EXPECT_DOUBLE_EQ(lattice.front()[0], -0.75);
+    EXPECT_DOUBLE_EQ(lattice.back()[1], 0.75);
+    EXPECT_EQ(lattice_ball<3>(1.0, 0.5).size(), 32u);  // the 4^3 cell centres with |x| < 1
+}
+
+// An evolved h follows h ~ rho^(-1/D) (hydro.hpp H8): under compression it shrinks, at the
+// rate -(h/(D rho)) drho/dt.
+TEST(Fields, EvolvedSmoothingLengthShrinksUnderCompression) {
+    using Gas = Scene<3, IdealGas>;
+    const double dx = 0.1;
+    auto p = uniform_particles<Gas>(cubic_lattice<3>(-0.5, 10, dx), dx, 1.0, 1.0);
+    p.configure({.evolve_h = true});
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.h[i] = 1.2 * dx;
+        p.v[i] = -p.x[i];  // div v = -3: drho/dt = 3 rho
+    }
+    NeighbourSearch<3> search;
+    search.build(p.x, p.h, Box<3>());
+    HydroOptions hydro;
+    hydro.gradient = GradientForm::standard;
+    compute_hydro_rates<Gas, CubicSpline<3>>(p, search.pairs(), Box<3>(), IdealGas(5.0 / 3.0), hydro);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.x[i].norm() > 0.2) continue;
+        EXPECT_GT(p.drho_dt[i], 2.5);  // ~3 rho, the plain gradient's lattice bias aside
+        EXPECT_NEAR(p.dh_dt[i] * 3.0 * p.rho[i] / (p.h[i] * p.drho_dt[i]), -1.0, 1e-12);
+    }
 }
