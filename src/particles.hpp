@@ -96,6 +96,18 @@ struct FieldSpec {
     }
 };
 
+// A field the state is made of (a restart reads it back); a snapshot column unless said.
+inline FieldSpec state_field(const char* name, const char* unit, Sizing sizing = Sizing::scene, bool on = true,
+                             bool snapshot = true) {
+    return FieldSpec{name, unit, sizing, on, true, snapshot};
+}
+
+// A field recomputed from the state at every rate evaluation.
+inline FieldSpec derived_field(const char* name, const char* unit, Sizing sizing = Sizing::scene, bool on = true,
+                               bool snapshot = false) {
+    return FieldSpec{name, unit, sizing, on, false, snapshot};
+}
+
 // The run options that size fields, and the bounds the integrator applies to them.
 struct FieldOptions {
     bool balsara = false;        // the Balsara factor
@@ -149,32 +161,33 @@ private:
         constexpr bool self_gravity = Scene::gravity != GravityModel::none;
         const FieldOptions& o = p.options;
         const double inf = std::numeric_limits<double>::infinity();
-        f(FieldSpec{"id", "1", Sizing::scene, true, true, true}, p.id);
-        f(FieldSpec{"x", "m", Sizing::scene, true, true, true}, p.x);
+        f(state_field("id", "1"), p.id);
+        f(state_field("x", "m"), p.x);
         f(evolved_field("v", "m/s", "dv_dt"), p.v, p.dv_dt);
-        f(FieldSpec{"m", "kg", Sizing::scene, true, true, true}.allowed(0.0, inf, true), p.m);
+        f(state_field("m", "kg").allowed(0.0, inf, true), p.m);
         f(evolved_field("rho", "kg/m^3", "drho_dt")
               .allowed(0.0, inf, true).clamped(o.rho_floor, inf).limited("rate:rho", o.rho_floor),
           p.rho, p.drho_dt);
         f(evolved_field("u", "J/kg", "du_dt").limited(o.u_floor > 0.0 ? "rate:u" : nullptr, o.u_floor),
           p.u, p.du_dt);
-        f(FieldSpec{"P", "Pa", Sizing::scene, true, false, true}, p.P);
-        f(FieldSpec{"cs", "m/s", Sizing::scene, true, false, true}, p.cs);
+        f(derived_field("P", "Pa", Sizing::scene, true, true), p.P);
+        f(derived_field("cs", "m/s", Sizing::scene, true, true), p.cs);
         if (o.evolve_h) {
             f(evolved_field("h", "m", "dh_dt", Sizing::option).clamped(o.h_min, o.h_max), p.h, p.dh_dt);
         } else {
-            f(FieldSpec{"h", "m", Sizing::scene, true, true, true}, p.h);
-            f(FieldSpec{"dh_dt", "m/s", Sizing::option, false}, p.dh_dt);
+            f(state_field("h", "m"), p.h);
+            f(derived_field("dh_dt", "m/s", Sizing::option, false), p.dh_dt);
         }
-        f(FieldSpec{"damage", "1", Sizing::scene, friction, true, true}.allowed(0.0, 1.0), p.damage);
+        f(state_field("damage", "1", Sizing::scene, friction).allowed(0.0, 1.0), p.damage);
         f(evolved_field("S", "Pa", "dS_dt", Sizing::scene, strength), p.S, p.dS_dt);
-        f(FieldSpec{"c_signal", "m/s", Sizing::scene, strength}, p.c_signal);
-        f(FieldSpec{"mu_max", "m/s", Sizing::scene, true}, p.mu_max);
-        f(FieldSpec{"balsara", "1", Sizing::option, o.balsara}, p.balsara);
-        f(FieldSpec{"grad_norm", "1", Sizing::option, o.grad_norm, true}, p.grad_norm);
-        f(FieldSpec{"fixed", "1", Sizing::problem, true, true}, p.fixed);
-        f(FieldSpec{"shear_rate", "1/s", Sizing::option, o.shear_rate, true}, p.shear_rate);
-        f(FieldSpec{"phi", "J/kg", Sizing::scene, self_gravity}, p.phi);
+        f(derived_field("c_signal", "m/s", Sizing::scene, strength), p.c_signal);
+        f(derived_field("mu_max", "m/s"), p.mu_max);
+        f(derived_field("balsara", "1", Sizing::option, o.balsara), p.balsara);
+        // c_i and the shear rate are lagged by one evaluation: part of the state
+        f(state_field("grad_norm", "1", Sizing::option, o.grad_norm, false), p.grad_norm);
+        f(state_field("fixed", "1", Sizing::problem, true, false), p.fixed);
+        f(state_field("shear_rate", "1/s", Sizing::option, o.shear_rate, false), p.shear_rate);
+        f(derived_field("phi", "J/kg", Sizing::scene, self_gravity), p.phi);
     }
 
 
@@ -185,7 +198,7 @@ public:
     void for_each_array(F&& f) {
         for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
             f(s, q);
-            (f(FieldSpec{s.rate_name, "per s", s.sizing, s.on && s.evolved}, rate), ...);
+            (f(derived_field(s.rate_name, "per s", s.sizing, s.on && s.evolved), rate), ...);
         });
     }
 
@@ -234,7 +247,7 @@ public:
 private:
     static FieldSpec evolved_field(const char* name, const char* unit, const char* rate_name,
                                    Sizing sizing = Sizing::scene, bool on = true) {
-        FieldSpec s{name, unit, sizing, on, true, true};
+        FieldSpec s = state_field(name, unit, sizing, on);
         s.rate_name = rate_name;
         s.evolved = on;
         return s;
