@@ -96,9 +96,21 @@ build-debug/tests: $(TEST_SOURCES) tests/main.cpp $(HEADERS) build/.deps-ok
 	@mkdir -p build-debug
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 
-# TESTS='Tillotson*' runs a subset (a GoogleTest filter)
+# TESTS='Tillotson*' runs a subset (a GoogleTest filter). The whole suite runs as two
+# GoogleTest shards side by side (one per core of the 2-core machine), each logged to
+# build/test-shard-N.log; the logs are shown in full and the two summaries added up.
 test: build/tests all
-	./build/tests --bin=build $(if $(TESTS),--gtest_filter='$(TESTS)')
+ifneq ($(TESTS),)
+	./build/tests --bin=build --gtest_filter='$(TESTS)'
+else
+	@GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=0 ./build/tests --bin=build > build/test-shard-0.log 2>&1 & \
+	GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=1 ./build/tests --bin=build > build/test-shard-1.log 2>&1; \
+	status1=$$?; wait $$!; status0=$$?; \
+	grep -hv '^tests: ' build/test-shard-0.log build/test-shard-1.log; \
+	cat build/test-shard-0.log build/test-shard-1.log | \
+	  awk '/^tests: [0-9]+ passed, [0-9]+ failed$$/ {p += $$2; f += $$4} END {printf "tests: %d passed, %d failed\n", p, f}'; \
+	test $$status0 -eq 0 -a $$status1 -eq 0
+endif
 
 debug: $(addprefix build-debug/,$(PROBLEMS)) build-debug/tests
 
