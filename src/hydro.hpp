@@ -332,7 +332,7 @@ inline double conductivity_flux(double alpha_u, double P_i, double P_j, double u
 // What the pair loop reads of each particle, gathered before it.
 template <int D>
 struct ParticleTerms {
-    std::vector<double> pressure_over_rho2, volume, visc_speed, norm_sum;
+    std::vector<double> pressure_over_rho2, volume, norm_sum;
     std::vector<Mat<D>> S_over_rho2, grad_v_sum, R, L;  // strength scenes only
 };
 
@@ -356,9 +356,7 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
         p.dv_dt[i].setZero();
     }
     if constexpr (Scene::strength) {
-        const bool longitudinal = opt.viscosity.speed == ViscositySpeed::longitudinal;
         const ArtificialStress& as = strength.artificial_stress;
-        w.visc_speed.resize(n);
         w.S_over_rho2.resize(n);
         w.grad_v_sum.assign(n, Mat<D>::Zero());
         w.R.resize(as.on() ? n : 0);
@@ -369,7 +367,6 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
                 w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
             }
             p.c_signal[i] = longitudinal_speed(p.cs[i], strength.shear_modulus, p.rho[i]);
-            w.visc_speed[i] = longitudinal ? p.c_signal[i] : p.cs[i];
         }
     }
 }
@@ -388,7 +385,9 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
     const double* m = p.m.data();
     const double* rho = p.rho.data();
     const double* h = p.h.data();
-    const double* c = Scene::strength ? w.visc_speed.data() : p.cs.data();
+    // the viscosity's sound speed (H4): a solid's c_L or its bulk speed, a gas's cs
+    const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
+    const double* c = longitudinal ? p.c_signal.data() : p.cs.data();
     const double* pr2 = w.pressure_over_rho2.data();
     const double* V = w.volume.data();
     const double* norm = p.grad_norm.data();
