@@ -89,10 +89,10 @@ cliff: build/cliff
 	@echo "plot: plots/cliff.png"
 
 # --- tests --------------------------------------------------------------------
-build/tests: $(TEST_SOURCES) tests/main.cpp $(HEADERS) build/.deps-ok
+build/tests: $(TEST_SOURCES) tests/main.cpp $(wildcard tests/*.hpp) $(HEADERS) build/.deps-ok
 	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 
-build-debug/tests: $(TEST_SOURCES) tests/main.cpp $(HEADERS) build/.deps-ok
+build-debug/tests: $(TEST_SOURCES) tests/main.cpp $(wildcard tests/*.hpp) $(HEADERS) build/.deps-ok
 	@mkdir -p build-debug
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 

@@ -9,7 +9,7 @@
 // the time-step limiter on it. Sizing, reordering, the memory count, the non-finite guard
 // (diagnostics.hpp), the snapshot columns, the check of the initial state (simulation.hpp)
 // and the integrator (integrator.hpp) all walk this list, so a new field is one member
-// and one line here (lecture note 03, exercise 4).
+// and one line here (lecture note 03, exercise 5).
 //
 // Fields (SI):
 //   id      [-]       label given at set-up; arrays are reordered for cache locality,
@@ -39,7 +39,7 @@
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
 // Fields of physics a scene does not use are never sized, so a hydro-only scene carries
-// none of their memory (bytes_per_particle() reports it; tests/test_conservation.cpp
+// none of their memory (bytes_per_particle() reports it; tests/test_core.cpp
 // checks it).
 #pragma once
 

@@ -16,6 +16,7 @@
 #include "compare.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
+#include "test_clouds.hpp"
 
 using namespace shatter;
 
@@ -123,22 +124,11 @@ TEST(Fields, SolidCourantStepUsesTheLongitudinalSpeed) {
 // (the pair loop's order and the cell sort must not matter): a shuffled copy of a random
 // gas cloud, with the normalised gradient, Balsara and conductivity on.
 TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
-    using Gas = Scene<3, IdealGas>;
-    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
-    gsl_rng_set(rng, 11);
+    using Gas = GasScene<3>;
     const int n = 800;
-    Particles<Gas> p;
-    p.resize(n);
-    for (int i = 0; i < n; ++i) {
-        for (int d = 0; d < 3; ++d) {
-            p.x[i][d] = gsl_rng_uniform(rng);
-            p.v[i][d] = gsl_rng_uniform(rng) - 0.5;
-        }
-        p.m[i] = (0.5 + gsl_rng_uniform(rng)) / n;
-        p.rho[i] = 0.7 + 0.6 * gsl_rng_uniform(rng);
-        p.u[i] = 0.5 + gsl_rng_uniform(rng);
-        p.h[i] = 1.3 * std::cbrt(1.0 / n) * (0.8 + 0.4 * gsl_rng_uniform(rng));
-    }
+    Particles<Gas> p = random_cloud<3>(n, 11);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 12);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     for (int i = n - 1; i > 0; --i) std::swap(order[i], order[gsl_rng_uniform_int(rng, i + 1)]);
