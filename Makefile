@@ -32,7 +32,7 @@ HEADERS  := $(wildcard src/*.hpp)
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
 
-.PHONY: all deps test debug test-debug bench stress mutants clean $(PROBLEMS)
+.PHONY: all deps test debug test-debug bench stress fuzz mutants clean $(PROBLEMS)
 .DELETE_ON_ERROR:
 
 all: $(addprefix build/,$(PROBLEMS))
@@ -123,6 +123,11 @@ bench: all
 
 stress: all
 	bash tests/stress.sh
+	bash tests/fuzz.sh $(FUZZ_CASES)
+
+# the hostile-input fuzz alone (tests/fuzz.sh; FUZZ_CASES='N [SEED]', default 1200 cases, seed 1)
+fuzz: all
+	bash tests/fuzz.sh $(FUZZ_CASES)
 
 # the mutation check: every deliberate physics error in tests/mutants.sh must fail the tests
 # (about 3 minutes a mutant; MUTANTS='name ...' for a subset)

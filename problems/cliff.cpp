@@ -59,27 +59,27 @@ Parameters cliff_parameters() {
     Parameters par("cliff");
     par.add_choice("shape", "column", {"column", "heap"}, "column collapse, or a heap at rest");
     par.add_int("dim", 2, "-", "2 (plane strain) or 3 (a slab, periodic across its width)", between(2, 3));
-    par.add_int("width", 6, "-", "3-D: particles across the slab", at_least(6));
+    par.add_int("width", 6, "-", "3-D: particles across the slab", between(6, 1000));
     par.add_real("a", 1.0, "1", "aspect ratio H0/L0 of the column", between(0.1, 20.0));
-    par.add_int("n", 20, "-", "particles across the smaller of H0 and L0", at_least(4));
-    par.add_real("L0", 1.0, "m", "column length (heap: half the base width)", positive());
+    par.add_int("n", 20, "-", "particles across the smaller of H0 and L0", between(4, 1000));
+    par.add_real("L0", 1.0, "m", "column length (heap: half the base width)", between(1e-3, 1e4));
     par.add_real("slope", 15.0, "deg", "side slope of the heap", between(1.0, 80.0));
-    par.add_real("g", 9.81, "m/s^2", "gravity", positive());
-    par.add_real("rho0", 2600.0, "kg/m^3", "density", positive());
+    par.add_real("g", 9.81, "m/s^2", "gravity", between(1e-3, 1e3));
+    par.add_real("rho0", 2600.0, "kg/m^3", "density", between(1.0, 1e5));
     par.add_real("sound_factor", 15.0, "1", "c0 / sqrt(g H0)", between(2.0, 1000.0));
     par.add_real("nu", 0.3, "1", "Poisson's ratio", between(0.0, 0.49));
     par.add_choice("friction", "constant", {"constant", "inertial"}, "mu_d, or mu(I) (friction.hpp eq. F4)");
     par.add_real("mu_d", std::tan(20.9 * std::numbers::pi / 180.0), "1", "friction coefficient (constant law)",
-                 at_least(0.0));
-    par.add_real("mu_s", std::tan(20.9 * std::numbers::pi / 180.0), "1", "mu(I): static friction", at_least(0.0));
-    par.add_real("mu_2", std::tan(32.76 * std::numbers::pi / 180.0), "1", "mu(I): limit at large I", at_least(0.0));
-    par.add_real("I0", 0.279, "1", "mu(I): I0", positive());
-    par.add_real("grain", 0.01, "1", "grain size d / H0 (mu(I))", positive());
+                 between(0.0, 10.0));
+    par.add_real("mu_s", std::tan(20.9 * std::numbers::pi / 180.0), "1", "mu(I): static friction", between(0.0, 10.0));
+    par.add_real("mu_2", std::tan(32.76 * std::numbers::pi / 180.0), "1", "mu(I): limit at large I", between(0.0, 10.0));
+    par.add_real("I0", 0.279, "1", "mu(I): I0", between(1e-3, 10.0));
+    par.add_real("grain", 0.01, "1", "grain size d / H0 (mu(I))", between(1e-5, 1.0));
     par.add_real("packing", 0.6, "1", "solid fraction of the packed grains: grain density rho_s = rho0 / packing (mu(I))",
                  between(0.1, 1.0));
     par.add_real("floor_length", 0.0, "1", "floor length / L0 (0: 1.5 x the expected runout + 1)",
-                 at_least(0.0));
-    par.add_real("t_tau", 6.0, "1", "end time in units of tau = sqrt(H0/g)", positive());
+                 between(0.0, 100.0));
+    par.add_real("t_tau", 6.0, "1", "end time in units of tau = sqrt(H0/g)", between(0.01, 100.0));
     par.add_real("perturb", 0.1, "dx", "random displacement of the granular particles (+-perturb dx)",
                  between(0.0, 0.3));
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));
@@ -136,6 +136,11 @@ int cliff(const Parameters& par) {
                                                  : L0 * (1.0 + 1.5 * std::max(runout_lube(a), runout_lajeunesse(a)));
 
     // --- the particles: column (or heap), floor and back wall -------------------------
+    const double heap_width = 2.0 * L0 + 2.0 * H0 / std::tan(slope);
+    check_particle_count<Scene>((3.0 * (floor_length / dx + 3.0) + 3.0 * (H0 / dx + 3.0) +
+                                 (heap ? heap_width : L0) * H0 / (dx * dx)) * (D == 3 ? par.integer("width") : 1),
+                                par.real("h_factor"), "n = " + show(par.integer("n")) + ", floor_length = " +
+                                show(floor_length / L0) + " L0");
     struct Seed { Vec<2> x; bool wall; };
     std::vector<Seed> seeds;
     const int layers = 3;
@@ -149,7 +154,7 @@ int cliff(const Parameters& par) {
             for (long j = 0; j < ny + layers; ++j) seeds.push_back({Vec<2>((i + 0.5) * dx, (j + 0.5) * dx), true});
         }
     }
-    const long nx = std::lround((heap ? 2.0 * L0 + 2.0 * H0 / std::tan(slope) : L0) / dx);
+    const long nx = std::lround((heap ? heap_width : L0) / dx);
     const double x_start = heap ? heap_margin : 0.0;
     const double x_heap_centre = x_start + 0.5 * nx * dx;
     for (long i = 0; i < nx; ++i) {
@@ -160,6 +165,10 @@ int cliff(const Parameters& par) {
         }
     }
     if (heap && !(x_start + nx * dx < floor_length)) throw InputError("floor_length is shorter than the heap");
+    if (!heap && !(floor_length >= 1.5 * L0)) {
+        throw InputError("floor_length = " + show(floor_length / L0) + " L0: the floor must reach past the "
+                         "column (at least 1.5 L0; 0 chooses 1.5 x the expected runout + 1)");
+    }
 
     // An ensemble of runs with displaced lattices measures how much the deposit depends on
     // the particle arrangement (the front of a granular flow is a few particles thick).
@@ -279,15 +288,15 @@ int cliff(const Parameters& par) {
             if (profile_end[b] >= 0.75 * top) x_high = x;
             if (profile_end[b] >= 0.25 * top) x_low = x;
         }
-        const double flank = x_low > x_high ? std::atan(0.5 * top / (x_low - x_high)) * 180.0 / std::numbers::pi
-                                            : std::nan("");
+        // (x_low == x_high: the drop lies within one column, a vertical flank: 90 deg)
+        const double flank = std::atan2(0.5 * top, x_low - x_high) * 180.0 / std::numbers::pi;
         print_result(opt, stats,
                      {{"max_speed_end", max_speed}, {"max_speed_over_sqrt_gH", max_speed / std::sqrt(g * H0)},
                       {"spread_over_L0", spread / L0}, {"height_change_over_H0", (top - top0) / H0},
                       {"flank_slope_deg", flank},
                       {"repose_deg", std::atan(opt.friction.law == FrictionLaw::constant ? mu_d : tan_s) * 180.0 / std::numbers::pi},
                       {"energy_drift", (stats.final.total() - stats.initial.total()) / (rho0 * g * H0 * H0 * L0)}},
-                     {{"dim", std::to_string(D)}, {"shape", "heap"}, {"friction", par.text("friction")}});
+                     {{"dim", show(D)}, {"shape", "heap"}, {"friction", par.text("friction")}});
         return 0;
     }
     const double runout = (front - L0) / L0, height = top / L0;
@@ -298,7 +307,7 @@ int cliff(const Parameters& par) {
                   {"height_law", height_law(a)}, {"height_err", (height - height_law(a)) / height_law(a)},
                   {"kinetic_left", kinetic_left}, {"max_speed_over_sqrt_gH", max_speed / std::sqrt(g * H0)},
                   {"energy_drift", (stats.final.total() - stats.initial.total()) / released}},
-                 {{"dim", std::to_string(D)}, {"shape", "column"}, {"friction", par.text("friction")}});
+                 {{"dim", show(D)}, {"shape", "column"}, {"friction", par.text("friction")}});
     return 0;
 }
 

@@ -28,14 +28,14 @@ using namespace shatter;
 // --- 1. parameters --------------------------------------------------------------
 Parameters collapse_parameters() {
     Parameters par("collapse");
-    par.add_int("n", 16, "-", "lattice cells across the diameter before stretching", at_least(6));
+    par.add_int("n", 16, "-", "lattice cells across the diameter before stretching", between(6, 1000));
     par.add_choice("gravity", "tree", {"tree", "direct"}, "Barnes-Hut tree or direct summation");
     par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
     par.add_bool("quadrupole", true, "tree: quadrupole moments (else monopole only)");
-    par.add_real("u0", 0.05, "G M/R", "initial specific internal energy", positive());
+    par.add_real("u0", 0.05, "G M/R", "initial specific internal energy", between(1e-4, 10.0));
     par.add_choice("softening", "kernel", {"kernel", "plummer"},
                    "kernel-consistent (eps_ij = (h_i + h_j)/2) or Plummer with a fixed eps");
-    par.add_real("epsilon", 0.05, "R", "Plummer softening length", positive());
+    par.add_real("epsilon", 0.05, "R", "Plummer softening length", between(1e-4, 1.0));
     add_run_parameters(par, {.t_end = 3.0, .dt_out = 0.5, .out = "output/collapse", .h_factor = 1.2});
     return par;
 }
@@ -53,6 +53,8 @@ int collapse(const Parameters& par) {
     const double G = 1.0, M = 1.0, R = 1.0;
     const long n = par.integer("n");
     const double dx = 2.0 * R / static_cast<double>(n);
+    check_particle_count<S>(std::pow(static_cast<double>(n), 3) * std::numbers::pi / 6.0, par.real("h_factor"),
+                            "n = " + show(n) + ": the n^3 lattice cut to the sphere");
     std::vector<Vec<3>> lattice;
     for (long i = 0; i < n; ++i)
         for (long j = 0; j < n; ++j)

@@ -42,18 +42,18 @@ using namespace shatter;
 Parameters flyer_parameters() {
     Parameters par("flyer");
     par.add_int("N", 400, "-", "particles per plate", between(20, 100000));
-    par.add_real("L", 0.01, "m", "plate thickness", positive());
+    par.add_real("L", 0.01, "m", "plate thickness", between(1e-4, 10.0));
     par.add_real("v_impact", 4000.0, "m/s", "impact speed (flyer against target)", between(1000.0, 20000.0));
     par.add_choice("material", "basalt_BA99", tillotson_material_names(), "Tillotson material of both plates");
-    par.add_real("G", 2.27e10, "Pa", "shear modulus", positive());
-    par.add_real("Y", 3.5e9, "Pa", "von Mises yield stress sqrt(3 J2) as published (0: a fluid)", at_least(0.0));
-    par.add_real("u_melt", 3.4e6, "J/kg", "melt energy of the softening Y (1 - u/u_melt)", positive());
+    par.add_real("G", 2.27e10, "Pa", "shear modulus", between(1e6, 1e12));
+    par.add_real("Y", 3.5e9, "Pa", "von Mises yield stress sqrt(3 J2) as published (0: a fluid)", between(0.0, 1e11));
+    par.add_real("u_melt", 3.4e6, "J/kg", "melt energy of the softening Y (1 - u/u_melt)", between(1e3, 1e9));
     par.add_choice("strength", "von_mises", {"von_mises", "collins"},
                    "von Mises (strength.hpp), or pressure dependent (friction.hpp: Collins, damage)");
-    par.add_real("cohesion", 1e7, "Pa", "collins: cohesion Y0 of intact rock", at_least(0.0));
-    par.add_real("mu_i", 1.5, "1", "collins: internal friction of intact rock", at_least(0.0));
-    par.add_real("Y_M", 3.5e9, "Pa", "collins: limiting strength (von Mises stress, as Y)", positive());
-    par.add_real("mu_d", 0.6, "1", "collins: friction of damaged rock", at_least(0.0));
+    par.add_real("cohesion", 1e7, "Pa", "collins: cohesion Y0 of intact rock", between(0.0, 1e10));
+    par.add_real("mu_i", 1.5, "1", "collins: internal friction of intact rock", between(0.0, 10.0));
+    par.add_real("Y_M", 3.5e9, "Pa", "collins: limiting strength (von Mises stress, as Y)", between(1e5, 1e11));
+    par.add_real("mu_d", 0.6, "1", "collins: friction of damaged rock", between(0.0, 10.0));
     par.add_real("damage", 0.0, "1", "collins: damage D of both plates", between(0.0, 1.0));
     par.add_real("run_to", 0.6, "L/U", "end time in units of the shock's transit time L/U", between(0.1, 0.9));
     add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/flyer", .gradient = "corrected"});
@@ -102,8 +102,8 @@ int flyer(const Parameters& par) {
                            ? longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0)
                            : eos.sound_speed(rho0, 0.0);
     if (!(exact.U > c_L)) {
-        throw InputError("flyer: at this speed the shock (U = " + std::to_string(exact.U) + " m/s) is slower than "
-                         "the elastic precursor (c_L = " + std::to_string(c_L) + " m/s); use a larger v_impact");
+        throw InputError("flyer: at this speed the shock (U = " + show(exact.U) + " m/s) is slower than "
+                         "the elastic precursor (c_L = " + show(c_L) + " m/s); use a larger v_impact");
     }
     opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U;
     auto p = uniform_particles<S>(cubic_lattice<1>(-L, 2 * N, dx), dx, rho0, 0.0);

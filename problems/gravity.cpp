@@ -19,6 +19,8 @@
 // Output:   output/gravity/{params.txt, profile.dat, tree.dat, result.txt}.
 #include <gsl/gsl_rng.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <cmath>
@@ -37,12 +39,12 @@ using namespace shatter;
 // --- 1. parameters --------------------------------------------------------------
 Parameters gravity_parameters() {
     Parameters par("gravity");
-    par.add_int("N", 10000, "-", "particles", at_least(10));
+    par.add_int("N", 10000, "-", "particles", between(10, 1000000));
     par.add_choice("profile", "uniform", {"uniform", "plummer"}, "mass profile");
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the sampling", at_least(0));
-    par.add_int("direct_max", 200000, "-", "largest N for direct summation (0: none)", at_least(0));
-    par.add_text("thetas", "0.3,0.5,0.7,1.0", "opening angles of the tree, comma separated");
-    par.add_int("leaf_size", 8, "-", "tree: particles per leaf at most", at_least(1));
+    par.add_int("direct_max", 100000, "-", "largest N for direct summation (0: none)", between(0, 100000));
+    par.add_text("thetas", "0.3,0.5,0.7,1.0", "opening angles of the tree, comma separated (at most 10, each in [0.1, 1.5])");
+    par.add_int("leaf_size", 8, "-", "tree: particles per leaf at most", between(1, 64));
     par.add_text("out", "output/gravity", "output directory");
     return par;
 }
@@ -125,23 +127,22 @@ double rms_relative(const std::vector<Vec<3>>& a, const std::vector<Vec<3>>& ref
     return std::sqrt(sum / static_cast<double>(count));
 }
 
+// "0.3,0.5" -> {0.3, 0.5}: at most 10 opening angles, each a decimal number in [0.1, 1.5].
 std::vector<double> parse_list(const std::string& text) {
     std::vector<double> values;
     std::size_t start = 0;
-    while (start < text.size()) {
-        const std::size_t comma = text.find(',', start);
-        const std::string word = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        try {
-            std::size_t used = 0;
-            values.push_back(std::stod(word, &used));
-            if (used != word.size() || !(values.back() >= 0.0)) throw std::invalid_argument(word);
-        } catch (const std::exception&) {
-            throw InputError("thetas: '" + word + "' is not an angle; allowed: non-negative numbers, comma separated");
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string word = text.substr(start, comma - start);
+        double theta = 0.0;
+        const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), theta);
+        if (word.empty() || ec != std::errc() || ptr != word.data() + word.size() || !(theta >= 0.1 && theta <= 1.5)) {
+            throw InputError("thetas: '" + word.substr(0, 40) + "' is not an angle; allowed: numbers in [0.1, 1.5], comma separated");
         }
-        if (comma == std::string::npos) break;
+        values.push_back(theta);
         start = comma + 1;
     }
-    if (values.empty()) throw InputError("thetas: no opening angle given");
+    if (values.size() > 10) throw InputError("thetas: more than 10 opening angles");
     return values;
 }
 
@@ -150,8 +151,8 @@ int gravity(const Parameters& par) {
     const bool plummer = par.text("profile") == "plummer";
     const std::vector<double> thetas = parse_list(par.text("thetas"));
     const std::string out = par.text("out");
+    prepare_output_directory(out);  // every input is checked above
     const Sphere s = make_sphere(N, plummer, static_cast<unsigned long>(par.integer("seed")));
-    std::filesystem::create_directories(out);
     par.write(out + "/params.txt");
 
     // --- 3. direct summation (the reference) and the tree for each theta -------------
@@ -207,14 +208,19 @@ int gravity(const Parameters& par) {
     }
     profile.commit();
     const double analytic_error = rms_relative(reference, s.a_exact, s, true);
+    // The line has what was measured: the tree's error and speed-up at theta = 0.5 only if
+    // 0.5 was among the angles and direct summation ran.
     char line[512];
-    std::snprintf(line, sizeof line,
-                  "result: problem=gravity profile=%s N=%ld a_err_analytic=%.6e tree_err_theta05=%.6e "
-                  "tree_s_theta05=%.6e direct_s=%.6e speedup_theta05=%.6e cells=%zu\n",
-                  par.text("profile").c_str(), N, analytic_error, error_at_half, seconds_at_half, direct_seconds,
-                  direct_seconds / seconds_at_half, tree.cell_count());
-    std::printf("%s", line);
-    write_file_atomically(out + "/result.txt", line);
+    std::snprintf(line, sizeof line, "result: problem=gravity profile=%s N=%ld a_err_analytic=%.6e",
+                  par.text("profile").c_str(), N, analytic_error);
+    std::string text = line;
+    if (do_direct && std::isfinite(error_at_half)) {
+        std::snprintf(line, sizeof line, " tree_err_theta05=%.6e tree_s_theta05=%.6e direct_s=%.6e speedup_theta05=%.6e",
+                      error_at_half, seconds_at_half, direct_seconds, direct_seconds / seconds_at_half);
+        text += line;
+    }
+    text += " cells=" + show(tree.cell_count());
+    write_result_line(out, text);
     return 0;
 }
 

@@ -30,7 +30,7 @@ Parameters noh_parameters() {
     Parameters par("noh");
     par.add_int("dim", 2, "-", "dimension (2: cylinder, 3: sphere)", between(2, 3));
     par.add_int("N", 100, "-", "particles per unit length (the ball has radius 1)", between(8, 400));
-    par.add_real("gamma", 5.0 / 3.0, "1", "adiabatic index", above(1.0));
+    par.add_real("gamma", 5.0 / 3.0, "1", "adiabatic index", between(1.01, 3.0));
     add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.3, .out = "output/noh"});
     return par;
 }
@@ -44,6 +44,17 @@ int noh(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
     const RunOptions opt = read_run_options(par, "noh");
     const double dx = 1.0 / par.integer("N"), g = eos.gamma(), t = opt.t_end;
+    check_particle_count<NohScene<D>>(std::pow(2.0 * par.integer("N"), D), opt.h_factor,
+                                      "N = " + show(par.integer("N")) + ": a lattice of (2N)^" +
+                                      show(D) + " points cut to the ball");
+    // The measured region is the unshocked gas that has not yet left r < 0.9 (1 - t)
+    // and the shocked core: the shock, at 0.5 (gamma - 1) t, must lie inside it and a few
+    // particles out.
+    if (!(t < 1.0 && 0.5 * (g - 1.0) * t < 0.9 * 0.9 * (1.0 - t) && 0.5 * (g - 1.0) * t >= 4.0 * dx)) {
+        throw InputError("t_end = " + show(t) + " s: the shock radius 0.5 (gamma - 1) t_end = " +
+                         show(0.5 * (g - 1.0) * t) + " must be at least 4 dx = " + show(4.0 * dx) +
+                         " and inside the measured region r < 0.81 (1 - t_end) = " + show(0.81 * (1.0 - t)));
+    }
     auto p = uniform_particles<NohScene<D>>(lattice_ball<D>(1.0, dx), dx, 1.0, eos.internal_energy(1.0, 1e-6));
     for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = -p.x[i].normalized();
 
@@ -71,7 +82,7 @@ int noh(const Parameters& par) {
                  {{"rho_shocked", median(shocked)}, {"rho_err", median(shocked) / rho_shocked - 1.0},
                   {"R_front", R_front}, {"R_err", R_front / R_shock - 1.0}, {"R_exact", R_shock},
                   {"L1_rho_particles", particle_l1(rho, exact, 1.0)}},
-                 {{"dim", std::to_string(D)}, {"kernel", opt.kernel}});
+                 {{"dim", show(D)}, {"kernel", opt.kernel}});
     return 0;
 }
 

@@ -39,14 +39,14 @@ using namespace shatter;
 // --- 1. parameters --------------------------------------------------------------
 Parameters plate_parameters() {
     Parameters par("plate");
-    par.add_int("ny", 10, "-", "particles across the thickness H", at_least(4));
-    par.add_real("L", 0.2, "m", "free length of the plate", positive());
-    par.add_real("H", 0.02, "m", "thickness", positive());
-    par.add_real("clamp", 0.05, "m", "clamped length (particles held)", positive());
-    par.add_real("E", 2e6, "Pa", "Young's modulus", positive());
+    par.add_int("ny", 10, "-", "particles across the thickness H", between(4, 400));
+    par.add_real("L", 0.2, "m", "free length of the plate (4 to 100 H: a thin plate)", between(1e-3, 1e3));
+    par.add_real("H", 0.02, "m", "thickness", between(1e-4, 1e2));
+    par.add_real("clamp", 0.05, "m", "clamped length (particles held; at least 3 spacings, at most L)", positive());
+    par.add_real("E", 2e6, "Pa", "Young's modulus", between(1e3, 1e12));
     par.add_real("nu", 0.3975, "1", "Poisson's ratio", between(0.0, 0.4999));
-    par.add_real("rho0", 1000.0, "kg/m^3", "density", positive());
-    par.add_real("Vf", 0.05, "1", "tip speed / c0 at t = 0", positive());
+    par.add_real("rho0", 1000.0, "kg/m^3", "density", between(1.0, 1e5));
+    par.add_real("Vf", 0.05, "1", "tip speed / c0 at t = 0 (small: linear theory)", between(1e-4, 0.2));
     add_artificial_stress_parameters(par, 0.3);
     add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.05, .out = "output/plate", .h_factor = 1.3,
                              .gradient = "corrected"});
@@ -87,8 +87,27 @@ int plate(const Parameters& par) {
     const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
     const Murnaghan eos(rho0, K);
     const double c0 = std::sqrt(K / rho0);
+    // Thin-plate theory (the reference) and the period it predicts.
+    const double k = 1.875104068711961 / L;
+    const double omega = std::sqrt(E * H * H * k * k * k * k / (12.0 * rho0 * (1.0 - nu * nu)));
+    const double T_exact = 2.0 * std::numbers::pi / omega;
+    if (!(L >= 4.0 * H && L <= 100.0 * H)) {
+        throw InputError("L / H = " + show(L / H) + ": thin-plate theory needs a plate 4 to 100 times "
+                         "longer than thick");
+    }
+    if (!(clamp >= 3.0 * dx && clamp <= L)) {
+        throw InputError("clamp = " + show(clamp) + " m: hold at least 3 spacings (" +
+                         show(3.0 * dx) + " m) and at most the free length L");
+    }
+    if (par.real("t_end") < 1.3 * T_exact) {
+        throw InputError("t_end = " + show(par.real("t_end")) + " s is shorter than 1.3 periods of "
+                         "thin-plate theory (T = " + show(T_exact) + " s): the period is measured "
+                         "from two zero crossings of the tip");
+    }
 
     const long nx = static_cast<long>(std::llround((clamp + L) / dx));
+    check_particle_count<PlateScene>(static_cast<double>(nx) * ny, par.real("h_factor"),
+                                     "ny = " + show(ny) + ", (clamp + L) / H = " + show((clamp + L) / H));
     Particles<PlateScene> p;
     p.resize(nx * ny);
     p.fixed.assign(nx * ny, 0);
@@ -124,10 +143,12 @@ int plate(const Parameters& par) {
     const RunStats stats = run(p, box, eos, opt, par, StepObserver<PlateScene>(record_tip));
 
     // --- 4. compare with thin-plate theory ---------------------------------------------
-    const double k = 1.875104068711961 / L;
-    const double omega = std::sqrt(E * H * H * k * k * k * k / (12.0 * rho0 * (1.0 - nu * nu)));
-    const double T_exact = 2.0 * std::numbers::pi / omega;
     const double T = period_from_crossings(times, tip_y);
+    if (!std::isfinite(T)) {
+        throw RunError("the tip crossed its rest position fewer than two times by t_end = " +
+                       show(opt.t_end) + " s (thin-plate period " + show(T_exact) +
+                       " s): no period to measure; run longer");
+    }
     AtomicFile file(opt.out + "/tip.dat");
     file.stream() << "# plate tip displacement; analytic period " << T_exact << " s, measured " << T
                   << " s\n" << column_legend({"t [s]", "y_tip [m]", "analytic shape [m]"});

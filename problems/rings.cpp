@@ -34,16 +34,16 @@ using namespace shatter;
 // --- 1. parameters --------------------------------------------------------------
 Parameters rings_parameters() {
     Parameters par("rings");
-    par.add_real("dx", 1e-3, "m", "particle spacing", positive());
-    par.add_real("r_in", 0.03, "m", "inner radius", positive());
-    par.add_real("r_out", 0.04, "m", "outer radius", positive());
-    par.add_real("offset", 0.041, "m", "distance of each ring centre from x = 0", positive());
-    par.add_real("offset_y", 0.0, "m", "y distance between the centres (glancing collision)",
-                 at_least(0.0));
-    par.add_real("E", 1e7, "Pa", "Young's modulus", positive());
+    par.add_real("dx", 1e-3, "m", "particle spacing (2 to 1000 across the ring)", between(1e-6, 1.0));
+    par.add_real("r_in", 0.03, "m", "inner radius", between(1e-4, 10.0));
+    par.add_real("r_out", 0.04, "m", "outer radius", between(1e-4, 10.0));
+    par.add_real("offset", 0.041, "m", "distance of each ring centre from x = 0", between(1e-4, 100.0));
+    par.add_real("offset_y", 0.0, "m", "y distance between the centres (glancing collision; below 2 r_out)",
+                 between(0.0, 20.0));
+    par.add_real("E", 1e7, "Pa", "Young's modulus", between(1e3, 1e12));
     par.add_real("nu", 0.3975, "1", "Poisson's ratio", between(0.0, 0.4999));
-    par.add_real("rho0", 1.0, "kg/m^3", "density", positive());
-    par.add_real("speed", 0.059, "1", "speed of each ring / c0", positive());
+    par.add_real("rho0", 1.0, "kg/m^3", "density", between(1e-3, 1e5));
+    par.add_real("speed", 0.059, "1", "speed of each ring / c0", between(1e-4, 0.5));
     par.add_real("bond", 1.5, "1", "bond length / dx for counting bodies", between(1.0, 4.0));
     add_artificial_stress_parameters(par, 0.3);
     add_run_parameters(par, {.t_end = 4e-4, .dt_out = 4e-5, .out = "output/rings", .h_factor = 1.5,
@@ -89,8 +89,15 @@ int rings(const Parameters& par) {
     const double offset = par.real("offset"), offset_y = par.real("offset_y");
     const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
     if (!(r_in < r_out)) throw InputError("r_in must be smaller than r_out");
-    if (!(r_out - r_in >= dx)) throw InputError("the ring is thinner than one particle spacing dx");
+    const double across = (r_out - r_in) / dx;
+    if (!(across >= 2.0 && across <= 1000.0)) {
+        throw InputError("(r_out - r_in) / dx = " + show(across) + ": a ring needs 2 to 1000 particles "
+                         "across its thickness");
+    }
     if (!(offset > r_out)) throw InputError("offset must exceed r_out: the rings would overlap");
+    if (!(offset_y < 2.0 * r_out)) throw InputError("offset_y must be below 2 r_out: the rings would miss");
+    check_particle_count<RingsScene>(4.0 * std::numbers::pi * (r_out * r_out - r_in * r_in) / (dx * dx),
+                                     par.real("h_factor"), "two rings of thickness " + show(across) + " dx");
     const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
     const Murnaghan eos(rho0, K);
     const double c0 = std::sqrt(K / rho0), speed = par.real("speed") * c0;

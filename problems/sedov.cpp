@@ -50,14 +50,15 @@ using namespace shatter;
 Parameters sedov_parameters() {
     Parameters par("sedov");
     par.add_int("dim", 3, "-", "dimension (2: cylindrical blast, 3: spherical)", between(2, 3));
-    par.add_int("N", 32, "-", "particles per side of the unit box", at_least(8));
-    par.add_real("gamma", 5.0 / 3.0, "1", "adiabatic index", above(1.0));
-    par.add_real("E", 1.0, "J (per m in 2-D)", "blast energy", positive());
-    par.add_real("rho0", 1.0, "kg/m^3", "ambient density", positive());
-    par.add_real("p0", 1e-6, "Pa", "ambient pressure", positive());
+    par.add_int("N", 32, "-", "particles per side of the unit box", between(8, 100000));
+    par.add_real("gamma", 5.0 / 3.0, "1", "adiabatic index", between(1.01, 3.0));
+    par.add_real("E", 1.0, "J (per m in 2-D)", "blast energy", between(1e-10, 1e10));
+    par.add_real("rho0", 1.0, "kg/m^3", "ambient density", between(1e-10, 1e10));
+    par.add_real("p0", 1e-6, "Pa", "ambient pressure (below 1e-3 of the post-shock pressure at t_end)",
+                 between(1e-20, 1e10));
     par.add_real("deposit_h", 0.6, "dx", "smoothing length of the kernel that deposits E (within 2 deposit_h; 0.6: the 2^D particles at the centre)",
                  between(0.3, 5.0));
-    par.add_int("bins", 50, "-", "radial bins of the measured profile", at_least(10));
+    par.add_int("bins", 50, "-", "radial bins of the measured profile", between(10, 10000));
     par.add_real("perturb", 0.0, "dx", "random displacement of the lattice (uniform, +-perturb dx)",
                  between(0.0, 0.5));
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));
@@ -76,6 +77,24 @@ int sedov(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
     const RunOptions opt = read_run_options(par, "sedov");
     const double dx = 1.0 / N;
+    check_particle_count<SedovScene<D>>(std::pow(static_cast<double>(N), D), opt.h_factor,
+                                        "N = " + show(N) + ": N^" + show(D) + " lattice points");
+    // The similarity solution holds for a point blast in a cold gas: the shock at t_end
+    // must lie a few particles out, inside the box with room for the measured 1.2 R, and
+    // far above the ambient pressure.
+    const SedovSolution exact(D, eos.gamma());
+    const double t = opt.t_end, R = exact.shock_radius(E, rho0, t), g = eos.gamma();
+    const double Rdot = 2.0 * R / ((D + 2) * t), p_shock = 2.0 * rho0 * Rdot * Rdot / (g + 1);
+    if (!(R >= 2.0 * dx && 1.2 * R <= 0.5)) {
+        throw InputError("the shock radius at t_end is R = " + show(R) + " m; the comparison needs it "
+                         "between 2 dx = " + show(2.0 * dx) + " m and 0.5/1.2 m (inside the box): "
+                         "change t_end, E or rho0");
+    }
+    if (!(par.real("p0") <= 1e-3 * p_shock)) {
+        throw InputError("p0 = " + show(par.real("p0")) + " Pa is not small against the post-shock "
+                         "pressure at t_end (" + show(p_shock) + " Pa): the point-blast solution needs "
+                         "p0 below 1e-3 of it");
+    }
 
     std::vector<Vec<D>> lattice = cubic_lattice<D>(-0.5, N, dx);
     perturb_lattice(lattice, par.real("perturb"), dx, static_cast<unsigned long>(par.integer("seed")), "sedov");
@@ -86,15 +105,12 @@ int sedov(const Parameters& par) {
     const RunStats stats = run(p, periodic_box<D>(-0.5, 0.5), eos, opt, par);
 
     // --- 4. compare with the similarity solution --------------------------------------
-    const SedovSolution exact(D, eos.gamma());
-    const double t = opt.t_end, R = exact.shock_radius(E, rho0, t), g = eos.gamma();
     const auto rho_exact = [&](double r) { return exact.state(r, t, E, rho0).rho; };
     // Shocked mass: entropy P/rho^gamma above half its post-shock value A2 (post-shock
     // entropy rises inwards in a Sedov blast, so the outermost shocked gas is at ~A2; a
     // lower cut counts the precursor that viscosity heats ahead of the front). R_mass is
     // the radius that held that mass at t = 0.
-    const double Rdot = 2.0 * R / ((D + 2) * t);
-    const double A2 = 2.0 * rho0 * Rdot * Rdot / (g + 1) / std::pow(rho0 * (g + 1) / (g - 1), g);
+    const double A2 = p_shock / std::pow(rho0 * (g + 1) / (g - 1), g);
     double shocked_mass = 0.0;
     std::vector<double> r(p.size()), rho(p.size()), rho_at_r(p.size());
     AtomicFile profile(opt.out + "/profile.dat");
@@ -120,7 +136,7 @@ int sedov(const Parameters& par) {
                     << ", R_exact = " << R << "\n" << column_legend({"r", "rho_mean"});
     for (std::size_t b = 0; b < binned.mean.size(); ++b) radial.stream() << binned.centre(b) << ' ' << binned.mean[b] << '\n';
     radial.commit();
-    write_exact_table(opt.out + "/exact.dat", "Sedov-Taylor solution at t = " + std::to_string(t),
+    write_exact_table(opt.out + "/exact.dat", "Sedov-Taylor solution at t = " + show(t),
                       {"r", "rho", "v_r", "P"}, 5e-4, 0.5, 999, [&](double ri) {
                           const GasState s = exact.state(ri, t, E, rho0);
                           return std::vector<double>{s.rho, s.u, s.p};
@@ -130,7 +146,7 @@ int sedov(const Parameters& par) {
                   {"R_front", R_front}, {"R_exact", R}, {"rho_peak", rho_peak},
                   {"L1_rho", shell_l1(binned, rho_exact, 1.2 * R, D)},
                   {"L1_rho_particles", particle_l1(rho, rho_at_r, rho0)}},
-                 {{"dim", std::to_string(D)}, {"kernel", opt.kernel}});
+                 {{"dim", show(D)}, {"kernel", opt.kernel}});
     return 0;
 }
 

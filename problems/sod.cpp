@@ -52,13 +52,13 @@ inline double invert_cumulative_mass(const std::vector<double>& M, double a, dou
 Parameters sod_parameters() {
     Parameters par("sod");
     par.add_int("dim", 1, "-", "dimension (2, 3: planar tube, periodic across)", between(1, 3));
-    par.add_int("N", 800, "-", "particles per unit length of the left state along x", at_least(16));
-    par.add_int("width", 8, "-", "tube width in right-state lattice spacings (2-D, 3-D)", at_least(6));
-    par.add_real("gamma", 1.4, "1", "adiabatic index", above(1.0));
-    par.add_real("rho_left", 1.0, "kg/m^3", "left density", positive());
-    par.add_real("p_left", 1.0, "Pa", "left pressure", positive());
-    par.add_real("rho_right", 0.125, "kg/m^3", "right density", positive());
-    par.add_real("p_right", 0.1, "Pa", "right pressure", positive());
+    par.add_int("N", 800, "-", "particles per unit length of the left state along x", between(16, 10000000));
+    par.add_int("width", 8, "-", "tube width in right-state lattice spacings (2-D, 3-D)", between(6, 1000));
+    par.add_real("gamma", 1.4, "1", "adiabatic index", between(1.0001, 10.0));
+    par.add_real("rho_left", 1.0, "kg/m^3", "left density", between(1e-10, 1e10));
+    par.add_real("p_left", 1.0, "Pa", "left pressure", between(1e-10, 1e10));
+    par.add_real("rho_right", 0.125, "kg/m^3", "right density", between(1e-10, 1e10));
+    par.add_real("p_right", 0.1, "Pa", "right pressure", between(1e-10, 1e10));
     par.add_int("spacing_ratio", 0, "-", "right / left lattice spacing (0: 8 in 1-D, 2 in 2-D/3-D)",
                 between(0, 16));
     par.add_real("smoothing", 0.5, "dx_right", "width of the smoothed initial jump (0: sharp)", between(0.0, 10.0));
@@ -78,11 +78,27 @@ int sod(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
     // Lattice spacing ratio s and the particle masses that give the density ratio.
     const long s = par.integer("spacing_ratio") > 0 ? par.integer("spacing_ratio") : (D == 1 ? 8 : 2);
-    if (N % s != 0) throw InputError("N must be a multiple of " + std::to_string(s) + " in " +
-                                     std::to_string(D) + "-D");
+    if (N % s != 0) throw InputError("N must be a multiple of " + show(s) + " in " +
+                                     show(D) + "-D");
     const double dxL = 1.0 / N, dxR = s * dxL;
     const long nR = par.integer("width"), nL = s * nR;  // transverse counts
     const double width = nR * dxR;
+    const long nxR = N / s;
+    const long across_L = D == 1 ? 1 : (D == 2 ? nL : nL * nL);
+    const long across_R = D == 1 ? 1 : (D == 2 ? nR : nR * nR);
+    check_particle_count<SodScene<D>>(static_cast<double>(N) * across_L + static_cast<double>(nxR) * across_R,
+                                      par.real("h_factor"), "N = " + show(N) + ", width = " +
+                                      show(nR));
+    // The exact solution, and the time its waves (and those of the mirrored problem at the
+    // periodic seam, which move towards the window) take to reach the edges of [0, 1].
+    const RiemannSolution exact({rhoL, 0.0, pL}, {rhoR, 0.0, pR}, eos.gamma(), eos.gamma());
+    const double fastest = std::max(std::abs(exact.shock_or_head_speed(-1.0)), std::abs(exact.shock_or_head_speed(1.0)));
+    if (par.real("t_end") * fastest >= 0.5) {
+        throw InputError("t_end = " + show(par.real("t_end")) + " s: the fastest wave (" +
+                         show(fastest) + " m/s) leaves the measured window [0, 1], and the waves of "
+                         "the periodic image enter it, at t = " + show(0.5 / fastest) +
+                         " s; choose a shorter t_end");
+    }
 
     Box<D> box;
     box.lo.setZero();
@@ -107,9 +123,6 @@ int sod(const Parameters& par) {
     const auto p_at = [&](double x) { return pR + (pL - pR) * left_fraction(x); };
     const std::vector<double> grid_mass = cumulative_mass(rho_at, -0.5, 1.5, 200000);
 
-    const long nxR = N / s;
-    const long across_L = D == 1 ? 1 : (D == 2 ? nL : nL * nL);
-    const long across_R = D == 1 ? 1 : (D == 2 ? nR : nR * nR);
     const double mu_L = rhoL * dxL, mu_R = rhoR * dxR;  // layer mass per unit cross-section
     const double scale = grid_mass.back() / (N * mu_L + nxR * mu_R);
     Particles<SodScene<D>> p;
@@ -140,7 +153,6 @@ int sod(const Parameters& par) {
     const RunStats stats = run(p, box, eos, opt, par);
 
     // --- 4. compare with the exact solution on x in [0, 1] -------------------------------
-    const RiemannSolution exact({rhoL, 0.0, pL}, {rhoR, 0.0, pR}, eos.gamma(), eos.gamma());
     const double t = opt.t_end, x0 = 0.5;
     double volume = 0.0, err_rho = 0.0, err_v = 0.0, err_P = 0.0;
     AtomicFile profile(opt.out + "/profile.dat");
@@ -171,7 +183,7 @@ int sod(const Parameters& par) {
     curve.commit();
     print_result(opt, stats,
                  {{"L1_rho", err_rho / volume}, {"L1_v", err_v / volume}, {"L1_P", err_P / volume}},
-                 {{"dim", std::to_string(D)}, {"kernel", opt.kernel}});
+                 {{"dim", show(D)}, {"kernel", opt.kernel}});
     return 0;
 }
 

@@ -1,15 +1,22 @@
-// errors.hpp -- the two ways a run can fail, and the exit codes a user sees.
+// errors.hpp -- the ways a run can end, and the exit codes a user sees.
 //
-//   InputError      bad input: unknown parameter, impossible value, missing file.
-//                   Raised before anything is written; exit code 2.
-//   NonFiniteError  a NaN or inf appeared in a particle quantity during the run; the
-//                   message names the particle, the quantity and the time, and the last
-//                   good snapshot on disk is kept; exit code 3.
-// Any other exception is a bug or a system error (disk full): exit code 1.
+//   0               the run finished; its result line is finite.
+//   InputError      the input is refused: an unknown or repeated key, an impossible
+//                   value, a run too large for the memory or too long for max_steps, an
+//                   unreadable parameter file, an output directory that cannot be written.
+//                   Raised before anything is written; exit code 2. Running out of memory
+//                   (std::bad_alloc) is reported the same way: the run asked for too much.
+//   RunError        the run started and failed: a NaN or inf in a particle quantity
+//                   (NonFiniteError: the message names the particle, the quantity and the
+//                   time), a collapsed time step, max_steps or max_cpu_s reached, a result
+//                   that is not finite. The snapshots already written are kept; exit code 3.
+// Any other exception is an internal fault (a bug) or a system error (disk full): exit 1.
 #pragma once
 
+#include <concepts>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -19,9 +26,24 @@ struct InputError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-struct NonFiniteError : std::runtime_error {
+struct RunError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+struct NonFiniteError : RunError {
+    using RunError::RunError;
+};
+
+// A number in a message: four significant digits for a real, every digit for an integer.
+inline std::string show(double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", x);
+    return buffer;
+}
+template <std::integral T>
+std::string show(T n) {
+    return std::to_string(n);
+}
 
 // Runs a problem's body and turns its exceptions into a message and an exit code.
 template <class Body>
@@ -32,7 +54,11 @@ int guarded_main(const char* program, Body&& body) {
     } catch (const InputError& e) {
         std::fprintf(stderr, "%s: error: %s\n", program, e.what());
         return 2;
-    } catch (const NonFiniteError& e) {
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "%s: error: not enough memory for this run (std::bad_alloc); use fewer "
+                     "particles\n", program);
+        return 2;
+    } catch (const RunError& e) {
         std::fprintf(stderr, "%s: error: %s\n", program, e.what());
         return 3;
     } catch (const std::exception& e) {

@@ -3,17 +3,31 @@
 // Every output file is written to `NAME.partial` and renamed onto NAME only once it is
 // complete and flushed (rename is atomic on POSIX file systems), so a crash, a full
 // disk or a non-finite stop never leaves a half-written result under the real name.
+// A run's output directory is made ready by prepare_output_directory before the first
+// file: it must be (or become) a directory that this process can write in, else the input
+// is refused (InputError, exit 2) and nothing is left behind; `*.partial` files left by a
+// run killed from outside are removed then.
 // Tables are plain text with a `#` header and a numbered column legend, e.g.
 //   # [01 x] [02 rho] [03 v_x]
 // which gnuplot reads with `using 1:2` and a person can read too.
 #pragma once
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
+
+#include "errors.hpp"
 
 namespace shatter {
 
@@ -55,6 +69,79 @@ inline void write_file_atomically(const std::string& path, const std::string& te
     AtomicFile file(path);
     file.stream() << text;
     file.commit();
+}
+
+// Makes `dir` the place of a run's output: creates it if it is missing, checks that a file
+// can be created in it (by creating and removing one), and removes the `*.partial` files
+// of an earlier run killed from outside (io.hpp writes every file as NAME.partial first).
+// A path that is not a directory, cannot be created or cannot be written in (an existing
+// file, the null device, /proc, a symbolic-link loop, a read-only file system) is refused
+// with InputError, and a directory created here is removed again.
+inline void prepare_output_directory(const std::string& dir) {
+    namespace fs = std::filesystem;
+    const std::string name = "output directory '" + (dir.size() > 80 ? dir.substr(0, 77) + "..." : dir) + "'";
+    if (dir.empty()) throw InputError("no " + name);
+    std::error_code ec;
+    const fs::file_status status = fs::status(dir, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory) throw InputError("cannot use " + name + ": " + ec.message());
+    fs::path created;  // the highest directory this call creates
+    if (fs::exists(status)) {
+        if (!fs::is_directory(status)) throw InputError("cannot use " + name + ": it exists and is not a directory");
+    } else {
+        for (fs::path p = fs::absolute(dir, ec); !ec && !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+            created = p;
+            if (p == p.parent_path()) break;
+        }
+        fs::create_directories(dir, ec);
+        if (ec) {
+            const std::string why = ec.message();
+            if (!created.empty()) fs::remove_all(created, ec);
+            throw InputError("cannot create " + name + ": " + why);
+        }
+    }
+    std::string probe = dir + "/.shatter-probe-XXXXXX";
+    const int fd = mkstemp(probe.data());
+    if (fd < 0) {
+        const std::string why = std::strerror(errno);
+        if (!created.empty()) fs::remove_all(created, ec);
+        throw InputError("cannot write in " + name + ": " + why);
+    }
+    close(fd);
+    std::remove(probe.c_str());
+    int stale = 0;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string file = entry.path().filename().string();
+        if (file.size() > 8 && file.ends_with(".partial") && entry.is_regular_file(ec) && fs::remove(entry.path(), ec)) {
+            ++stale;
+        }
+    }
+    if (stale > 0) std::printf("removed %d unfinished *.partial file(s) of an earlier run from %s\n", stale, dir.c_str());
+}
+
+// Prints a problem's `result: key=value ...` line and stores it as DIR/result.txt, unless
+// a value in it is not finite (nan, inf): then the run has failed (RunError, exit 3) and
+// no result.txt is written.
+inline void write_result_line(const std::string& dir, const std::string& line) {
+    std::string bad;
+    std::size_t start = 0;
+    while (start < line.size()) {
+        const std::size_t end = std::min(line.find(' ', start), line.size());
+        const std::string word = line.substr(start, end - start);
+        const std::size_t eq = word.find('=');
+        if (eq != std::string::npos) {
+            const std::string value = word.substr(eq + 1);
+            char* used = nullptr;
+            const double x = std::strtod(value.c_str(), &used);  // a number, or text (kernel=cubic)
+            const bool number = !value.empty() && used == value.c_str() + value.size();
+            if (number && !std::isfinite(x)) bad += (bad.empty() ? "" : ", ") + word;
+        }
+        start = end + 1;
+    }
+    if (!bad.empty()) {
+        throw RunError("the result is not finite (" + bad + "): the run failed; its line was\n" + line);
+    }
+    std::printf("%s\n", line.c_str());
+    write_file_atomically(dir + "/result.txt", line + "\n");
 }
 
 // "# [01 x] [02 rho] ..." for a list of column names.

@@ -7,15 +7,23 @@
 //     par.add_int("N", 400, "-", "particles per unit length, left state", at_least(8));
 //     par.add_choice("kernel", "cubic", kernel_names(), "smoothing kernel");
 // Then `par.parse(argc, argv)` reads `params=FILE` (lines `key = value`, `#` comments)
-// and the `key=value` arguments, which win over the file. An unknown key, a value of
-// the wrong kind or out of its range raises InputError with what is allowed, before
-// the problem writes anything. `help` lists every parameter. `write(path)` stores the
-// resolved set, with units, beside the output, so that a run can be repeated exactly.
+// and the `key=value` arguments, which win over the file. An unknown key, a key given
+// twice (in the file, or on the command line), a value of the wrong kind or out of its
+// range raises InputError with what is allowed, before the problem writes anything.
+// Numbers are decimal (`16`, `-2.5e3`, a leading `+`); hexadecimal, `inf`, `nan` and
+// values beyond the range of a double are refused. A value is parsed once, when it is
+// checked, and that number is what the problem reads. The parameter file must be a
+// readable regular file of at most 1 MiB (a UTF-8 byte-order mark is skipped). `help`
+// lists every parameter. `write(path)` stores the resolved set, with units, beside the
+// output, so that a run can be repeated exactly.
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -85,10 +93,13 @@ public:
         declare(key, Kind::text, value, "-", help, {}, {});
     }
 
-    // Reads `params=FILE` first, then every other key=value argument (which wins).
+    // Reads `params=FILE` first, then every other key=value argument (which wins over the
+    // file; a key given twice on the command line is refused).
     // Returns false if the user asked for `help` (the list has been printed).
     bool parse(int argc, char** argv) {
         std::vector<std::pair<std::string, std::string>> overrides;
+        std::map<std::string, std::string> seen;  // command-line key -> its first value
+        std::string params_file;
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
             if (arg == "help" || arg == "--help" || arg == "-h") {
@@ -97,29 +108,43 @@ public:
             }
             const auto eq = arg.find('=');
             if (eq == std::string::npos || eq == 0) {
-                throw InputError("argument '" + arg + "' is not of the form key=value "
+                throw InputError("argument '" + shown(arg) + "' is not of the form key=value "
                                  "(try 'help' for the list of parameters)");
             }
             const std::string key = arg.substr(0, eq), value = arg.substr(eq + 1);
+            if (seen.count(key)) {
+                throw InputError("parameter '" + shown(key) + "' is given twice on the command line (" +
+                                 shown(key + "=" + seen[key]) + " and " + shown(arg) + "); give it once");
+            }
+            seen[key] = value;
             if (key == "params") {
-                read_file(value);
+                params_file = value;
             } else {
                 overrides.emplace_back(key, value);
             }
         }
+        if (seen.count("params")) read_file(params_file);
         for (const auto& [key, value] : overrides) set(key, value, "command line");
         return true;
     }
 
+    // Sets one value from `where` (a file line, or "command line"). A key may be set once
+    // in the file and once on the command line (which wins), not twice in one place.
     void set(const std::string& key, const std::string& value, const std::string& where) {
         auto it = entries_.find(key);
         if (it == entries_.end()) {
-            throw InputError("unknown parameter '" + key + "' (" + where +
-                             "); allowed: " + key_list());
+            throw InputError("unknown parameter '" + shown(key) + "' (" + where + "); allowed: " + key_list());
         }
-        validate(key, it->second, value);
-        it->second.value = value;
-        it->second.given = true;
+        Entry& e = it->second;
+        const bool same_place = e.given && (where == "command line") == (e.where == "command line");
+        if (same_place) {
+            throw InputError("parameter '" + key + "' is given twice (" + e.where + " and " + where +
+                             "); give it once");
+        }
+        e.number = checked_value(key, e, value);
+        e.value = value;
+        e.given = true;
+        e.where = where;
     }
 
     // Whether the user set this parameter (in a file or on the command line).
@@ -128,10 +153,9 @@ public:
         return it != entries_.end() && it->second.given;
     }
 
-    double real(const std::string& key) const { return std::stod(entry(key, Kind::real).value); }
-    long integer(const std::string& key) const {
-        return std::stol(entry(key, Kind::integer).value);
-    }
+    // The number checked when the value was set (never parsed again).
+    double real(const std::string& key) const { return entry(key, Kind::real).number; }
+    long integer(const std::string& key) const { return static_cast<long>(entry(key, Kind::integer).number); }
     bool flag(const std::string& key) const { return entry(key, Kind::boolean).value == "true"; }
     std::string text(const std::string& key) const {
         const Entry& e = find(key);
@@ -171,8 +195,21 @@ private:
         std::string value, unit, help;
         Range range;
         std::vector<std::string> choices;
+        double number = 0.0;  // a real or integer value, as checked
         bool given = false;
+        std::string where;    // where it was given: "command line" or FILE:LINE
     };
+
+    static constexpr std::size_t max_file_bytes = 1 << 20;  // a parameter file is small
+
+    // A value as it appears in a message: at most 80 characters, control characters as '?'.
+    static std::string shown(const std::string& text) {
+        std::string s = text.size() > 80 ? text.substr(0, 77) + "..." : text;
+        for (char& c : s) {
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+        }
+        return s;
+    }
 
     static std::string format_number(double x) {
         std::ostringstream s;
@@ -185,8 +222,8 @@ private:
                  const std::string& unit, const std::string& help, Range range,
                  std::vector<std::string> choices) {
         if (entries_.count(key)) throw std::logic_error("parameter '" + key + "' declared twice");
-        Entry e{kind, value, unit, help, range, std::move(choices)};
-        validate(key, e, value);  // a default outside its own range is a bug
+        Entry e{kind, value, unit, help, range, std::move(choices), 0.0, false, {}};
+        e.number = checked_value(key, e, value);  // a default outside its own range is a bug
         entries_.emplace(key, e);
         order_.push_back(key);
     }
@@ -204,51 +241,89 @@ private:
         }
     }
 
-    void validate(const std::string& key, const Entry& e, const std::string& value) const {
-        const std::string bad = "parameter " + key + "=" + value + " is invalid; allowed: " +
-                                allowed(e);
+    // Checks a value against its entry and returns its number (0 for non-numbers).
+    double checked_value(const std::string& key, const Entry& e, const std::string& value) const {
+        const std::string bad = "parameter " + shown(key + "=" + value) + " is invalid; allowed: " + allowed(e);
         switch (e.kind) {
             case Kind::real: {
                 double x;
-                if (!parse_number(value, x) || !e.range.contains(x)) throw InputError(bad);
-                break;
+                if (!parse_real(value, x)) throw InputError(bad + " (not a decimal number)");
+                if (!e.range.contains(x)) throw InputError(bad);
+                return x;
             }
             case Kind::integer: {
-                double x;
-                if (!parse_number(value, x) || x != std::floor(x) || std::abs(x) > 1e15 ||
-                    !e.range.contains(x) ||
-                    value.find_first_of(".eE") != std::string::npos) {
+                long n;
+                if (!parse_integer(value, n)) throw InputError(bad + " (not a decimal integer)");
+                if (std::abs(n) > 1000000000000000L || !e.range.contains(static_cast<double>(n))) {
                     throw InputError(bad);
                 }
-                break;
+                return static_cast<double>(n);
             }
             case Kind::boolean:
             case Kind::choice: {
                 bool found = false;
                 for (const auto& c : e.choices) found = found || c == value;
                 if (!found) throw InputError(bad);
-                break;
+                return 0.0;
             }
             case Kind::text:
                 if (value.empty()) throw InputError(bad + " (non-empty)");
-                break;
+                for (char c : value) {
+                    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+                        throw InputError(bad + " (no control characters)");
+                    }
+                }
+                return 0.0;
         }
+        return 0.0;
     }
 
-    static bool parse_number(const std::string& text, double& x) {
-        if (text.empty()) return false;
-        std::size_t used = 0;
-        try {
-            x = std::stod(text, &used);
-        } catch (const std::exception&) {
-            return false;
+    // A decimal number, all of the text: an optional sign, digits, a point, an exponent.
+    // (std::from_chars reads no hexadecimal here and reports overflow; inf and nan are
+    // read and then refused by Range::contains.)
+    static bool parse_real(const std::string& text, double& x) {
+        const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
+        const char* end = text.data() + text.size();
+        if (begin == end) return false;
+        const auto [ptr, ec] = std::from_chars(begin, end, x, std::chars_format::general);
+        return ec == std::errc() && ptr == end;
+    }
+    static bool parse_integer(const std::string& text, long& n) {
+        const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
+        const char* end = text.data() + text.size();
+        if (begin == end) return false;
+        const auto [ptr, ec] = std::from_chars(begin, end, n, 10);
+        return ec == std::errc() && ptr == end;
+    }
+
+    // The parameter file: a readable regular file (a symbolic link to one is fine) of at
+    // most max_file_bytes, read whole before any line is used.
+    std::string file_text(const std::string& path) const {
+        namespace fs = std::filesystem;
+        const std::string name = "parameter file '" + shown(path) + "'";
+        std::error_code ec;
+        const fs::file_status status = fs::status(path, ec);
+        if (path.empty() || ec || !fs::exists(status)) {
+            throw InputError("cannot read " + name + ": " + (path.empty() ? "no file named" : "no such file"));
         }
-        return used == text.size();
+        if (!fs::is_regular_file(status)) {
+            throw InputError("cannot read " + name + ": not a regular file (a directory or a device)");
+        }
+        const auto bytes = fs::file_size(path, ec);
+        if (ec || bytes > max_file_bytes) {
+            throw InputError("cannot read " + name + ": larger than " + std::to_string(max_file_bytes) + " bytes");
+        }
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw InputError("cannot read " + name + ": permission denied");
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (in.bad()) throw InputError("cannot read " + name + ": read error");
+        if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
+        if (text.find('\0') != std::string::npos) throw InputError(name + " is not text (a NUL byte)");
+        return text;
     }
 
     void read_file(const std::string& path) {
-        std::ifstream in(path);
-        if (!in) throw InputError("cannot read parameter file '" + path + "'");
+        std::istringstream in(file_text(path));
         std::string line;
         int number = 0;
         while (std::getline(in, line)) {
@@ -259,13 +334,13 @@ private:
                 const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
                 return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
             };
+            const std::string where = shown(path) + ":" + std::to_string(number);
             if (trim(line).empty()) continue;
             if (eq == std::string::npos) {
-                throw InputError(path + ":" + std::to_string(number) +
-                                 ": expected 'key = value', got '" + trim(line) + "'");
+                throw InputError(where + ": expected 'key = value', got '" + shown(trim(line)) + "'");
             }
-            set(trim(line.substr(0, eq)), trim(line.substr(eq + 1)),
-                path + ":" + std::to_string(number));
+            if (trim(line.substr(0, eq)) == "params") throw InputError(where + ": a parameter file cannot name another");
+            set(trim(line.substr(0, eq)), trim(line.substr(eq + 1)), where);
         }
     }
 

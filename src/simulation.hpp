@@ -21,8 +21,16 @@
 //                                corrected (eq. H12; strength scenes only)
 //   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (integrator.hpp)
 //   conserved_every              steps between rows of conserved.dat
+//   max_snapshots                refuse a run whose t_end / dt_out asks for more snapshots
+//   max_steps                    refuse a run whose first time step puts t_end more than
+//                                max_steps steps away (exit 2, nothing written); stop a run
+//                                that reaches max_steps (exit 3)
+//   max_cpu_s [s]                stop a run once the process has used this much CPU time,
+//                                set-up included (exit 3), 0 = no limit
 //   inject_nan_step              debugging aid for the guard: at this step the velocity
 //                                of the middle particle is set to NaN (0 = never)
+// Every check on the input (the parameters, the initial state, the particle count against
+// the memory, the number of steps and snapshots) comes before the first file is written.
 // Output files: params.txt (resolved parameters with units), snap_NNNN.dat (t = 0, every
 // dt_out, t_end), conserved.dat (time series), all written whole or not at all. On a
 // non-finite value the run stops (NonFiniteError), conserved.dat is written up to the last
@@ -34,11 +42,15 @@
 #include <ctime>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "diagnostics.hpp"
 #include "errors.hpp"
@@ -69,7 +81,9 @@ struct RunOptions {
     double u_floor = 0.0;         // floor of the limiter on u [J/kg]; 0: u not limited
     long conserved_every = 10;
     long inject_nan_step = 0;
-    long max_steps = 100000000;
+    long max_steps = 1000000;
+    long max_snapshots = 1000;
+    double max_cpu_s = 0.0;  // 0: no limit
     bool verbose = true;
 };
 
@@ -89,8 +103,8 @@ struct RunDefaults {
 };
 
 inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
-    par.add_real("t_end", d.t_end, "s", "end time", positive());
-    par.add_real("dt_out", d.dt_out, "s", "time between snapshots", positive());
+    par.add_real("t_end", d.t_end, "s", "end time", between(1e-12, 1e12));
+    par.add_real("dt_out", d.dt_out, "s", "time between snapshots", between(1e-12, 1e12));
     par.add_text("out", d.out, "output directory");
     par.add_choice("kernel", "cubic", kernel_names(), "smoothing kernel (support 2h)");
     par.add_real("h_factor", d.h_factor, "1", "h = h_factor (m/rho)^(1/D)", between(0.5, 4.0));
@@ -99,8 +113,8 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_real("h_min_ratio", 0.05, "1", "lower bound of h / smallest initial h", between(1e-4, 1.0));
     par.add_real("h_max_ratio", 5.0, "1", "upper bound of h / largest initial h", between(1.0, 1e4));
     par.add_real("rho_min_ratio", 1e-2, "1", "density floor / smallest initial density", between(0.0, 1.0));
-    par.add_real("alpha_visc", d.alpha_visc, "1", "artificial viscosity alpha", at_least(0.0));
-    par.add_real("beta_visc", d.beta_visc, "1", "artificial viscosity beta", at_least(0.0));
+    par.add_real("alpha_visc", d.alpha_visc, "1", "artificial viscosity alpha", between(0.0, 10.0));
+    par.add_real("beta_visc", d.beta_visc, "1", "artificial viscosity beta", between(0.0, 20.0));
     par.add_choice("viscosity_speed", d.viscosity_speed, {"longitudinal", "bulk"},
                    "sound speed in the viscosity of a solid: c_L = sqrt(c^2 + 4G/(3 rho)) or the "
                    "bulk c of the EOS (Benz & Asphaug 1994); gases: c");
@@ -108,15 +122,20 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_choice("gradient", d.gradient, {"normalised", "standard", "corrected"},
                    "kernel gradient: normalised (hydro.hpp eq. H6), the plain SPH one, or "
                    "corrected (eq. H12, solids only)");
-    par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", at_least(0.0));
-    par.add_real("courant", d.courant, "1", "Courant factor C_cour", between(1e-4, 2.0));
-    par.add_real("accel_factor", 0.25, "1", "acceleration step factor C_acc", between(1e-4, 2.0));
-    par.add_real("rate_factor", 0.25, "1", "rate limiter factor C_rate", between(1e-4, 2.0));
-    par.add_real("u_floor", 0.0, "J/kg", "floor of the limiter on u (0: u not limited)", at_least(0.0));
-    par.add_int("conserved_every", 10, "steps", "steps between rows of conserved.dat", at_least(1));
+    par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", between(0.0, 10.0));
+    par.add_real("courant", d.courant, "1", "Courant factor C_cour", between(1e-3, 2.0));
+    par.add_real("accel_factor", 0.25, "1", "acceleration step factor C_acc", between(1e-3, 2.0));
+    par.add_real("rate_factor", 0.25, "1", "rate limiter factor C_rate", between(1e-3, 2.0));
+    par.add_real("u_floor", 0.0, "J/kg", "floor of the limiter on u (0: u not limited)", between(0.0, 1e15));
+    par.add_int("conserved_every", 10, "steps", "steps between rows of conserved.dat", between(1, 1e9));
     par.add_int("inject_nan_step", 0, "steps", "debug: set a velocity to NaN at this step (0: never)",
-                at_least(0));
-    par.add_int("max_steps", 100000000, "steps", "stop with an error after this many steps", at_least(1));
+                between(0, 1e9));
+    par.add_int("max_steps", 1000000, "steps",
+                "refuse a run that needs more steps (at its first time step), stop one that takes more",
+                between(1, 1e10));
+    par.add_int("max_snapshots", 1000, "-", "refuse a run whose t_end/dt_out asks for more snapshots",
+                between(1, 100000));
+    par.add_real("max_cpu_s", 0.0, "s", "stop the run after this much CPU time (0: no limit)", between(0.0, 1e9));
 }
 
 // Artificial stress (strength.hpp eqs. S7-S9) for a solid problem: its default epsilon.
@@ -165,6 +184,8 @@ inline RunOptions read_run_options(const Parameters& par, const std::string& pro
     o.conserved_every = par.integer("conserved_every");
     o.inject_nan_step = par.integer("inject_nan_step");
     o.max_steps = par.integer("max_steps");
+    o.max_snapshots = par.integer("max_snapshots");
+    o.max_cpu_s = par.real("max_cpu_s");
     return o;
 }
 
@@ -222,6 +243,44 @@ void check_initial_state(const Particles<Scene>& p) {
             throw InputError(m.str());
         }
     });
+}
+
+// The memory of one particle of this scene, in bytes: every field it may carry (all
+// options on), and its share of the neighbour list: half the particles within 2h, twice
+// over (the list grows by doubling), 8 bytes a pair.
+template <class Scene>
+double bytes_per_particle_needed(double h_factor) {
+    constexpr int D = Scene::dim;
+    Particles<Scene> q;
+    q.resize(1);
+    FieldOptions all;
+    all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = true;
+    q.configure(all);
+    const double r = 2.0 * h_factor;  // kernel support in particle spacings
+    const double within = D == 1 ? 2.0 * r : (D == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r);
+    return q.bytes_per_particle() + 2.0 * 0.5 * within * sizeof(Pair);
+}
+
+// Refuses, before any particle is made, a count that the pair list cannot index (int) or
+// that needs more than half of this machine's memory; `what` says where the count comes
+// from ("N = 400: 400^3 lattice points").
+template <class Scene>
+void check_particle_count(double count, double h_factor, const std::string& what) {
+    const double per_particle = bytes_per_particle_needed<Scene>(h_factor);
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    const double limit = std::min(0.5 * memory, per_particle * 1e9);  // and at most 1e9 particles
+    if (count >= 1.0 && count * per_particle <= limit) return;
+    std::ostringstream s;
+    s.precision(3);
+    if (count < 1.0) {
+        s << what << " gives no particles";
+    } else {
+        s << what << " gives " << count << " particles; at " << std::fixed << std::setprecision(0) << per_particle
+          << std::defaultfloat << std::setprecision(3) << " bytes each (fields and neighbour pairs) they need "
+          << count * per_particle << " bytes, more than " << limit << " (half of this machine's memory, and at "
+          << "most 1e9 particles): use fewer particles";
+    }
+    throw InputError(s.str());
 }
 
 // Called after every step with (t, particles): for a problem's time series (a plate's tip).
@@ -309,7 +368,7 @@ public:
         : opt_(opt), gravity_(Scene::external_gravity ? opt.gravity : 0.0),
           conserved_text_("# shatter conserved quantities of " + opt.problem + "\n" +
                           column_legend(conserved_columns())) {
-        std::filesystem::create_directories(opt.out);
+        prepare_output_directory(opt.out);
         par.write(opt.out + "/params.txt");
     }
     Conserved record(const Particles<Scene>& p, double t) {
@@ -334,28 +393,72 @@ private:
     int number_ = 0;
 };
 
-// Why the step collapsed, with the state of the particle that set it.
+// The state of the particle that set a time step, for the messages below.
 template <class Scene>
-std::string step_collapse_message(const Particles<Scene>& p, const TimeStep& ts, double t, long step) {
+std::string limiting_particle(const Particles<Scene>& p, const TimeStep& ts) {
     const std::size_t i = ts.particle;
     std::ostringstream s;
-    s << "time step collapsed to dt = " << ts.dt << " s at t = " << t << " (step " << step
-      << "), limited by " << ts.limited_by << " of particle id " << p.id[i] << " at x = "
-      << p.x[i].transpose() << ": rho = " << p.rho[i] << ", drho/dt = " << p.drho_dt[i]
-      << ", u = " << p.u[i] << ", h = " << p.h[i] << ", |a| = " << p.dv_dt[i].norm();
+    s << "limited by " << ts.limited_by << " of particle id " << p.id[i] << " at x = " << p.x[i].transpose()
+      << ": rho = " << p.rho[i] << ", drho/dt = " << p.drho_dt[i] << ", u = " << p.u[i] << ", h = " << p.h[i]
+      << ", |a| = " << p.dv_dt[i].norm();
     return s.str();
+}
+
+// Why the step collapsed, with the state of the particle that set it.
+template <class Scene>
+std::string step_collapse_message(const Particles<Scene>& p, const TimeStep& ts, double dt_first, double t,
+                                  long step) {
+    std::ostringstream s;
+    s << "time step collapsed to dt = " << ts.dt << " s (the first step was " << dt_first << " s) at t = " << t
+      << " (step " << step << "), " << limiting_particle(p, ts);
+    return s.str();
+}
+
+// Stage: refuses, before anything is written, a run that its first time step shows
+// cannot reach t_end within max_steps.
+template <class Scene>
+void check_step_count(const Particles<Scene>& p, const TimeStep& ts, const RunOptions& opt) {
+    const double needed = opt.t_end / ts.dt;
+    if (needed <= static_cast<double>(opt.max_steps)) return;
+    std::ostringstream s;
+    s << "t_end = " << opt.t_end << " s is about " << needed << " steps away at the first time step dt = " << ts.dt
+      << " s (" << limiting_particle(p, ts) << "), more than max_steps = " << opt.max_steps
+      << ": shorten t_end, change the parameters that set the sound speed or the acceleration, or raise max_steps";
+    throw InputError(s.str());
+}
+
+// Stage: refuses a run whose snapshots would be more than max_snapshots.
+inline void check_snapshot_count(const RunOptions& opt) {
+    const double count = std::ceil(opt.t_end / opt.dt_out * (1.0 - 1e-12)) + 1.0;
+    if (count <= static_cast<double>(opt.max_snapshots)) return;
+    std::ostringstream s;
+    s << "t_end / dt_out = " << opt.t_end << " s / " << opt.dt_out << " s asks for " << count
+      << " snapshots, more than max_snapshots = " << opt.max_snapshots << ": raise dt_out or max_snapshots";
+    throw InputError(s.str());
+}
+
+// Stage: the limits a running run can reach: max_steps and max_cpu_s (RunError, exit 3).
+inline void check_run_limits(const RunOptions& opt, long step, double t, double dt, double cpu) {
+    std::ostringstream s;
+    if (step > opt.max_steps) {
+        s << "stopped at step " << step << ", t = " << t << " s of t_end = " << opt.t_end << " s (dt = " << dt
+          << " s): more than max_steps = " << opt.max_steps << "; the snapshots written so far are kept";
+        throw RunError(s.str());
+    }
+    if (opt.max_cpu_s > 0.0 && cpu > opt.max_cpu_s) {
+        s << "stopped after " << cpu << " s of CPU time, past max_cpu_s = " << opt.max_cpu_s << ", at t = " << t
+          << " s of t_end = " << opt.t_end << " s (step " << step << "); the snapshots written so far are kept";
+        throw RunError(s.str());
+    }
 }
 
 template <class Scene, class Kernel>
 RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
                 const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
+    const double cpu_start = cpu_seconds_now();
     p.configure(run_field_options(p, box, opt));
     Leapfrog<Scene> integrator(opt.h_factor, opt.strength, opt.friction, &eos);
     RateEvaluation<Scene, Kernel> rates(box, eos, opt);
-    // Every check on the input is above this line: only now is anything written.
-    RunOutput<Scene> output(opt, par);
-
-    const double cpu_start = cpu_seconds_now();
     RunStats stats;
     stats.N = p.size();
     stats.bytes_per_particle = p.bytes_per_particle();
@@ -366,6 +469,11 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     if (opt.hydro.gradient == GradientForm::normalised) rates(p);
     rates(p);
     check_finite(p, t, step);
+    const TimeStep first = choose_time_step(p, opt.step, opt.hydro.viscosity);
+    const double dt_first = first.dt;
+    check_step_count(p, first, opt);
+    // Every check on the input is above this line: only now is anything written.
+    RunOutput<Scene> output(opt, par);
     stats.initial = output.record(p, t);
     output.snapshot(p, t);
     double next_out = std::min(opt.dt_out, opt.t_end);
@@ -374,12 +482,12 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     try {
         while (t < opt.t_end - t_tiny) {
             TimeStep ts = choose_time_step(p, opt.step, opt.hydro.viscosity);
-            if (!(ts.dt > t_tiny)) throw NonFiniteError(step_collapse_message(p, ts, t, step));
-            if (t + ts.dt > next_out - t_tiny) ts.dt = next_out - t;
-            if (++step > opt.max_steps) {
-                throw NonFiniteError("more than max_steps = " + std::to_string(opt.max_steps) +
-                                     " steps at t = " + std::to_string(t));
+            // Collapsed: a billionth of the first step, or too small to advance t at all.
+            if (!(ts.dt > 1e-9 * dt_first) || !(t + ts.dt > t)) {
+                throw RunError(step_collapse_message(p, ts, dt_first, t, step));
             }
+            if (t + ts.dt > next_out - t_tiny) ts.dt = next_out - t;
+            check_run_limits(opt, ++step, t, ts.dt, cpu_seconds_now());  // CPU time of the process
 
             // One step: kick, drift, predict; rates at the new state; kick.
             const double t0 = cpu_seconds_now();
@@ -406,7 +514,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
                 next_out = std::min(next_out + opt.dt_out, opt.t_end);
             }
         }
-    } catch (const NonFiniteError&) {
+    } catch (const RunError&) {
         output.write_conserved();  // up to the last good step; snapshots on disk are kept
         throw;
     }
@@ -426,7 +534,9 @@ template <class Scene>
 RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
              const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe = {}) {
     check_scene<Scene>();
+    check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
     check_initial_state(p);
+    check_snapshot_count(opt);
     if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
         throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
                          "standard");
@@ -440,7 +550,8 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     });
 }
 
-// The one machine-readable line every problem ends with, also stored as result.txt.
+// The one machine-readable line every problem ends with, also stored as result.txt. A
+// value that is not finite makes the run a failure (RunError, exit 3; no result.txt).
 inline void print_result(const RunOptions& opt, const RunStats& s,
                          const std::vector<std::pair<std::string, double>>& errors,
                          const std::vector<std::pair<std::string, std::string>>& labels = {}) {
@@ -456,8 +567,7 @@ inline void print_result(const RunOptions& opt, const RunStats& s,
                   " pairs_per_particle=%.1f", s.N, s.steps, s.cpu_seconds, s.updates_per_second,
                   s.bytes_per_particle, s.pairs_per_particle);
     line += buffer;
-    std::printf("%s\n", line.c_str());
-    write_file_atomically(opt.out + "/result.txt", line + "\n");
+    write_result_line(opt.out, line);
 }
 
 }  // namespace shatter

@@ -12,20 +12,6 @@
 
 namespace fs = std::filesystem;
 
-std::string fresh_dir(const std::string& name) {
-    const std::string dir = (fs::temp_directory_path() / ("shatter-test-" + name)).string();
-    fs::remove_all(dir);
-    return dir;
-}
-
-// Runs a problem that must succeed; a failure reports its output (and the test's reads of
-// its result then fail too).
-ProcessResult run_ok(const std::string& problem, const std::string& args) {
-    ProcessResult r = run_problem(problem, args);
-    EXPECT_EQ(r.exit_code, 0) << problem << " " << args << "\n" << r.output;
-    return r;
-}
-
 TEST(Problems, SodConvergesAtFirstOrder) {
     const auto coarse = run_ok("sod", "N=200 out=" + fresh_dir("sod200"));
     const auto fine = run_ok("sod", "N=800 out=" + fresh_dir("sod800"));
@@ -113,20 +99,11 @@ TEST(Problems, FlyerPlateMatchesTheJumpConditions) {
     }
 }
 
-// Each bad input: non-zero exit, a message that names the problem, no output directory.
-void expect_rejected(const std::string& problem, const std::string& args, const std::string& says) {
-    const std::string dir = fresh_dir("bad");
-    const auto r = run_problem(problem, args + " out=" + dir);
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(says), std::string::npos) << args << " printed:\n" << r.output;
-    EXPECT_FALSE(fs::exists(dir)) << args << " wrote " << dir;
-}
-
 TEST(Problems, BadInputIsRejectedWithAMessage) {
-    expect_rejected("sod", "N=-5", "parameter N=-5 is invalid; allowed: integer >= 16");
-    expect_rejected("sod", "gamma=1", "parameter gamma=1 is invalid; allowed: real > 1");
-    expect_rejected("sod", "t_end=0", "parameter t_end=0 is invalid; allowed: real > 0");
-    expect_rejected("sod", "t_end=-1", "allowed: real > 0");
+    expect_rejected("sod", "N=-5", "parameter N=-5 is invalid; allowed: integer [16, ");
+    expect_rejected("sod", "gamma=1", "parameter gamma=1 is invalid; allowed: real [1.0001, 10]");
+    expect_rejected("sod", "t_end=0", "parameter t_end=0 is invalid; allowed: real [1e-12, 1e+12]");
+    expect_rejected("sod", "t_end=-1", "parameter t_end=-1 is invalid");
     expect_rejected("sod", "kernel=gauss", "allowed: cubic|wendland2|wendland4");
     expect_rejected("sod", "gama=1.4", "unknown parameter 'gama'");
     expect_rejected("sod", "N=12.5", "parameter N=12.5 is invalid");

@@ -2,8 +2,12 @@
 // running a problem binary.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -65,3 +69,31 @@ inline ProcessResult run_problem(const std::string& problem, const std::string& 
     }
     return r;
 }
+
+// A scratch directory for one test's output (removed first, so that it starts empty).
+inline std::string fresh_dir(const std::string& name) {
+    namespace fs = std::filesystem;
+    const std::string dir = (fs::temp_directory_path() / ("shatter-test-" + name)).string();
+    fs::remove_all(dir);
+    return dir;
+}
+
+// Runs a problem that must succeed; a failure reports its output (and the test's reads of
+// its result then fail too).
+inline ProcessResult run_ok(const std::string& problem, const std::string& args) {
+    ProcessResult r = run_problem(problem, args);
+    EXPECT_EQ(r.exit_code, 0) << problem << " " << args << "\n" << r.output;
+    return r;
+}
+
+// Each bad input: non-zero exit, a message that names the problem, no output directory.
+// (The directory is named after the process and a count: the test shards run side by side.)
+inline void expect_rejected(const std::string& problem, const std::string& args, const std::string& says) {
+    static int count = 0;
+    const std::string dir = fresh_dir("bad-" + std::to_string(getpid()) + "-" + std::to_string(++count));
+    const auto r = run_problem(problem, args + " out=" + dir);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << args << " printed:\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir)) << args << " wrote " << dir;
+}
+
