@@ -179,8 +179,8 @@ public:
     void write(const std::string& path) const { write_file_atomically(path, to_text()); }
 
     void print_help() const {
-        std::printf("%s parameters (key=value on the command line, or params=FILE):\n",
-                    problem_.c_str());
+        std::printf("%s parameters (key=value on the command line, each key once, or params=FILE; "
+                    "the command line wins over the file):\n", problem_.c_str());
         for (const auto& key : order_) {
             const Entry& e = entries_.at(key);
             std::printf("  %-16s default %-14s [%s] %s; allowed: %s\n", key.c_str(),

@@ -107,7 +107,7 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_real("dt_out", d.dt_out, "s", "time between snapshots", between(1e-12, 1e12));
     par.add_text("out", d.out, "output directory");
     par.add_choice("kernel", "cubic", kernel_names(), "smoothing kernel (support 2h)");
-    par.add_real("h_factor", d.h_factor, "1", "h = h_factor (m/rho)^(1/D)", between(0.5, 4.0));
+    par.add_real("h_factor", d.h_factor, "1", "h = h_factor (m/rho)^(1/D)", between(0.8, 4.0));
     par.add_choice("h_evolution", "density", {"density", "divergence"},
                    "h from the density, or evolved with dh/dt = -(h/(D rho)) drho/dt");
     par.add_real("h_min_ratio", 0.05, "1", "lower bound of h / smallest initial h", between(1e-4, 1.0));
@@ -468,7 +468,12 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     // A warm-up evaluation gathers c_i of eq. H6 (hydro.hpp) for the first real one.
     if (opt.hydro.gradient == GradientForm::normalised) rates(p);
     rates(p);
-    check_finite(p, t, step);
+    try {  // a NaN before any step comes from the input: refused, nothing written
+        check_finite(p, t, step);
+    } catch (const NonFiniteError& e) {
+        throw InputError(std::string("the initial state gives a ") + e.what() +
+                         " (before any step: check the set-up, e.g. too few neighbours for h_factor)");
+    }
     const TimeStep first = choose_time_step(p, opt.step, opt.hydro.viscosity);
     const double dt_first = first.dt;
     check_step_count(p, first, opt);

@@ -20,7 +20,7 @@
 #   exit 3 (a failed run): a message on stderr;
 #   exit 0: a result line with no nan or inf in it;
 #   never a signal, never exit 1 (an internal fault), never a hang past TIME_LIMIT s
-#   (each run also gets max_cpu_s=20, so a long but legal run stops with exit 3).
+#   (each run also gets max_cpu_s=5, so a long but legal run stops with exit 3).
 # Prints the counts per binary and outcome, and every failing case with the command that
 # repeats it; output/fuzz/report.txt keeps them. Exit 1 if any case fails.
 set -uo pipefail
@@ -181,7 +181,7 @@ for ((k = 0; k < cases; k++)); do
         [ $((RANDOM % 2)) = 0 ] && extra+=("${names[0]}=${defaults[$b.${names[0]}]}")
     fi
     [ -z "${set[out]+x}" ] && set[out]=out
-    [[ " ${keys[$b]} " == *" max_cpu_s "* ]] && [ -z "${set[max_cpu_s]+x}" ] && set[max_cpu_s]=20
+    [[ " ${keys[$b]} " == *" max_cpu_s "* ]] && [ -z "${set[max_cpu_s]+x}" ] && set[max_cpu_s]=5
     : > "$dir/args"
     for key in "${!set[@]}"; do printf '%s=%s\n' "$key" "${set[$key]}" >> "$dir/args"; done
     for a in "${extra[@]}"; do printf '%s\n' "$a" >> "$dir/args"; done
@@ -196,11 +196,10 @@ report=$work/report.txt
 {
     echo "# fuzz: $cases cases, seed $seed, $(( $(date +%s) - started )) s"
     echo "# binary refused failed-run ok BAD"
-    for b in "${binaries[@]}"; do
-        counts=$(for d in "$work"/cases/*; do [ "$(cat "$d/binary")" = "$b" ] && cut -d' ' -f1 "$d/verdict"; done | sort | uniq -c |
-                 awk '{c[$2] = $1} END {printf "%d %d %d %d", c["refused"], c["failed-run"], c["ok"], c["BAD"]}')
-        echo "$b $counts"
-    done | column -t
+    # one line per case, "binary verdict", counted per binary
+    for d in "$work"/cases/*; do printf '%s %s\n' "$(< "$d/binary")" "$(cut -d' ' -f1 "$d/verdict")"; done |
+        awk '{n[$1 " " $2]++; b[$1]} END {for (x in b) printf "%s %d %d %d %d\n", x, n[x " refused"], n[x " failed-run"], n[x " ok"], n[x " BAD"]}' |
+        sort | column -t
     bad=0
     for d in $(ls -d "$work"/cases/* | sort -t/ -k4 -n); do
         v=$(cat "$d/verdict")
