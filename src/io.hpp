@@ -6,7 +6,8 @@
 // A run's output directory is made ready by prepare_output_directory before the first
 // file: it must be (or become) a directory that this process can write in, else the input
 // is refused (InputError, exit 2) and nothing is left behind; `*.partial` files left by a
-// run killed from outside are removed then.
+// run killed from outside are removed then (so two runs must not share a directory at
+// the same time: the second would remove the first one's unfinished files).
 // Tables are plain text with a `#` header and a numbered column legend, e.g.
 //   # [01 x] [02 rho] [03 v_x]
 // which gnuplot reads with `using 1:2` and a person can read too.

@@ -122,7 +122,8 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_choice("gradient", d.gradient, {"normalised", "standard", "corrected"},
                    "kernel gradient: normalised (hydro.hpp eq. H6), the plain SPH one, or "
                    "corrected (eq. H12, solids only)");
-    par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", between(0.0, 10.0));
+    // (not in the time-step limit: at alpha_u = 5 the 2-D blast is unstable at once)
+    par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", between(0.0, 2.0));
     par.add_real("courant", d.courant, "1", "Courant factor C_cour", between(1e-3, 2.0));
     par.add_real("accel_factor", 0.25, "1", "acceleration step factor C_acc", between(1e-3, 2.0));
     par.add_real("rate_factor", 0.25, "1", "rate limiter factor C_rate", between(1e-3, 2.0));

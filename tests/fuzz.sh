@@ -33,7 +33,7 @@ base_args() {
     case $1 in
         sod) echo "N=64 t_end=0.05 dt_out=0.05" ;;
         sedov) echo "dim=2 N=16 t_end=0.05 dt_out=0.05" ;;
-        plate) echo "ny=4 Vf=0.01 t_end=0.45 dt_out=0.45" ;;
+        plate) echo "ny=4 L=0.1 Vf=0.01 t_end=0.12 dt_out=0.12" ;;
         rings) echo "dx=4e-3 t_end=5e-5 dt_out=5e-5" ;;
         cliff) echo "n=4 t_tau=1" ;;
         collapse) echo "n=6 t_end=0.1 dt_out=0.1" ;;
