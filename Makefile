@@ -97,14 +97,17 @@ build-debug/tests: $(TEST_SOURCES) tests/main.cpp $(wildcard tests/*.hpp) $(HEAD
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
 
 # TESTS='Tillotson*' runs a subset (a GoogleTest filter). The whole suite runs as two
-# GoogleTest shards side by side (one per core of the 2-core machine), each logged to
-# build/test-shard-N.log; the logs are shown in full and the two summaries added up.
+# Two halves of the suite side by side (one per core of the 2-core machine), each logged
+# to build/test-shard-N.log; the logs are shown in full and the two summaries added up.
+# The first half is the longest test (the plate, ~90 s) with three others, about half of
+# the suite's time; every other test, and every new one, runs in the second.
+FIRST_HALF := Problems.PlatePeriod*:Problems.RingsRebound*:Problems.StrongPlanar*:Problems.SodPlanar*
 test: build/tests all
 ifneq ($(TESTS),)
 	./build/tests --bin=build --gtest_filter='$(TESTS)'
 else
-	@GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=0 ./build/tests --bin=build > build/test-shard-0.log 2>&1 & \
-	GTEST_TOTAL_SHARDS=2 GTEST_SHARD_INDEX=1 ./build/tests --bin=build > build/test-shard-1.log 2>&1; \
+	@./build/tests --bin=build --gtest_filter='$(FIRST_HALF)' > build/test-shard-0.log 2>&1 & \
+	./build/tests --bin=build --gtest_filter='-$(FIRST_HALF)' > build/test-shard-1.log 2>&1; \
 	status1=$$?; wait $$!; status0=$$?; \
 	grep -hv '^tests: ' build/test-shard-0.log build/test-shard-1.log; \
 	cat build/test-shard-0.log build/test-shard-1.log | \
