@@ -7,7 +7,7 @@
 # Each mutant: a copy of the tracked files in a temporary directory, one exact text
 # replacement (which must match exactly once, so a mutant cannot rot into a no-op),
 # the unit tests (--gtest_fail_fast), and only if they all pass, the problem binaries and
-# the problem tests.
+# the tests that run them (Problems.*, Hostile.*).
 # Prints one line per mutant (killed / SURVIVED, with the first failing test) and a summary
 # "mutants: N passed, M failed" (passed = killed); exits 1 if any survived.
 set -uo pipefail
@@ -45,6 +45,8 @@ particle_l1_scale|src/compare.hpp|"return q.empty() ? 0.0 : err / (static_cast<d
 lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;"|"x[k][d] = lo[d] + static_cast<double>(rest % n[d]) * dx;"
 EOF
 
+# the tests that run the problem binaries (they need `make all` first)
+binary_tests='Problems.*:Hostile.*'
 selected=("$@")
 work=$(mktemp -d /tmp/shatter-mutants.XXXXXX)
 trap 'rm -rf "$work"' EXIT
@@ -75,11 +77,11 @@ PY
         echo "mutant $name: killed (does not compile)"; killed=$((killed + 1)); rm -rf "$copy"; continue
     fi
     verdict=survived
-    if ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter='-Problems.*' > test.log 2>&1); then
+    if ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter="-$binary_tests" > test.log 2>&1); then
         verdict=killed
     elif ! (cd "$copy" && make -s all >> build.log 2>&1); then
         verdict=killed
-    elif ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter='Problems.*' >> test.log 2>&1); then
+    elif ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter="$binary_tests" >> test.log 2>&1); then
         verdict=killed
     fi
     if [ $verdict = survived ]; then
