@@ -428,6 +428,22 @@ void check_step_count(const Particles<Scene>& p, const TimeStep& ts, const RunOp
     throw InputError(s.str());
 }
 
+// Stage: the checks that the first evaluation of the rates makes possible, before anything
+// is written: a NaN from the set-up is refused input, and so is a run too long for
+// max_steps. Returns the first time step, dt_1.
+template <class Scene>
+double check_first_rates(Particles<Scene>& p, const RunOptions& opt) {
+    try {
+        check_finite(p, 0.0, 0);
+    } catch (const NonFiniteError& e) {
+        throw InputError(std::string("the initial state gives a ") + e.what() +
+                         " (before any step: check the set-up, e.g. too few neighbours for h_factor)");
+    }
+    const TimeStep first = choose_time_step(p, opt.step, opt.hydro.viscosity);
+    check_step_count(p, first, opt);
+    return first.dt;
+}
+
 // Stage: refuses a run whose snapshots would be more than max_snapshots.
 inline void check_snapshot_count(const RunOptions& opt) {
     const double count = std::ceil(opt.t_end / opt.dt_out * (1.0 - 1e-12)) + 1.0;
@@ -469,15 +485,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     // A warm-up evaluation gathers c_i of eq. H6 (hydro.hpp) for the first real one.
     if (opt.hydro.gradient == GradientForm::normalised) rates(p);
     rates(p);
-    try {  // a NaN before any step comes from the input: refused, nothing written
-        check_finite(p, t, step);
-    } catch (const NonFiniteError& e) {
-        throw InputError(std::string("the initial state gives a ") + e.what() +
-                         " (before any step: check the set-up, e.g. too few neighbours for h_factor)");
-    }
-    const TimeStep first = choose_time_step(p, opt.step, opt.hydro.viscosity);
-    const double dt_first = first.dt;
-    check_step_count(p, first, opt);
+    const double dt_first = check_first_rates(p, opt);
     // Every check on the input is above this line: only now is anything written.
     RunOutput<Scene> output(opt, par);
     stats.initial = output.record(p, t);
