@@ -3,6 +3,7 @@
 # binary with malformed and extreme input.
 #
 # Usage: bash tests/fuzz.sh [CASES [SEED]]      (defaults: 1200 cases, seed 1)
+#        BIN=build-debug bash tests/fuzz.sh 300  (the sanitizer build of `make debug`)
 #
 # What it generates. Each binary's own `help` gives its keys, kinds and ranges. A case
 # starts from a cheap base set-up of that binary (below) and changes one to three keys to
@@ -68,6 +69,10 @@ if [ "${1:-}" = --case ]; then
         1) verdict="BAD exit 1 (internal fault): $(grep -m1 error: "$dir/stderr" | cut -c1-120)" ;;
         *) verdict="BAD exit $code$([ $code -gt 128 ] && echo " (signal $((code - 128)))")" ;;
     esac
+    # a debug build (BIN=build-debug) reports memory errors and undefined behaviour here
+    if grep -qE 'runtime error:|AddressSanitizer|LeakSanitizer' "$dir/stderr"; then
+        verdict="BAD sanitizer: $(grep -m1 -E 'runtime error:|Sanitizer' "$dir/stderr" | cut -c1-120)"
+    fi
     echo "$verdict" > "$dir/verdict"
     # the space a case used is given back unless it failed
     case $verdict in BAD*) ;; *) rm -rf "$dir/run" ;; esac
