@@ -247,13 +247,13 @@ private:
         switch (e.kind) {
             case Kind::real: {
                 double x;
-                if (!parse_real(value, x)) throw InputError(bad + " (not a decimal number)");
+                if (!parse_decimal(value, x)) throw InputError(bad + " (not a decimal number)");
                 if (!e.range.contains(x)) throw InputError(bad);
                 return x;
             }
             case Kind::integer: {
                 long n;
-                if (!parse_integer(value, n)) throw InputError(bad + " (not a decimal integer)");
+                if (!parse_decimal(value, n)) throw InputError(bad + " (not a decimal integer)");
                 if (std::abs(n) > 1000000000000000L || !e.range.contains(static_cast<double>(n))) {
                     throw InputError(bad);
                 }
@@ -278,21 +278,15 @@ private:
         return 0.0;
     }
 
-    // A decimal number, all of the text: an optional sign, digits, a point, an exponent.
-    // (std::from_chars reads no hexadecimal here and reports overflow; inf and nan are
-    // read and then refused by Range::contains.)
-    static bool parse_real(const std::string& text, double& x) {
+    // A decimal number (double or long), all of the text: an optional sign, digits, a
+    // point, an exponent. (std::from_chars reads no hexadecimal and reports overflow; inf
+    // and nan are read as doubles and then refused by Range::contains.)
+    template <class T>
+    static bool parse_decimal(const std::string& text, T& x) {
         const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
         const char* end = text.data() + text.size();
         if (begin == end) return false;
-        const auto [ptr, ec] = std::from_chars(begin, end, x, std::chars_format::general);
-        return ec == std::errc() && ptr == end;
-    }
-    static bool parse_integer(const std::string& text, long& n) {
-        const char* begin = text.data() + (text.size() > 1 && text[0] == '+' ? 1 : 0);
-        const char* end = text.data() + text.size();
-        if (begin == end) return false;
-        const auto [ptr, ec] = std::from_chars(begin, end, n, 10);
+        const auto [ptr, ec] = std::from_chars(begin, end, x);
         return ec == std::errc() && ptr == end;
     }
 
