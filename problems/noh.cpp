@@ -17,6 +17,8 @@
 //           the shock radius (the centre is spoiled by wall heating), against the exact
 //           value (rho_err); R_front (the binned density's half-way crossing, R_err);
 //           L1_rho_particles: the all-particle L1 over r < 0.9 (1 - t), relative to rho0.
+// Refused:  a t_end whose shock, at (gamma - 1) t/2, is under 4 dx or outside 0.9 of the
+//           measured region (the front must be in it, a few particles out).
 // Output:   output/noh/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
 #include "compare.hpp"
 #include "eos.hpp"

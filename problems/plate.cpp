@@ -15,6 +15,8 @@
 // Reference: omega^2 = E H^2 k^4 / (12 rho0 (1 - nu^2)), T = 2 pi/omega = 0.2541 s.
 // Measured: the period from the zero crossings of the tip displacement (the mean y of the
 //           particles of the last column).
+// Refused:  L/H outside 4-100 (thin-plate theory), a clamp under 3 spacings or longer than
+//           L, and t_end under 1.3 theoretical periods (two zero crossings are needed).
 // Output:   output/plate/{params.txt, snap_*.dat, conserved.dat, tip.dat}, `result: ...
 //           period= period_exact= period_err= ...`.
 // Numerics: corrected gradient (hydro.hpp eq. H12) and central artificial stress

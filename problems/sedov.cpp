@@ -26,6 +26,9 @@
 //           floor would count with up to 1000x its share).
 //           L1_rho_particles: (1/N) sum_i |rho_i - rho_exact(r_i)| / rho0 over every
 //           particle, the figure other codes quote for this problem.
+// Refused:  a shock radius at t_end below 2 dx or beyond 0.5/1.2 (the measured 1.2 R must
+//           fit in the box), and a p0 not below 1e-3 of the post-shock pressure (the
+//           similarity solution is for a cold gas).
 // Correct:  R_err a few per cent, positive (the shell runs ahead) and falling with N;
 //           rho_peak below the exact jump of 4 (the thin shell is smeared over 2h), rising
 //           with N. Measured values: README table and `make bench`.

@@ -14,6 +14,8 @@
 //           `spacing_ratio` sets it for other states (1: one lattice, for equal densities).
 //           The jumps are smoothed over w = 0.5 dx_right (parameter `smoothing`), with the
 //           layers placed so that each particle's density matches its spacing.
+// Refused:  a t_end after the fastest wave has left the window [0, 1] (then the waves of
+//           the periodic image enter it): 0.285 s for the default states.
 // Correct:  the L1 density error on [0, 1] falls as 1/N (shocks and contacts are first
 //           order in any shock-capturing scheme; the measured values: README table); the
 //           plot shows the particles on the exact curves, with a small pressure blip at the
