@@ -45,6 +45,15 @@ std::string show(T n) {
     return std::to_string(n);
 }
 
+// A user's text as it appears in a message: at most 80 characters, control characters as '?'.
+inline std::string shown(const std::string& text) {
+    std::string s = text.size() > 80 ? text.substr(0, 77) + "..." : text;
+    for (char& c : s) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    }
+    return s;
+}
+
 // Runs a problem's body and turns its exceptions into a message and an exit code.
 template <class Body>
 int guarded_main(const char* program, Body&& body) {

@@ -14,7 +14,6 @@
 #pragma once
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -80,7 +79,7 @@ inline void write_file_atomically(const std::string& path, const std::string& te
 // with InputError, and a directory created here is removed again.
 inline void prepare_output_directory(const std::string& dir) {
     namespace fs = std::filesystem;
-    const std::string name = "output directory '" + (dir.size() > 80 ? dir.substr(0, 77) + "..." : dir) + "'";
+    const std::string name = "output directory '" + shown(dir) + "'";
     if (dir.empty()) throw InputError("no " + name);
     std::error_code ec;
     const fs::file_status status = fs::status(dir, ec);

@@ -202,14 +202,7 @@ private:
 
     static constexpr std::size_t max_file_bytes = 1 << 20;  // a parameter file is small
 
-    // A value as it appears in a message: at most 80 characters, control characters as '?'.
-    static std::string shown(const std::string& text) {
-        std::string s = text.size() > 80 ? text.substr(0, 77) + "..." : text;
-        for (char& c : s) {
-            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-        }
-        return s;
-    }
+
 
     static std::string format_number(double x) {
         std::ostringstream s;
