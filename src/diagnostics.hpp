@@ -155,7 +155,7 @@ void put_snapshot_values(std::string& row, const T& value) {
         std::snprintf(buffer, sizeof buffer, " %.10e", x);
         row += buffer;
     };
-    if constexpr (std::is_same_v<T, long>) {
+    if constexpr (std::is_integral_v<T>) {
         if (!row.empty()) row += ' ';
         row += std::to_string(value);
     } else if constexpr (std::is_arithmetic_v<T>) {

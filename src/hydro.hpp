@@ -59,7 +59,7 @@
 // (c_signal), for the Courant step; the viscosity (H4) takes c_L or the bulk c_EOS
 // (ViscositySpeed; Benz & Asphaug 1994 use the bulk speed there; lecture note 04 sec. 4.3
 // has the measured difference). cs stays the EOS's speed.
-// Friction scenes: the pressure of a damaged particle in tension is (1 - D) P
+// Friction and damage scenes: the pressure of a damaged particle in tension is (1 - D) P
 // (friction.hpp); particle_pressure() is the one place any module takes P from. The shear
 // rate is stored for mu(I).
 // Stages of compute_hydro_rates (one function each): particle_terms, gradient_corrections
@@ -108,13 +108,14 @@ struct HydroOptions {
 
 // --- per-particle terms ------------------------------------------------------------
 
-// The pressure a particle carries: its EOS, then (friction scenes) the damaged tension
-// rule of friction.hpp, (1 - D) P for P < 0. The one place every module takes P from.
+// The pressure a particle carries: its EOS, then (friction and damage scenes) the damaged
+// tension rule of friction.hpp, (1 - D) P for P < 0 (damage.hpp eq. W6). The one place every
+// module takes P from.
 template <class Scene>
 void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
                        double& P, double& cs) {
     eos.evaluate(p.rho[i], p.u[i], P, cs);
-    if constexpr (Scene::friction) P = damaged_pressure(P, p.damage[i]);
+    if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);
 }
 
 // The longitudinal wave speed of a solid: c_L^2 = c^2 + 4 G / (3 rho).

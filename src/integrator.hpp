@@ -10,8 +10,9 @@
 // The evolved q are the fields particles.hpp declares with a rate; a module that evolves a
 // new quantity declares it there and the integrator carries it. After each stage the state
 // is finished in one place (finish_stage): the clamps declared with the fields (the density
-// floor; the bounds of an evolved h), h from the density, and the yield limit
-// (strength.hpp eq. S5, with the strength of friction.hpp in friction scenes).
+// floor; the bounds of an evolved h; D^(1/3) in [0, 1] and its cap, damage.hpp eq. W5), h
+// from the density, and the yield limit (strength.hpp eq. S5, with the strength of
+// friction.hpp in friction scenes, reduced by the damage).
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
@@ -20,8 +21,8 @@
 //                 c_i the fastest wave: the longitudinal speed of a solid, cs of a gas
 //   acceleration  dt_a = C_acc   min_i sqrt(h_i / |a_i|)
 //   rate limiter  dt_q = C_rate  min_i (|q_i| + q_floor) / |dq_i/dt|  for every evolved
-//                 scalar declared with a limiter: rho (floor rho_min) and u (floor u_floor;
-//                 off when u_floor = 0).
+//                 scalar declared with a limiter: rho (floor rho_min), u (floor u_floor;
+//                 off when u_floor = 0) and D^(1/3) (floor 1, damage scenes).
 // Density floor: rho >= rho_min (vacuum). A particle whose neighbours fly apart (the
 //   centre of a blast, a fragment's edge) keeps a drho/dt set by its neighbours' mass, not
 //   by its own rho, so its continuity density falls to ~0 in a few steps and would collapse
@@ -156,6 +157,7 @@ public:
     // initial state.
     void finish_stage(Particles<Scene>& p) const {
         apply_field_clamps(p);
+        if constexpr (Scene::damage) apply_damage_cap(p);  // damage.hpp eq. W5, then D
         if (!p.options.evolve_h) {
             for (std::size_t i = 0; i < p.size(); ++i) {
                 p.h[i] = std::clamp(h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D), p.options.h_min,

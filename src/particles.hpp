@@ -34,10 +34,15 @@
 //                     empty if none is
 //   S       [Pa]      deviatoric stress (3x3 in every dimension, strength.hpp), evolved
 //                     with dS_dt; strength scenes only
-//   damage  [-]       D in [0, 1], friction scenes (set by the problem; its growth by
-//                     tensile fracture comes with the damage module)
+//   damage  [-]       D in [0, 1]: set by the problem in friction scenes; in damage
+//                     scenes (damage.hpp) recomputed from D^(1/3) after every stage
+//   damage_cbrt [-]   D^(1/3), evolved with ddamage_cbrt_dt (damage.hpp eq. W4); damage
+//                     scenes only
+//   flaws_active [-]  n_max, the most flaws active so far (damage.hpp eq. W5)
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
+// Not a field: `flaws`, the activation thresholds of every particle by id (damage.hpp
+// FlawTable), set by the problem in damage scenes and empty otherwise.
 // Fields of physics a scene does not use are never sized, so a hydro-only scene carries
 // none of their memory (bytes_per_particle() reports it; tests/test_core.cpp
 // checks it).
@@ -49,6 +54,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "damage.hpp"
 #include "scene.hpp"
 #include "strength.hpp"
 #include "vectors.hpp"
@@ -133,7 +139,10 @@ struct Particles {
     std::vector<double> grad_norm;  // c_i of hydro.hpp eq. H6; the normalised gradient only
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
     std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
-    std::vector<double> damage;      // D in [0, 1] (friction.hpp): friction scenes only
+    std::vector<double> damage;      // D in [0, 1]: friction and damage scenes only
+    std::vector<double> damage_cbrt, ddamage_cbrt_dt;  // D^(1/3) and its rate: damage scenes only
+    std::vector<int> flaws_active;   // n_max of damage.hpp eq. W5: damage scenes only
+    FlawTable flaws;                 // thresholds by particle id: damage scenes only
     std::vector<double> shear_rate;  // |gamma_dot| [1/s] for mu(I); empty unless that law is used
     std::vector<double> phi;         // gravitational potential [J/kg]: self-gravity scenes only
 
@@ -157,7 +166,7 @@ struct Particles {
 private:
     template <class Self, class F>
     static void declare_fields(Self& p, F&& f) {
-        constexpr bool strength = Scene::strength, friction = Scene::friction;
+        constexpr bool strength = Scene::strength, friction = Scene::friction, damage = Scene::damage;
         constexpr bool self_gravity = Scene::gravity != GravityModel::none;
         const FieldOptions& o = p.options;
         const double inf = std::numeric_limits<double>::infinity();
@@ -178,7 +187,15 @@ private:
             f(state_field("h", "m"), p.h);
             f(derived_field("dh_dt", "m/s", Sizing::option, false), p.dh_dt);
         }
-        f(state_field("damage", "1", Sizing::scene, friction).allowed(0.0, 1.0), p.damage);
+        if (damage) {  // D follows D^(1/3) (damage.hpp), limited to a change of C_rate (D^(1/3) + 1)
+            f(evolved_field("damage_cbrt", "1", "ddamage_cbrt_dt")
+                  .allowed(0.0, 1.0).clamped(0.0, 1.0).limited("rate:damage", 1.0),
+              p.damage_cbrt, p.ddamage_cbrt_dt);
+            f(derived_field("damage", "1", Sizing::scene, true, true), p.damage);
+            f(state_field("flaws_active", "1"), p.flaws_active);
+        } else {
+            f(state_field("damage", "1", Sizing::scene, friction).allowed(0.0, 1.0), p.damage);
+        }
         f(evolved_field("S", "Pa", "dS_dt", Sizing::scene, strength), p.S, p.dS_dt);
         f(derived_field("c_signal", "m/s", Sizing::scene, strength), p.c_signal);
         f(derived_field("mu_max", "m/s"), p.mu_max);
@@ -241,7 +258,7 @@ public:
         for_each_array([&](const FieldSpec&, auto& field) {
             bytes += field.size() * sizeof(typename std::decay_t<decltype(field)>::value_type);
         });
-        return size() ? static_cast<double>(bytes) / static_cast<double>(size()) : 0.0;
+        return size() ? (static_cast<double>(bytes) + flaws.bytes()) / static_cast<double>(size()) : 0.0;
     }
 
 private:

@@ -30,7 +30,8 @@ struct Scene {
     static constexpr bool friction = false;
     // A uniform external gravity field g along -y (2-D) or -z (3-D); its value is a run option.
     static constexpr bool external_gravity = false;
-    // Grady-Kipp tensile damage with Weibull flaws.
+    // Grady-Kipp tensile damage grown from Weibull flaws (damage.hpp); needs strength.
+    // Brings D, D^(1/3), the active-flaw record and the flaw table.
     static constexpr bool damage = false;
     // P-alpha porosity with a crush curve (Jutzi et al. 2008).
     static constexpr bool porosity = false;
@@ -39,13 +40,14 @@ struct Scene {
 };
 
 // Refuses, at compile time, a scene that asks for physics this code does not have yet
-// (strength: strength.hpp; friction: friction.hpp; gravity: gravity.hpp), or a combination
+// (strength: strength.hpp; friction: friction.hpp; damage: damage.hpp; gravity: gravity.hpp),
+// or a combination
 // that makes no sense.
 template <class S>
 constexpr void check_scene() {
     static_assert(!S::friction || S::strength, "friction acts on the deviatoric stress: it needs strength");
     static_assert(!S::external_gravity || S::dim >= 2, "external gravity acts along y or z: dim >= 2");
-    static_assert(!S::damage, "tensile damage is not implemented yet");
+    static_assert(!S::damage || S::strength, "damage grows from the stress and acts on it: it needs strength");
     static_assert(!S::porosity, "P-alpha porosity is not implemented yet");
 }
 

@@ -75,6 +75,7 @@ struct RunOptions {
     HydroOptions hydro;           // viscosity, conductivity, gradient form (hydro.hpp)
     StrengthParameters strength;  // strength scenes: set by the problem (G, Y0, u_melt)
     FrictionParameters friction;  // friction scenes: set by the problem (friction.hpp)
+    DamageParameters damage;      // damage scenes: read_damage_parameters (damage.hpp)
     double gravity = 0.0;         // external_gravity scenes: g [m/s^2] along -y (2-D), -z (3-D)
     GravityOptions self_gravity;  // self-gravity scenes (gravity.hpp): G, softening, theta
     StepControl step;
@@ -151,6 +152,22 @@ inline void add_artificial_stress_parameters(Parameters& par, double epsilon) {
 inline ArtificialStress read_artificial_stress(const Parameters& par, double particle_spacing) {
     return {par.real("stress_eps"), par.real("stress_n"), particle_spacing,
             par.text("stress_form") == "central"};
+}
+
+// Tensile damage (damage.hpp) for a brittle problem: Weibull k and m (defaults from
+// tests/reference/04_strength_fracture_SI.dat), the crack speed and the growth law.
+inline void add_damage_parameters(Parameters& par, double k, double m) {
+    par.add_real("weibull_k", k, "m^-3", "Weibull flaw density k of n(eps) = k eps^m (damage.hpp eq. W1)",
+                 between(1e-10, 1e100));
+    par.add_real("weibull_m", m, "1", "Weibull exponent m", between(1.0, 50.0));
+    par.add_real("crack_speed", 0.4, "c_l", "crack growth speed c_g / c_l (damage.hpp eq. W4)", between(0.01, 1.0));
+    par.add_choice("growth_law", "count", {"count", "single"},
+                   "d D^(1/3)/dt = n c_g / R_s with n active flaws (count), or c_g / R_s once one is (single)");
+    par.add_int("flaw_seed", 1, "-", "seed of the GSL mt19937 that deals the flaws", between(0, 4294967295.0));
+}
+
+inline DamageParameters read_damage_parameters(const Parameters& par) {
+    return {par.real("weibull_k"), par.real("weibull_m"), par.real("crack_speed"), growth_law(par.text("growth_law"))};
 }
 
 inline GradientForm gradient_form(const std::string& name) {
@@ -262,12 +279,18 @@ double bytes_per_particle_needed(double h_factor) {
     return q.bytes_per_particle() + 2.0 * 0.5 * within * sizeof(Pair);
 }
 
+// The flaw table's share of a particle: about ln N + 0.6 thresholds and one offset.
+inline double flaw_bytes_per_particle(double count) {
+    return (std::log(std::max(count, 1.0)) + 4.0) * sizeof(double) + sizeof(std::size_t);
+}
+
 // Refuses, before any particle is made, a count that the pair list cannot index (int) or
 // that needs more than half of this machine's memory; `what` says where the count comes
 // from ("N = 400: 400^3 lattice points").
 template <class Scene>
 void check_particle_count(double count, double h_factor, const std::string& what) {
-    const double per_particle = bytes_per_particle_needed<Scene>(h_factor);
+    const double per_particle = bytes_per_particle_needed<Scene>(h_factor) +
+                                (Scene::damage ? flaw_bytes_per_particle(count) : 0.0);
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
     const double limit = std::min(0.5 * memory, per_particle * 1e9);  // and at most 1e9 particles
     if (count >= 1.0 && count * per_particle <= limit) return;
@@ -326,7 +349,7 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
 }
 
 // Stage: one evaluation of every rate at the current state: neighbours, hydrodynamics
-// (and strength), external and self-gravity, the clamp.
+// (and strength), damage growth, external and self-gravity, the clamp.
 template <class Scene, class Kernel>
 struct RateEvaluation {
     static constexpr int D = Scene::dim;
@@ -346,6 +369,7 @@ struct RateEvaluation {
         pair_sum += static_cast<double>(search.pairs().size());
         ++evaluations;
         compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
+        if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength.shear_modulus);
         if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.gravity);
         if constexpr (Scene::gravity != GravityModel::none) {
             if constexpr (Scene::gravity == GravityModel::direct) {
@@ -550,6 +574,7 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     check_scene<Scene>();
     check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
     check_initial_state(p);
+    if constexpr (Scene::damage) check_flaws(p, opt.damage);
     check_snapshot_count(opt);
     if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
         throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "

@@ -117,11 +117,14 @@ inline double limit_to_yield_surface(Tensor3& S, double Y) {
     return f;
 }
 
-// (S5) and (S6) for every particle of a container with fields S and u.
+// (S5) and (S6) for every particle of a container with fields S and u; where it carries a
+// damage D (damage scenes), with Y -> (1 - D) Y (Benz & Asphaug 1994; damage.hpp eq. W7).
 template <class Particles>
 void limit_stresses(Particles& p, const StrengthParameters& m) {
+    const bool damaged = !p.damage.empty();
     for (std::size_t i = 0; i < p.S.size(); ++i) {
-        limit_to_yield_surface(p.S[i], von_mises_yield_strength(m, p.u[i]));
+        const double Y = von_mises_yield_strength(m, p.u[i]);
+        limit_to_yield_surface(p.S[i], damaged ? (1.0 - p.damage[i]) * Y : Y);
     }
 }
 

@@ -1,0 +1,241 @@
+// tension.cpp -- a basalt bar pulled apart at a constant strain rate: the strength that
+// Weibull flaws and Grady-Kipp crack growth give it (src/damage.hpp), against the weakest-
+// flaw law, its size dependence and the Grady-Kipp strain-rate scaling.
+//
+// What it shows: damage growing from flaws and taking the tension away; why a brittle
+// body's strength depends on its size but (if the model is right) not on the resolution.
+// Run:      make tension                    (N = 200; plot plots/tension.png)
+//           make tension ARGS='weibull_m=6 growth_law=single'
+// Set-up:   a 1-D bar (uniaxial strain) of length L = 0.1 m and cross-section A = 1 cm^2,
+//           basalt_BA99 (Tillotson), G = 22.7 GPa, Y = 3.5 GPa (von Mises stress, so
+//           Y/sqrt(3) on sqrt(J2), as in flyer.cpp), Weibull k = 4e35 m^-3, m = 9 (Benz &
+//           Asphaug 1999; tests/reference/04_strength_fracture_SI.dat). At t = 0 the bar moves
+//           with v = eps_dot x, so it stretches uniformly from the start (no loading wave);
+//           `grip` particles at each end keep that velocity (held: `fixed`) and have no flaws.
+//           The flaws of the bar's volume V = A L_flawed are dealt by damage.hpp (seeded).
+// Study:    1. strain rates eps_dot from rate_min to rate_max (rate_count, log-spaced) at N;
+//           2. at rate_min, the cross-section A x 10 and x 100 (V grows, the flaws are denser);
+//           3. at the middle rate, 2N and 4N particles.
+//           Each run lasts until the strain reaches strain_end times the weakest flaw's
+//           strain, with at least `steps` steps (dt_max), in out/run_NN/.
+// Measured: sigma(t) = the mean sigma_xx = -P + S_xx of the flawed particles; the first
+//           cracking stress (when the first flaw activates) and the peak stress.
+// Reference: first cracking at sigma_1 = E eps_1, eps_1 = (k V)^(-1/m) (damage.hpp eqs. W1-W3,
+//           E at rho0); sigma_1 ~ V^(-1/m); Grady & Kipp (1980): sigma_peak ~ eps_dot^(3/(m+3)).
+// Output:   out/tension.dat (one row per run), out/run_NN/{stress.dat, fragments.dat, ...},
+//           `result: ... slope= slope_grady_kipp= first_crack_err= size_exponent= ...`.
+// Correct:  the first cracking stress to the step's stress increment; the size exponent
+//           -1/m to the same; the slope and the resolution spread are what the model gives
+//           (lecture note 07 sec. 7.5 has the measured values and why they are not 3/(m+3)).
+// Refused:  rate_max below rate_min, and (by damage.hpp) k, m outside their ranges.
+#include <gsl/gsl_fit.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "compare.hpp"
+#include "eos.hpp"
+#include "fragments.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace shatter;
+
+// --- 1. parameters --------------------------------------------------------------
+Parameters tension_parameters() {
+    Parameters par("tension");
+    par.add_int("N", 200, "-", "particles along the bar", between(40, 20000));
+    par.add_int("grip", 4, "-", "held particles at each end (at N; 2 grip at 2N)", between(2, 20));
+    par.add_real("L", 0.1, "m", "bar length", between(1e-3, 10.0));
+    par.add_real("area", 1e-4, "m^2", "cross-section (the bar's volume is area x length)", between(1e-8, 1.0));
+    par.add_choice("material", "basalt_BA99", tillotson_material_names(), "Tillotson material");
+    par.add_real("G", 2.27e10, "Pa", "shear modulus", between(1e6, 1e12));
+    par.add_real("Y", 3.5e9, "Pa", "von Mises yield stress sqrt(3 J2) as published", between(0.0, 1e11));
+    par.add_real("u_melt", 3.4e6, "J/kg", "melt energy", between(1e3, 1e9));
+    add_damage_parameters(par, 4e35, 9.0);
+    par.add_real("rate_min", 1e2, "1/s", "lowest strain rate", between(1e-2, 1e8));
+    par.add_real("rate_max", 1e4, "1/s", "highest strain rate", between(1e-2, 1e8));
+    par.add_int("rate_count", 5, "-", "strain rates, log-spaced", between(2, 20));
+    par.add_real("strain_end", 8.0, "eps_1", "end strain in units of the weakest flaw's strain", between(1.5, 100.0));
+    par.add_int("steps", 2000, "-", "at least this many steps a run (dt_max)", between(100, 1000000));
+    add_run_parameters(par, {.out = "output/tension", .gradient = "corrected"});
+    return par;
+}
+
+// --- 2. scene: a 1-D solid with strength and damage, Tillotson -------------------------
+struct TensionScene : Scene<1, Tillotson> {
+    static constexpr bool strength = true;
+    static constexpr bool damage = true;
+};
+
+struct Pull {
+    double rate = 0.0, area = 0.0, volume = 0.0;
+    long N = 0;
+    double eps_1 = 0.0, sigma_1_exact = 0.0;          // weakest flaw, E eps_1
+    double sigma_first = std::nan(""), sigma_peak = 0.0, strain_peak = 0.0, sigma_end = 0.0;
+    double cpu = 0.0;
+};
+
+// The mean sigma_xx and D of the flawed (not held) particles.
+void bar_state(const Particles<TensionScene>& p, double& sigma, double& damage, int& cracked) {
+    double s = 0.0, d = 0.0;
+    int n = 0;
+    cracked = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.fixed[i]) continue;
+        s += -p.P[i] + p.S[i](0, 0);
+        d += p.damage[i];
+        cracked += p.flaws_active[i] > 0;
+        ++n;
+    }
+    sigma = s / n, damage = d / n;
+}
+
+// One bar at one strain rate, N particles and cross-section `area`, into `out`.
+// The grips scale with N (grip particles at the base N), so that every N pulls the same
+// flawed volume.
+Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, double area, const std::string& out) {
+    using S = TensionScene;
+    const double L = par.real("L"), rho0 = eos.material().rho0, dx = L / static_cast<double>(N);
+    const long grip = par.integer("grip") * N / par.integer("N");
+    auto p = uniform_particles<S>(cubic_lattice<1>(-0.5 * L, N, dx), dx, rho0, 0.0);
+    p.fixed.assign(p.size(), 0);
+    std::vector<int> body(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.v[i][0] = rate * p.x[i][0];
+        if (static_cast<long>(i) < grip || static_cast<long>(i) >= N - grip) p.fixed[i] = 1, body[i] = -1;
+    }
+    RunOptions opt = read_run_options(par, "tension");
+    opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
+    opt.damage = read_damage_parameters(par);
+    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "tension", area);
+
+    Pull r;
+    r.rate = rate, r.N = N, r.area = area;
+    r.volume = area * dx * static_cast<double>(N - 2 * grip);
+    const double K0 = rho0 * std::pow(eos.sound_speed(rho0, 0.0), 2);
+    r.eps_1 = activation_threshold(1.0, opt.damage.weibull_k * r.volume, opt.damage.weibull_m);
+    r.sigma_1_exact = young_modulus(K0, opt.strength.shear_modulus) * r.eps_1;
+    opt.out = out;
+    opt.t_end = opt.dt_out = par.real("strain_end") * r.eps_1 / rate;
+    opt.step.dt_max = opt.t_end / static_cast<double>(par.integer("steps"));
+    opt.verbose = false;
+
+    std::string rows;  // the stress history, written whole after the run
+    const auto observe = [&](double t, const Particles<S>& q) {
+        double sigma, damage;
+        int cracked;
+        bar_state(q, sigma, damage, cracked);
+        if (cracked > 0 && std::isnan(r.sigma_first)) r.sigma_first = sigma;
+        if (sigma > r.sigma_peak) r.sigma_peak = sigma, r.strain_peak = rate * t;
+        r.sigma_end = sigma;
+        char line[160];
+        std::snprintf(line, sizeof line, "%.8e %.8e %.8e %.8e %d\n", t, rate * t, sigma, damage, cracked);
+        rows += line;
+    };
+
+    // --- 3. run --------------------------------------------------------------------
+    const RunStats stats = run(p, Box<1>(), eos, opt, par, StepObserver<S>(observe));
+    r.cpu = stats.cpu_seconds;
+    write_file_atomically(out + "/stress.dat",
+                          "# tension: eps_dot = " + show(rate) + " 1/s, N = " + show(N) + ", V = " + show(r.volume) +
+                              " m^3; sigma_1 = E eps_1 = " + show(r.sigma_1_exact) + " Pa\n" +
+                              column_legend({"t [s]", "strain [1]", "sigma [Pa] (mean of the flawed particles)",
+                                             "D (mean)", "particles with an active flaw"}) + rows);
+    const auto pieces = find_fragments(p, 1.5 * dx, Box<1>());
+    double mass = 0.0;
+    for (double m : p.m) mass += m;
+    write_fragment_table(out + "/fragments.dat", pieces, mass, "tension fragments (bond 1.5 dx, D < 1)");
+    return r;
+}
+
+int tension(const Parameters& par) {
+    const Tillotson eos(tillotson_material(par.text("material")));
+    const double rate_min = par.real("rate_min"), rate_max = par.real("rate_max");
+    const long N = par.integer("N"), count = par.integer("rate_count");
+    if (!(rate_max > rate_min)) throw InputError("tension: rate_max must exceed rate_min");
+    check_particle_count<TensionScene>(4.0 * static_cast<double>(N), par.real("h_factor"), "4 N (the finest bar)");
+    const std::string out = par.text("out");
+    prepare_output_directory(out);
+    par.write(out + "/params.txt");
+
+    // the three studies of the header
+    std::vector<Pull> rates, sizes, resolutions;
+    int number = 0;
+    const auto next_dir = [&] {
+        char name[32];
+        std::snprintf(name, sizeof name, "/run_%02d", number++);
+        return out + name;
+    };
+    const double area = par.real("area");
+    for (long k = 0; k < count; ++k) {
+        const double rate = rate_min * std::pow(rate_max / rate_min, static_cast<double>(k) / (count - 1));
+        rates.push_back(pull_bar(par, eos, rate, N, area, next_dir()));
+        std::printf("tension: eps_dot = %.3g 1/s: first crack %.4g MPa (E eps_1 = %.4g), peak %.4g MPa\n", rate,
+                    rates.back().sigma_first * 1e-6, rates.back().sigma_1_exact * 1e-6, rates.back().sigma_peak * 1e-6);
+    }
+    sizes.push_back(rates.front());
+    for (double factor : {10.0, 100.0}) sizes.push_back(pull_bar(par, eos, rate_min, N, factor * area, next_dir()));
+    const Pull& middle = rates[count / 2];
+    resolutions.push_back(middle);
+    for (long factor : {2, 4}) resolutions.push_back(pull_bar(par, eos, middle.rate, factor * N, area, next_dir()));
+
+    // --- 4. compare --------------------------------------------------------------------
+    AtomicFile table(out + "/tension.dat");
+    table.stream() << "# tension study: strain rates at N = " << N << ", sizes at eps_dot = " << rate_min
+                   << ", resolutions at eps_dot = " << middle.rate << "\n"
+                   << column_legend({"study (0 rate, 1 size, 2 resolution)", "eps_dot [1/s]", "N", "V [m^3]",
+                                     "sigma_first [Pa]", "E eps_1 [Pa]", "sigma_peak [Pa]", "strain at peak",
+                                     "sigma_end [Pa]", "cpu [s]"});
+    double first_err = 0.0;
+    int study = 0;
+    for (const auto* set : {&rates, &sizes, &resolutions}) {
+        for (const Pull& r : *set) {
+            table.stream() << study << ' ' << r.rate << ' ' << r.N << ' ' << r.volume << ' ' << r.sigma_first << ' '
+                           << r.sigma_1_exact << ' ' << r.sigma_peak << ' ' << r.strain_peak << ' ' << r.sigma_end
+                           << ' ' << r.cpu << '\n';
+            first_err = std::max(first_err, std::abs(r.sigma_first / r.sigma_1_exact - 1.0));
+        }
+        ++study;
+    }
+    table.commit();
+    // slope of log sigma_peak against log eps_dot (least squares, GSL)
+    std::vector<double> log_rate, log_peak;
+    for (const Pull& r : rates) log_rate.push_back(std::log(r.rate)), log_peak.push_back(std::log(r.sigma_peak));
+    double c0, slope, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(log_rate.data(), 1, log_peak.data(), 1, log_rate.size(), &c0, &slope, &cov00, &cov01, &cov11, &sumsq);
+    const double m = par.real("weibull_m"), slope_gk = 3.0 / (m + 3.0);
+    const double size_exponent = std::log(sizes.back().sigma_first / sizes.front().sigma_first) /
+                                 std::log(sizes.back().volume / sizes.front().volume);
+    double spread = 0.0;
+    for (const Pull& r : resolutions) spread = std::max(spread, std::abs(r.sigma_peak / resolutions.front().sigma_peak - 1.0));
+    bool peaked = true;
+    for (const auto* set : {&rates, &sizes, &resolutions}) {
+        for (const Pull& r : *set) peaked = peaked && r.sigma_end < 0.5 * r.sigma_peak;
+    }
+    if (!peaked) std::printf("tension: warning: a run ended before its stress fell below half its peak (raise strain_end)\n");
+    RunStats total;
+    total.N = static_cast<std::size_t>(N);
+    for (const auto* set : {&rates, &sizes, &resolutions}) {
+        for (const Pull& r : *set) total.cpu_seconds += r.cpu;
+    }
+    RunOptions opt = read_run_options(par, "tension");
+    print_result(opt, total,
+                 {{"slope", slope}, {"slope_grady_kipp", slope_gk}, {"slope_err", slope / slope_gk - 1.0},
+                  {"first_crack_err", first_err}, {"size_exponent", size_exponent},
+                  {"size_exponent_exact", -1.0 / m}, {"resolution_spread", spread},
+                  {"peak_low_MPa", rates.front().sigma_peak * 1e-6}, {"peak_high_MPa", rates.back().sigma_peak * 1e-6},
+                  {"peaked", peaked ? 1.0 : 0.0}},
+                 {{"growth_law", par.text("growth_law")}});
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return guarded_main("tension", [&] {
+        Parameters par = tension_parameters();
+        if (!par.parse(argc, argv)) return;
+        tension(par);
+    });
+}

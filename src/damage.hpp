@@ -1,0 +1,256 @@
+// damage.hpp -- tensile fracture: Grady-Kipp damage grown from Weibull flaws (Grady & Kipp
+// 1980; Benz & Asphaug 1994 sec. 3, 1995 sec. 3; Jutzi 2015 sec. 2.1).
+//
+// A brittle body of volume V holds flaws whose activation strains follow the Weibull
+// distribution n(eps) = k eps^m per unit volume: the j-th weakest flaw of the body is
+//   eps_j = (j / (k V))^(1/m),   j = 1, 2, ...                                        (W1)
+// Flaws are dealt to the body's particles at random (probability proportional to the
+// particle's volume m/rho; GSL mt19937, seeded, the seed printed), continuing until every
+// particle holds at least one (Benz & Asphaug 1995 sec. 3.2); the count N_f is then that of
+// the coupon collector, N (ln N + 0.58) on average. Because the j-th flaw does not depend on
+// N, a finer resolution deals the same weakest flaws to smaller particles: the body's
+// strength depends on its size (V^(-1/m)) but not on the resolution.
+// A particle keeps its sorted thresholds (FlawTable, by particle id) and n_tot, their count.
+//   local strain   eps = sigma_t / ((1 - D) E)                                      (W2)
+//                  sigma_t the largest principal value of the stress sigma = -P I + S
+//                  a particle carries (P with the damaged-tension rule below), and
+//   Young modulus  E = 9 K G / (3 K + G),  K = rho c^2 from the EOS                  (W3)
+//   active flaws   n = the number of the particle's thresholds <= eps (0 in compression)
+//   growth         d D^(1/3) / dt = g(n) c_g / R_s,  c_g = 0.4 c_l,  R_s = 2h       (W4)
+//                  c_l the longitudinal sound speed, R_s the kernel's support radius, and
+//                  the growth law g (GrowthLaw), on which the codes differ:
+//                    count   g = n: each active flaw adds a crack front (Benz & Asphaug
+//                            1995 eq. 11; miluphcuda). The default (lecture note 07).
+//                    single  g = 1 once n >= 1: one crack per particle (Benz & Asphaug
+//                            1994 eq. 10, Grady-Kipp's single crack).
+//   cap            D <= n_max / n_tot,  n_max the largest n the particle has reached  (W5)
+//                  (a particle with a few flaws active cannot fail through; the record
+//                  n_max never decreases, and so D never does). D = 1 stops the growth.
+// What damage does (applied where the stress is used: hydro.hpp, integrator.hpp):
+//   tension        P -> (1 - D) P for P < 0 (friction.hpp damaged_pressure)          (W6)
+//   von Mises      Y -> (1 - D) Y (strength.hpp limit_stresses); with Collins, the blend
+//                  Y = (1 - D) Y_i + D Y_d of friction.hpp                             (W7)
+//   so a particle with D = 1 carries no tension and no shear: it is rubble.
+// Time step: the rate limiter of integrator.hpp on D^(1/3) with floor 1: D^(1/3) changes by
+//   at most C_rate (D^(1/3) + 1) per step. The limit is set by the fastest-growing particle
+//   with n <= n_tot flaws active, dt >= C_rate R_s / (n_tot c_g), a bounded multiple of the
+//   Courant step: the step cannot collapse when many particles crack at once.
+// Parameters: Weibull k [m^-3] and m [1] (tests/reference/04_strength_fracture_SI.dat), the
+//   crack speed c_g / c_l [1] (0.4), the growth law.
+#pragma once
+
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+#include "strength.hpp"
+
+namespace shatter {
+
+enum class GrowthLaw { count, single };
+
+inline GrowthLaw growth_law(const std::string& name) {
+    if (name == "count") return GrowthLaw::count;
+    if (name == "single") return GrowthLaw::single;
+    throw InputError("unknown damage growth law '" + name + "'; allowed: count, single");
+}
+
+struct DamageParameters {
+    double weibull_k = 0.0;             // k [m^-3]
+    double weibull_m = 0.0;             // m [1]
+    double crack_speed_fraction = 0.4;  // c_g / c_l [1]
+    GrowthLaw law = GrowthLaw::count;
+};
+
+// The flaws of every particle, by particle id: the thresholds of particle `id` are
+// threshold[offset[id] .. offset[id + 1]), sorted (one array for all: no per-particle
+// allocation, and reordering the particles leaves it alone).
+struct FlawTable {
+    std::vector<std::size_t> offset;  // size N + 1 once set
+    std::vector<double> threshold;    // activation strains [1]
+
+    bool empty() const { return offset.empty(); }
+    std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
+    int count(long id) const { return static_cast<int>(offset[id + 1] - offset[id]); }  // n_tot
+    std::span<const double> of(long id) const {
+        return {threshold.data() + offset[id], threshold.data() + offset[id + 1]};
+    }
+    // The number of the particle's thresholds at or below the strain eps.
+    int active(long id, double eps) const {
+        const auto t = of(id);
+        return static_cast<int>(std::upper_bound(t.begin(), t.end(), eps) - t.begin());
+    }
+    double bytes() const { return static_cast<double>(offset.size() * sizeof(std::size_t) + threshold.size() * sizeof(double)); }
+};
+
+// (W1): the activation strain of the j-th weakest flaw of a body with k V flaws per unit strain^m.
+inline double activation_threshold(double j, double kV, double m) { return std::pow(j / kV, 1.0 / m); }
+
+// Benz & Asphaug 1995: deals eps_1, eps_2, ... of one body (the particle ids `members`, with
+// volumes `volume`) to its particles, drawn in proportion to their volume, until every member
+// holds a flaw. Appends to per-particle lists `lists[id]`; returns the number dealt.
+inline long deal_flaws(const std::vector<long>& members, const std::vector<double>& volume, double k, double m,
+                       gsl_rng* rng, std::vector<std::vector<double>>& lists) {
+    const std::size_t n = members.size();
+    if (n == 0) return 0;
+    double V = 0.0;
+    for (double v : volume) V += v;
+    gsl_ran_discrete_t* pick = gsl_ran_discrete_preproc(n, volume.data());
+    std::vector<char> holds(n, 0);
+    std::size_t covered = 0;
+    long j = 0;
+    // a bound far above the coupon collector's N (ln N + 0.58) (its spread is 1.3 N): only
+    // volumes that differ by many orders of magnitude reach it
+    const double limit = 100.0 * static_cast<double>(n) * (std::log(static_cast<double>(n)) + 10.0);
+    while (covered < n) {
+        if (static_cast<double>(++j) > limit) {
+            gsl_ran_discrete_free(pick);
+            throw InputError("flaws: " + show(static_cast<double>(j)) + " flaws dealt and still a particle without "
+                             "one: the particle volumes differ too much");
+        }
+        const std::size_t a = gsl_ran_discrete(rng, pick);
+        if (!holds[a]) holds[a] = 1, ++covered;
+        lists[members[a]].push_back(activation_threshold(static_cast<double>(j), k * V, m));
+    }
+    gsl_ran_discrete_free(pick);
+    return j;
+}
+
+// Packs per-particle lists (thresholds in the order dealt, so ascending) into a FlawTable.
+inline FlawTable pack_flaws(const std::vector<std::vector<double>>& lists) {
+    FlawTable t;
+    t.offset.assign(lists.size() + 1, 0);
+    for (std::size_t i = 0; i < lists.size(); ++i) t.offset[i + 1] = t.offset[i] + lists[i].size();
+    t.threshold.reserve(t.offset.back());
+    for (const auto& l : lists) t.threshold.insert(t.threshold.end(), l.begin(), l.end());
+    return t;
+}
+
+// The flaws of a scene's particles. body[i] is the brittle body of particle slot i (0, 1, ...),
+// or -1 for none (a grip, or a body without flaws); each body's volume is the sum of its
+// m/rho times `measure`, the volume of a unit of m/rho: 1 in 3-D, the cross-section [m^2] of
+// a 1-D bar, the thickness [m] of a 2-D slab. Prints the seed and the flaw count of each body.
+template <class Particles>
+void assign_weibull_flaws(Particles& p, const std::vector<int>& body, const DamageParameters& d,
+                          unsigned long seed, const char* problem, double measure = 1.0) {
+    const std::size_t n = p.size();
+    int bodies = 0;
+    for (int b : body) bodies = std::max(bodies, b + 1);
+    std::vector<std::vector<double>> lists(n);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, seed);
+    for (int b = 0; b < bodies; ++b) {
+        std::vector<long> members;
+        std::vector<double> volume;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (body[i] != b) continue;
+            members.push_back(p.id[i]);
+            volume.push_back(measure * p.m[i] / p.rho[i]);
+        }
+        double V = 0.0;
+        for (double v : volume) V += v;
+        try {
+            const long dealt = deal_flaws(members, volume, d.weibull_k, d.weibull_m, rng, lists);
+            std::printf("%s: body %d: %ld flaws on %zu particles (V = %.4g m^3, weakest eps = %.4g), GSL mt19937 "
+                        "seed %lu\n", problem, b, dealt, members.size(), V,
+                        activation_threshold(1.0, d.weibull_k * V, d.weibull_m), seed);
+        } catch (...) {
+            gsl_rng_free(rng);
+            throw;
+        }
+    }
+    gsl_rng_free(rng);
+    p.flaws = pack_flaws(lists);
+}
+
+// (W3): Young's modulus from the bulk and shear moduli.
+inline double young_modulus(double K, double G) { return 9.0 * K * G / (3.0 * K + G); }
+
+// The largest principal value of a (symmetric) stress tensor [Pa].
+inline double largest_principal_stress(const Tensor3& sigma) {
+    Eigen::SelfAdjointEigenSolver<Tensor3> principal;
+    principal.computeDirect(sigma, Eigen::EigenvaluesOnly);
+    return principal.eigenvalues()[2];
+}
+
+// (W2): the local tensile strain of a particle carrying sigma_t with damage D (D < 1).
+inline double local_strain(double sigma_t, double damage, double E) { return sigma_t / ((1.0 - damage) * E); }
+
+// (W4): d D^(1/3)/dt for n active flaws.
+inline double damage_growth_rate(GrowthLaw law, int n_active, double crack_speed, double support_radius) {
+    if (n_active <= 0) return 0.0;
+    const double g = law == GrowthLaw::count ? static_cast<double>(n_active) : 1.0;
+    return g * crack_speed / support_radius;
+}
+
+// (W5): the largest D^(1/3) that n_max of n_tot active flaws allow.
+inline double damage_cap_cbrt(int n_max, int n_tot) {
+    return n_tot > 0 ? std::cbrt(static_cast<double>(n_max) / static_cast<double>(n_tot)) : 0.0;
+}
+
+// (W2)-(W5) for every particle: the flaws active now, the record n_max, and d D^(1/3)/dt.
+// Reads the stress the particle carries (P, S after the yield limit), h, rho, cs and
+// c_signal of the rate evaluation that just ran (hydro.hpp).
+template <class Particles>
+void damage_rates(Particles& p, const DamageParameters& d, double G) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.ddamage_cbrt_dt[i] = 0.0;
+        const long id = p.id[i];
+        const int n_tot = p.flaws.count(id);
+        if (n_tot == 0 || p.damage_cbrt[i] >= 1.0) continue;
+        const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
+        if (!(sigma_t > 0.0)) continue;  // compression: no crack grows
+        const double K = p.rho[i] * p.cs[i] * p.cs[i];
+        const double eps = local_strain(sigma_t, p.damage[i], young_modulus(K, G));
+        const int n = p.flaws.active(id, eps);
+        p.flaws_active[i] = std::max(p.flaws_active[i], n);
+        if (p.damage_cbrt[i] >= damage_cap_cbrt(p.flaws_active[i], n_tot)) continue;
+        p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, d.crack_speed_fraction * p.c_signal[i], 2.0 * p.h[i]);
+    }
+}
+
+// (W5) after each integrator stage: D^(1/3) within its cap, and D = (D^(1/3))^3.
+template <class Particles>
+void apply_damage_cap(Particles& p) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const int n_tot = p.flaws.count(p.id[i]);
+        if (n_tot > 0) p.damage_cbrt[i] = std::min(p.damage_cbrt[i], damage_cap_cbrt(p.flaws_active[i], n_tot));
+        const double s = p.damage_cbrt[i];
+        p.damage[i] = s * s * s;
+    }
+}
+
+// Refuses a damage scene whose flaws do not fit its particles, before anything is written.
+template <class Particles>
+void check_flaws(const Particles& p, const DamageParameters& d) {
+    if (!(d.weibull_k > 0.0) || !(d.weibull_m > 0.0)) {
+        throw InputError("damage: the Weibull k and m must be > 0 (k = " + show(d.weibull_k) + " m^-3, m = " +
+                         show(d.weibull_m) + ")");
+    }
+    if (!(d.crack_speed_fraction > 0.0 && d.crack_speed_fraction <= 1.0)) {
+        throw InputError("damage: the crack speed must be in (0, 1] c_l");
+    }
+    if (p.flaws.particles() != p.size()) {
+        throw InputError("damage: the flaw table has " + show(p.flaws.particles()) + " entries for " +
+                         show(p.size()) + " particles (assign_weibull_flaws)");
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.id[i] < 0 || static_cast<std::size_t>(p.id[i]) >= p.size()) {
+            throw InputError("damage: particle ids must be 0 .. N-1 (the flaw table is indexed by id)");
+        }
+        const int n_tot = p.flaws.count(p.id[i]);
+        if (n_tot > 0 && p.damage_cbrt[i] > damage_cap_cbrt(p.flaws_active[i], n_tot)) {
+            throw InputError("damage: particle " + show(p.id[i]) + " starts with D^(1/3) = " + show(p.damage_cbrt[i]) +
+                             " above the cap of its active flaws (W5)");
+        }
+    }
+}
+
+}  // namespace shatter
