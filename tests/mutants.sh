@@ -42,6 +42,15 @@ softening_kernel_force|src/gravity.hpp|"force = 1.0 / (r * r);"|"force = 1.0 / (
 rate_limiter_dropped|src/integrator.hpp|"if (r > 0.0) take(ctl.rate * (std::abs(q[i]) + s.limiter_floor) / r, s.limiter, i);"|"(void)r;"
 density_floor_dropped|src/particles.hpp|".allowed(0.0, inf, true).clamped(o.rho_floor, inf)"|".allowed(0.0, inf, true)"
 particle_l1_scale|src/compare.hpp|"return q.empty() ? 0.0 : err / (static_cast<double>(q.size()) * scale);"|"return q.empty() ? 0.0 : err / static_cast<double>(q.size());"
+flaw_threshold_exponent|src/damage.hpp|"return std::pow(j / kV, 1.0 / m);"|"return std::pow(j / kV, 1.0 / (m + 1.0));"
+flaws_stop_at_one_each|src/damage.hpp|"while (covered < n) {"|"while (static_cast<std::size_t>(j) < n) {"
+local_strain_undamaged|src/damage.hpp|"return sigma_t / ((1.0 - damage) * E);"|"return sigma_t / E;"
+growth_ignores_flaw_count|src/damage.hpp|"const double g = law == GrowthLaw::count ? static_cast<double>(n_active) : 1.0;"|"const double g = 1.0;"
+damage_cap_dropped|src/damage.hpp|"if (n_tot > 0) p.damage_cbrt[i] = std::min(p.damage_cbrt[i], damage_cap_cbrt(p.flaws_active[i], n_tot));"|"(void)n_tot;"
+damage_grows_in_compression|src/damage.hpp|"if (!(sigma_t > 0.0)) continue;  // compression: no crack grows"|"sigma_t = std::abs(sigma_t);"
+damaged_yield_kept|src/strength.hpp|"limit_to_yield_surface(p.S[i], damaged ? (1.0 - p.damage[i]) * Y : Y);"|"limit_to_yield_surface(p.S[i], Y);"
+damage_tension_rule_dropped|src/hydro.hpp|"if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);"|"if constexpr (Scene::friction) P = damaged_pressure(P, p.damage[i]);"
+crack_speed_longitudinal|src/damage.hpp|"p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, d.crack_speed_fraction * p.c_signal[i], 2.0 * p.h[i]);"|"p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, p.c_signal[i], 2.0 * p.h[i]);"
 lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;"|"x[k][d] = lo[d] + static_cast<double>(rest % n[d]) * dx;"
 EOF
 

@@ -1,0 +1,326 @@
+// tests/test_damage.cpp -- tensile damage (src/damage.hpp) and fragments (src/fragments.hpp):
+// the Weibull flaw generator, the growth law of one particle under a prescribed tension,
+// what damage does to the stress, conservation in a body that cracks, the fragment finder,
+// the tension problem's checks and its bad input.
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "damage.hpp"
+#include "diagnostics.hpp"
+#include "eos.hpp"
+#include "fragments.hpp"
+#include "hydro.hpp"
+#include "integrator.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace shatter;
+
+namespace {
+
+template <int D>
+struct BrittleScene : Scene<D, Tillotson> {
+    static constexpr bool strength = true;
+    static constexpr bool damage = true;
+};
+
+// Flaws of N equal particles in one body of volume V, by a seeded generator.
+std::vector<std::vector<double>> deal(long N, double k, double m, double V, unsigned long seed, long& dealt) {
+    std::vector<long> members(N);
+    for (long i = 0; i < N; ++i) members[i] = i;
+    const std::vector<double> volume(N, V / N);
+    std::vector<std::vector<double>> lists(N);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, seed);
+    dealt = deal_flaws(members, volume, k, m, rng, lists);
+    gsl_rng_free(rng);
+    return lists;
+}
+
+}  // namespace
+
+// Every particle holds a flaw; the thresholds are eps_j = (j/(kV))^(1/m), so that exactly
+// floor(k V eps^m) of them lie at or below eps; the count is the coupon collector's.
+TEST(Damage, FlawGeneratorFollowsWeibull) {
+    const double k = 4e35, m = 9.0, V = 1e-5;
+    const long N = 300;
+    long dealt = 0;
+    const auto lists = deal(N, k, m, V, 1, dealt);
+    std::vector<double> all;
+    for (const auto& l : lists) {
+        ASSERT_GE(l.size(), 1u);
+        EXPECT_TRUE(std::is_sorted(l.begin(), l.end()));
+        all.insert(all.end(), l.begin(), l.end());
+    }
+    EXPECT_EQ(static_cast<long>(all.size()), dealt);
+    std::sort(all.begin(), all.end());
+    for (double j : {1.0, 7.0, 100.0, 1000.0}) {  // eps between the j-th and the (j+1)-th flaw
+        const double eps = std::pow((j + 0.5) / (k * V), 1.0 / m);
+        const long below = std::upper_bound(all.begin(), all.end(), eps) - all.begin();
+        EXPECT_EQ(below, static_cast<long>(std::floor(k * V * std::pow(eps, m)))) << "eps = " << eps;
+    }
+    EXPECT_DOUBLE_EQ(all.front(), std::pow(1.0 / (k * V), 1.0 / m));
+}
+
+// The count N_f of the coupon collector: N_f / N - ln N has mean 0.577 (Euler's gamma) and
+// spread pi/sqrt(6) = 1.28 (Gumbel), so one draw may fall outside [N ln N, N (ln N + 1)];
+// the mean of 200 draws lies within 4 standard errors (0.36) of gamma, inside that range.
+TEST(Damage, FlawCountIsTheCouponCollectors) {
+    const long N = 200;
+    double sum = 0.0;
+    const int draws = 200;
+    for (int s = 0; s < draws; ++s) {
+        long dealt = 0;
+        deal(N, 1e30, 8.0, 1.0, 100 + s, dealt);
+        EXPECT_GE(dealt, N);
+        sum += static_cast<double>(dealt) / N - std::log(static_cast<double>(N));
+    }
+    const double mean = sum / draws, gamma = 0.5772156649;
+    EXPECT_NEAR(mean, gamma, 4.0 * (std::numbers::pi / std::sqrt(6.0)) / std::sqrt(draws)) << mean;
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LT(mean, 1.0);
+}
+
+// The weakest flaws of a body do not depend on the resolution: two N deal the same
+// thresholds, up to the smaller count.
+TEST(Damage, FlawSetIsTheSameAtTwoResolutions) {
+    long dealt_coarse = 0, dealt_fine = 0;
+    const auto coarse = deal(100, 5e34, 8.5, 1e-4, 3, dealt_coarse);
+    const auto fine = deal(400, 5e34, 8.5, 1e-4, 4, dealt_fine);
+    std::vector<double> a, b;
+    for (const auto& l : coarse) a.insert(a.end(), l.begin(), l.end());
+    for (const auto& l : fine) b.insert(b.end(), l.begin(), l.end());
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_LT(a.size(), b.size());
+    // the same to the round-off of the volume sum, V = sum of m/rho
+    for (std::size_t j = 0; j < a.size(); ++j) ASSERT_NEAR(a[j], b[j], 1e-14 * a[j]) << "flaw " << j + 1;
+}
+
+namespace {
+
+// One basalt particle with three flaws under a prescribed tension: the stress that makes
+// its local strain (eq. W2) eps(t) = rate t, set before every rate evaluation.
+struct OneParticle {
+    Particles<BrittleScene<1>> p;
+    Tillotson eos{tillotson_material("basalt")};
+    DamageParameters d{4e35, 9.0, 0.4, GrowthLaw::count};
+    double G = 2.27e10, E = 0.0;
+    std::vector<double> thresholds{1e-4, 2e-4, 4e-4};
+
+    OneParticle() {
+        p.resize(1);
+        p.m[0] = p.rho[0] = 2700.0;
+        p.h[0] = 1e-3;
+        p.flaws = pack_flaws({thresholds});
+        eos.evaluate(p.rho[0], 0.0, p.P[0], p.cs[0]);
+        p.c_signal[0] = longitudinal_speed(p.cs[0], G, p.rho[0]);
+        E = young_modulus(p.rho[0] * p.cs[0] * p.cs[0], G);
+    }
+    // strain eps carried by a damaged particle: sigma_t = (1 - D) E eps, as pressure
+    void strain(double eps) { p.P[0] = -(1.0 - p.damage[0]) * E * eps; }
+    double growth_speed() const { return d.crack_speed_fraction * p.c_signal[0] / (2.0 * p.h[0]); }
+};
+
+}  // namespace
+
+// The exact D^(1/3)(t) of one particle whose strain rises as rate t: between activations
+// t_j = eps_j / rate it grows at n r (count law, r = c_g / R_s) until it meets its cap
+// (n/n_tot)^(1/3).
+double exact_damage_cbrt(const std::vector<double>& eps, double rate, double r, double t) {
+    double s = 0.0;
+    const int n_tot = static_cast<int>(eps.size());
+    for (int n = 1; n <= n_tot; ++n) {
+        const double start = eps[n - 1] / rate, end = n < n_tot ? eps[n] / rate : 1e300;
+        if (t <= start) break;
+        s = std::min(std::cbrt(static_cast<double>(n) / n_tot), s + n * r * (std::min(t, end) - start));
+    }
+    return s;
+}
+
+// d D^(1/3)/dt = n c_g / R_s between activations (count law), capped at (n_max/n_tot)^(1/3).
+TEST(Damage, OneParticleFollowsTheGrowthLaw) {
+    OneParticle one;
+    const double rate = 1e3, dt = 1e-10;  // activations 0.1, 0.2, 0.4 us apart; r = 0.9/us
+    const double r = one.growth_speed();
+    double t = 0.0, previous = 0.0;
+    for (int step = 0; step < 20000; ++step) {
+        one.strain(rate * t);
+        damage_rates(one.p, one.d, one.G);
+        one.p.damage_cbrt[0] += dt * one.p.ddamage_cbrt_dt[0];
+        apply_damage_cap(one.p);
+        t += dt;
+        const double s = one.p.damage_cbrt[0];
+        ASSERT_GE(s, previous);  // never decreases
+        ASSERT_LE(one.p.damage[0], 1.0);
+        previous = s;
+        // forward Euler of a piecewise-constant rate: off by at most n r dt at each event
+        ASSERT_NEAR(s, exact_damage_cbrt(one.thresholds, rate, r, t), 4.0 * r * dt) << "t = " << t;
+    }
+    EXPECT_DOUBLE_EQ(one.p.damage[0], 1.0);
+}
+
+// The single law grows at c_g / R_s whatever the count; nothing grows in compression or
+// below the weakest flaw; the cap holds D at n_max / n_tot when the strain stops rising.
+TEST(Damage, NoGrowthInCompressionOrBelowTheWeakestFlaw) {
+    OneParticle one;
+    one.strain(0.9e-4);
+    damage_rates(one.p, one.d, one.G);
+    EXPECT_EQ(one.p.ddamage_cbrt_dt[0], 0.0);
+    one.p.P[0] = 1e8;  // compression
+    damage_rates(one.p, one.d, one.G);
+    EXPECT_EQ(one.p.ddamage_cbrt_dt[0], 0.0);
+    one.strain(3e-4);  // two of three flaws active
+    damage_rates(one.p, one.d, one.G);
+    EXPECT_DOUBLE_EQ(one.p.ddamage_cbrt_dt[0], 2.0 * one.growth_speed());
+    one.d.law = GrowthLaw::single;
+    damage_rates(one.p, one.d, one.G);
+    EXPECT_DOUBLE_EQ(one.p.ddamage_cbrt_dt[0], one.growth_speed());
+    one.p.damage_cbrt[0] = 0.95;  // above the cap (2/3)^(1/3) = 0.874
+    apply_damage_cap(one.p);
+    EXPECT_NEAR(one.p.damage[0], 2.0 / 3.0, 1e-12);
+    one.strain(3e-4);  // the same strain, now carried at (1 - D) of the stress
+    damage_rates(one.p, one.d, one.G);
+    EXPECT_EQ(one.p.ddamage_cbrt_dt[0], 0.0);  // at its cap
+    one.p.P[0] = 1e8;  // compressed again: the record keeps the cap, D stays
+    damage_rates(one.p, one.d, one.G);
+    apply_damage_cap(one.p);
+    EXPECT_NEAR(one.p.damage[0], 2.0 / 3.0, 1e-12);
+}
+
+// A damaged particle carries (1 - D) of its tension and (1 - D) of its yield strength; at
+// D = 1 it carries no tension and no shear; compression is untouched.
+TEST(Damage, DamageTakesTheTensionAway) {
+    Particles<BrittleScene<1>> p;
+    p.resize(1);
+    const Tillotson eos(tillotson_material("basalt"));
+    p.rho[0] = 0.999 * eos.material().rho0;  // stretched: P < 0
+    double P_intact, cs;
+    eos.evaluate(p.rho[0], 0.0, P_intact, cs);
+    ASSERT_LT(P_intact, 0.0);
+    for (double D : {0.0, 0.25, 1.0}) {
+        p.damage[0] = D;
+        double P;
+        particle_pressure(p, eos, 0, P, cs);
+        EXPECT_DOUBLE_EQ(P, (1.0 - D) * P_intact) << "D = " << D;
+        p.S[0] = Tensor3::Zero();
+        p.S[0](0, 1) = p.S[0](1, 0) = 5e9;
+        limit_stresses(p, StrengthParameters{2.27e10, 2e9, 1e300, {}});
+        EXPECT_NEAR(std::sqrt(second_invariant(p.S[0])), (1.0 - D) * 2e9, 1e-6) << "D = " << D;
+    }
+    p.rho[0] = 1.001 * eos.material().rho0;  // compressed: the full pressure
+    double P_compressed, P;
+    eos.evaluate(p.rho[0], 0.0, P_compressed, cs);
+    particle_pressure(p, eos, 0, P, cs);
+    EXPECT_DOUBLE_EQ(P, P_compressed);
+}
+
+// A 2-D basalt block that stretches, spins and drifts until it cracks: the pair sums keep
+// momentum and angular momentum to round-off, the energy to the integrator's accuracy.
+TEST(Damage, ConservationWhileCracking) {
+    using S = BrittleScene<2>;
+    const double dx = 1e-3, rate = 2e3, rho0 = 2700.0;
+    auto p = uniform_particles<S>(cubic_lattice<2>(-0.01, 20, dx), dx, rho0, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec<2> x = p.x[i];
+        p.v[i] = rate * x + Vec<2>(30.0, -10.0) + 1e4 * Vec<2>(-x[1], x[0]);
+    }
+    RunOptions opt;
+    opt.strength = {2.27e10, 3.5e9 / std::sqrt(3.0), 3.4e6, {}};
+    opt.damage = {4e35, 9.0, 0.4, GrowthLaw::count};
+    opt.hydro.gradient = GradientForm::corrected;
+    assign_weibull_flaws(p, std::vector<int>(p.size(), 0), opt.damage, 5, "test", 0.01);
+    const Tillotson eos(tillotson_material("basalt"));
+    Box<2> box;
+    p.configure({.rho_floor = 0.01 * rho0, .h_min = 1e-5, .h_max = 1.0});
+    for (std::size_t i = 0; i < p.size(); ++i) p.h[i] = 1.2 * dx;
+    Leapfrog<S> leapfrog(1.2, opt.strength);
+    NeighbourSearch<2> search;
+    const auto rates = [&] {
+        search.build(p.x, p.h, box);
+        compute_hydro_rates<S, CubicSpline<2>>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
+        damage_rates(p, opt.damage, opt.strength.shear_modulus);
+    };
+    const auto drifts = [&](double dt, int steps) {
+        auto q = p;
+        rates();
+        const Conserved c0 = conserved_quantities(p, 0.0);
+        double dp = 0.0, dl = 0.0, de = 0.0, p_scale = 0.0, l_scale = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p_scale += p.m[i] * p.v[i].norm();
+            l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
+        }
+        for (int s = 0; s < steps; ++s) {
+            leapfrog.kick_drift_predict(p, dt, box);
+            rates();
+            leapfrog.kick(p, dt);
+            const Conserved c = conserved_quantities(p, 0.0);
+            dp = std::max(dp, (c.momentum - c0.momentum).norm() / p_scale);
+            dl = std::max(dl, (c.angular - c0.angular).norm() / l_scale);
+            de = std::max(de, std::abs(c.total() - c0.total()) / c0.kinetic);
+        }
+        double mean_damage = 0.0;
+        for (double D : p.damage) mean_damage += D / p.size();
+        p = q;
+        return std::array<double, 4>{dp, dl, de, mean_damage};
+    };
+    const auto coarse = drifts(4e-8, 100), fine = drifts(2e-8, 200);
+    std::printf("cracking block: momentum %.2e, angular %.2e, energy %.3e -> %.3e, mean D %.3f\n", coarse[0],
+                coarse[1], coarse[2], fine[2], coarse[3]);
+    EXPECT_GT(coarse[3], 0.2);  // it did crack
+    EXPECT_LT(coarse[0], 1e-13);
+    EXPECT_LT(coarse[1], 1e-13);
+    EXPECT_LT(coarse[2], 4e-5);  // ~3x the measured (printed above)
+    EXPECT_LT(fine[2], 0.35 * coarse[2]);  // the integrator's error, falling at ~second order
+}
+
+// Fragments: two bodies apart, one of them cut by a line of fully damaged particles.
+TEST(Damage, FragmentsSeparateByCracksAndByDistance) {
+    using S = BrittleScene<2>;
+    std::vector<Vec<2>> x = cubic_lattice<2>(Vec<2>(0.0, 0.0), {10, 4}, 1.0);
+    for (const Vec<2>& y : cubic_lattice<2>(Vec<2>(20.0, 0.0), {3, 3}, 1.0)) x.push_back(y);
+    auto p = uniform_particles<S>(x, 1.0, 1.0, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.v[i] = Vec<2>(p.x[i][0] < 15.0 ? 1.0 : -2.0, 0.0);
+        if (std::abs(p.x[i][0] - 4.5) < 0.1) p.damage[i] = 1.0;  // the crack: the column x = 4.5
+    }
+    const auto cracked = find_fragments(p, 1.5, Box<2>());
+    ASSERT_EQ(cracked.size(), 3u);
+    EXPECT_EQ(cracked[0].particles, 20);  // x = 5.5 .. 9.5
+    EXPECT_EQ(cracked[1].particles, 16);  // x = 0.5 .. 3.5
+    EXPECT_EQ(cracked[2].particles, 9);
+    EXPECT_NEAR(cracked[2].velocity[0], -2.0, 1e-12);
+    EXPECT_NEAR(cracked[0].centre[0], 7.5, 1e-12);
+    const auto all = find_fragments(p, 1.5, Box<2>(), 2.0);  // every particle: by distance only
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].particles, 40);
+    EXPECT_NEAR(largest_fragment_fraction(all, 49.0), 40.0 / 49.0, 1e-12);
+}
+
+// The tension problem: first cracking at E (kV)^(-1/m), its V^(-1/m) size law, the peak
+// stress against the strain rate and the resolution. The bounds are a few times the
+// measured errors (README table); the slope is the model's, not Grady-Kipp's 3/(m+3)
+// (lecture note 07 sec. 7.5): a law that ignores the flaw count (single) gives ~0.4.
+TEST(Problems, TensionFirstCrackSizeLawAndRateScaling) {
+    const auto r = run_ok("tension", "out=" + fresh_dir("tension"));
+    EXPECT_LT(r.value("first_crack_err"), 1e-3);
+    EXPECT_NEAR(r.value("size_exponent"), r.value("size_exponent_exact"), 3e-4);
+    EXPECT_GT(r.value("slope"), 0.16);
+    EXPECT_LT(r.value("slope"), 0.22);
+    EXPECT_LT(r.value("resolution_spread"), 0.08);
+    EXPECT_EQ(r.value("peaked"), 1.0);
+}
+
+TEST(Hostile, TensionRefusesImpossibleFlaws) {
+    expect_rejected("tension", "weibull_k=0", "weibull_k");
+    expect_rejected("tension", "weibull_k=-1e35", "weibull_k");
+    expect_rejected("tension", "weibull_m=0", "weibull_m");
+    expect_rejected("tension", "growth_law=fast", "growth_law");
+    expect_rejected("tension", "rate_min=1e4 rate_max=1e2", "rate_max");
+}
