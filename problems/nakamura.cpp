@@ -134,7 +134,8 @@ int nakamura(const Parameters& par) {
     std::vector<std::pair<std::string, double>> results = {
         {"largest_fraction", largest_fragment_fraction(pieces, M_t)},
         {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", damaged / M_t},
-        {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
+        {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic},
+        {"momentum_drift", (stats.final.momentum - stats.initial.momentum).norm() / stats.initial.momentum.norm()}};
     // its convergence with the end time: the largest fragment at half of t_end
     if (history.size() >= 2) results.push_back({"largest_fraction_half_time", history[history.size() / 2 - 1].largest});
     print_result(opt, stats, results, {{"resolution", std::to_string(par.integer("resolution"))}});

@@ -23,6 +23,14 @@
 //                            1995 eq. 11; miluphcuda). The default (lecture note 07).
 //                    single  g = 1 once n >= 1: one crack per particle (Benz & Asphaug
 //                            1994 eq. 10, Grady-Kipp's single crack).
+//                  or, as Grady & Kipp (1980) count it, by the volume the cracks have
+//                  relaxed: each active flaw's crack radius a_j grows at c_g, and
+//                    volume  D = (4 pi / 3) sum_j a_j^3 / V_p                        (W4')
+//                            (V_p the particle's volume), evolved through the moments
+//                            A1 = sum a_j, A2 = sum a_j^2: dA1/dt = n c_g, dA2/dt = 2 c_g A1,
+//                            and d D^(1/3)/dt = (4 pi / 3) c_g A2 / (V_p D^(2/3)), which is
+//                            c_g (4 pi n / (3 V_p))^(1/3) at D = 0. A1, A2 are sized only
+//                            for this law (FieldOptions::crack_moments).
 //   cap            D <= n_max / n_tot,  n_max the largest n the particle has reached  (W5)
 //                  (a particle with a few flaws active cannot fail through; the record
 //                  n_max never decreases, and so D never does). D = 1 stops the growth.
@@ -45,6 +53,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <span>
 #include <string>
 #include <vector>
@@ -54,12 +63,13 @@
 
 namespace shatter {
 
-enum class GrowthLaw { count, single };
+enum class GrowthLaw { count, single, volume };
 
 inline GrowthLaw growth_law(const std::string& name) {
     if (name == "count") return GrowthLaw::count;
     if (name == "single") return GrowthLaw::single;
-    throw InputError("unknown damage growth law '" + name + "'; allowed: count, single");
+    if (name == "volume") return GrowthLaw::volume;
+    throw InputError("unknown damage growth law '" + name + "'; allowed: count, single, volume");
 }
 
 struct DamageParameters {
@@ -75,6 +85,7 @@ struct DamageParameters {
 struct FlawTable {
     std::vector<std::size_t> offset;  // size N + 1 once set
     std::vector<double> threshold;    // activation strains [1]
+    std::vector<double> volume;       // V_p of each particle [m^3], by id (eq. W4')
 
     bool empty() const { return offset.empty(); }
     std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
@@ -87,7 +98,9 @@ struct FlawTable {
         const auto t = of(id);
         return static_cast<int>(std::upper_bound(t.begin(), t.end(), eps) - t.begin());
     }
-    double bytes() const { return static_cast<double>(offset.size() * sizeof(std::size_t) + threshold.size() * sizeof(double)); }
+    double bytes() const {
+        return static_cast<double>(offset.size() * sizeof(std::size_t) + (threshold.size() + volume.size()) * sizeof(double));
+    }
 };
 
 // (W1): the activation strain of the j-th weakest flaw of a body with k V flaws per unit strain^m.
@@ -96,6 +109,9 @@ inline double activation_threshold(double j, double kV, double m) { return std::
 // Benz & Asphaug 1995: deals eps_1, eps_2, ... of one body (the particle ids `members`, with
 // volumes `volume`) to its particles, drawn in proportion to their volume, until every member
 // holds a flaw. Appends to per-particle lists `lists[id]`; returns the number dealt.
+// The set samples n(eps) only up to eps_1 N_f^(1/m) (about 2.2 eps_1 for N = 200, m = 9):
+// above that no particle has a flaw left to activate. Dealing more would not help, since the
+// cap (W5) would then hold D at a small n/n_tot (lecture note 07 sec. 7.5).
 inline long deal_flaws(const std::vector<long>& members, const std::vector<double>& volume, double k, double m,
                        gsl_rng* rng, std::vector<std::vector<double>>& lists) {
     const std::size_t n = members.size();
@@ -123,9 +139,11 @@ inline long deal_flaws(const std::vector<long>& members, const std::vector<doubl
     return j;
 }
 
-// Packs per-particle lists (thresholds in the order dealt, so ascending) into a FlawTable.
-inline FlawTable pack_flaws(const std::vector<std::vector<double>>& lists) {
+// Packs per-particle lists (thresholds in the order dealt, so ascending) and the particle
+// volumes into a FlawTable.
+inline FlawTable pack_flaws(const std::vector<std::vector<double>>& lists, std::vector<double> volume = {}) {
     FlawTable t;
+    t.volume = std::move(volume);
     t.offset.assign(lists.size() + 1, 0);
     for (std::size_t i = 0; i < lists.size(); ++i) t.offset[i + 1] = t.offset[i] + lists[i].size();
     t.threshold.reserve(t.offset.back());
@@ -144,6 +162,8 @@ void assign_weibull_flaws(Particles& p, const std::vector<int>& body, const Dama
     int bodies = 0;
     for (int b : body) bodies = std::max(bodies, b + 1);
     std::vector<std::vector<double>> lists(n);
+    std::vector<double> particle_volume(n);
+    for (std::size_t i = 0; i < n; ++i) particle_volume[p.id[i]] = measure * p.m[i] / p.rho[i];
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, seed);
     for (int b = 0; b < bodies; ++b) {
@@ -167,7 +187,7 @@ void assign_weibull_flaws(Particles& p, const std::vector<int>& body, const Dama
         }
     }
     gsl_rng_free(rng);
-    p.flaws = pack_flaws(lists);
+    p.flaws = pack_flaws(lists, std::move(particle_volume));
 }
 
 // (W3): Young's modulus from the bulk and shear moduli.
@@ -195,13 +215,24 @@ inline double damage_cap_cbrt(int n_max, int n_tot) {
     return n_tot > 0 ? std::cbrt(static_cast<double>(n_max) / static_cast<double>(n_tot)) : 0.0;
 }
 
-// (W2)-(W5) for every particle: the flaws active now, the record n_max, and d D^(1/3)/dt.
-// Reads the stress the particle carries (P, S after the yield limit), h, rho, cs and
-// c_signal of the rate evaluation that just ran (hydro.hpp).
+// (W4'): d D^(1/3)/dt of the volume law from the moment A2 [m^2], n active flaws, the crack
+// speed c_g and the particle volume V_p.
+inline double volume_growth_rate(double damage_cbrt, double A2, int n_active, double crack_speed, double V_p) {
+    const double s = damage_cbrt;
+    if (s > 0.0 && A2 > 0.0) return 4.0 * std::numbers::pi / 3.0 * crack_speed * A2 / (V_p * s * s);
+    return crack_speed * std::cbrt(4.0 * std::numbers::pi * n_active / (3.0 * V_p));
+}
+
+// (W2)-(W5) for every particle: the flaws active now, the record n_max, and d D^(1/3)/dt
+// (and the crack moments of the volume law). Reads the stress the particle carries (P, S
+// after the yield limit), h, rho, cs and c_signal of the rate evaluation that just ran
+// (hydro.hpp).
 template <class Particles>
 void damage_rates(Particles& p, const DamageParameters& d, double G) {
+    const bool volume = d.law == GrowthLaw::volume;
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.ddamage_cbrt_dt[i] = 0.0;
+        if (volume) p.dcrack_a1_dt[i] = p.dcrack_a2_dt[i] = 0.0;
         const long id = p.id[i];
         const int n_tot = p.flaws.count(id);
         if (n_tot == 0 || p.damage_cbrt[i] >= 1.0) continue;
@@ -211,8 +242,15 @@ void damage_rates(Particles& p, const DamageParameters& d, double G) {
         const double eps = local_strain(sigma_t, p.damage[i], young_modulus(K, G));
         const int n = p.flaws.active(id, eps);
         p.flaws_active[i] = std::max(p.flaws_active[i], n);
-        if (p.damage_cbrt[i] >= damage_cap_cbrt(p.flaws_active[i], n_tot)) continue;
-        p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, d.crack_speed_fraction * p.c_signal[i], 2.0 * p.h[i]);
+        if (n == 0 || p.damage_cbrt[i] >= damage_cap_cbrt(p.flaws_active[i], n_tot)) continue;
+        const double c_g = d.crack_speed_fraction * p.c_signal[i];
+        if (volume) {
+            p.dcrack_a1_dt[i] = n * c_g;
+            p.dcrack_a2_dt[i] = 2.0 * c_g * p.crack_a1[i];
+            p.ddamage_cbrt_dt[i] = volume_growth_rate(p.damage_cbrt[i], p.crack_a2[i], n, c_g, p.flaws.volume[id]);
+        } else {
+            p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, c_g, 2.0 * p.h[i]);
+        }
     }
 }
 
@@ -240,6 +278,9 @@ void check_flaws(const Particles& p, const DamageParameters& d) {
     if (p.flaws.particles() != p.size()) {
         throw InputError("damage: the flaw table has " + show(p.flaws.particles()) + " entries for " +
                          show(p.size()) + " particles (assign_weibull_flaws)");
+    }
+    if (d.law == GrowthLaw::volume && p.flaws.volume.size() != p.size()) {
+        throw InputError("damage: the volume growth law needs the particle volumes of the flaw table");
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.id[i] < 0 || static_cast<std::size_t>(p.id[i]) >= p.size()) {

@@ -39,6 +39,8 @@
 //   damage_cbrt [-]   D^(1/3), evolved with ddamage_cbrt_dt (damage.hpp eq. W4); damage
 //                     scenes only
 //   flaws_active [-]  n_max, the most flaws active so far (damage.hpp eq. W5)
+//   crack_a1, crack_a2 [m, m^2]  the sums of the crack radii and of their squares, evolved:
+//                     the volume growth law only (damage.hpp eq. W4')
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
 // Not a field: `flaws`, the activation thresholds of every particle by id (damage.hpp
@@ -119,6 +121,7 @@ struct FieldOptions {
     bool balsara = false;        // the Balsara factor
     bool grad_norm = false;      // c_i of the normalised gradient (hydro.hpp eq. H6)
     bool shear_rate = false;     // |gamma_dot| for mu(I)
+    bool crack_moments = false;  // A1, A2 of the volume growth law (damage.hpp eq. W4')
     bool evolve_h = false;       // h by dh/dt (else from the density)
     double rho_floor = 0.0;      // the density floor rho_min [kg/m^3], also the limiter's floor
     double h_min = 0.0;          // bounds of h [m]
@@ -142,6 +145,7 @@ struct Particles {
     std::vector<double> damage;      // D in [0, 1]: friction and damage scenes only
     std::vector<double> damage_cbrt, ddamage_cbrt_dt;  // D^(1/3) and its rate: damage scenes only
     std::vector<int> flaws_active;   // n_max of damage.hpp eq. W5: damage scenes only
+    std::vector<double> crack_a1, dcrack_a1_dt, crack_a2, dcrack_a2_dt;  // eq. W4' moments: volume law only
     FlawTable flaws;                 // thresholds by particle id: damage scenes only
     std::vector<double> shear_rate;  // |gamma_dot| [1/s] for mu(I); empty unless that law is used
     std::vector<double> phi;         // gravitational potential [J/kg]: self-gravity scenes only
@@ -193,6 +197,10 @@ private:
               p.damage_cbrt, p.ddamage_cbrt_dt);
             f(derived_field("damage", "1", Sizing::scene, true, true), p.damage);
             f(state_field("flaws_active", "1"), p.flaws_active);
+            f(evolved_field("crack_a1", "m", "dcrack_a1_dt", Sizing::option, o.crack_moments), p.crack_a1,
+              p.dcrack_a1_dt);
+            f(evolved_field("crack_a2", "m^2", "dcrack_a2_dt", Sizing::option, o.crack_moments), p.crack_a2,
+              p.dcrack_a2_dt);
         } else {
             f(state_field("damage", "1", Sizing::scene, friction).allowed(0.0, 1.0), p.damage);
         }

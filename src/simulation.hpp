@@ -161,8 +161,9 @@ inline void add_damage_parameters(Parameters& par, double k, double m) {
                  between(1e-10, 1e100));
     par.add_real("weibull_m", m, "1", "Weibull exponent m", between(1.0, 50.0));
     par.add_real("crack_speed", 0.4, "c_l", "crack growth speed c_g / c_l (damage.hpp eq. W4)", between(0.01, 1.0));
-    par.add_choice("growth_law", "count", {"count", "single"},
-                   "d D^(1/3)/dt = n c_g / R_s with n active flaws (count), or c_g / R_s once one is (single)");
+    par.add_choice("growth_law", "count", {"count", "single", "volume"},
+                   "d D^(1/3)/dt = n c_g / R_s with n active flaws (count), c_g / R_s once one is (single), or "
+                   "D = the crack volume (4 pi/3) sum a_j^3 / V_p, a_j growing at c_g (volume)");
     par.add_int("flaw_seed", 1, "-", "seed of the GSL mt19937 that deals the flaws", between(0, 4294967295.0));
 }
 
@@ -272,7 +273,7 @@ double bytes_per_particle_needed(double h_factor) {
     Particles<Scene> q;
     q.resize(1);
     FieldOptions all;
-    all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = true;
+    all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = all.crack_moments = true;
     q.configure(all);
     const double r = 2.0 * h_factor;  // kernel support in particle spacings
     const double within = D == 1 ? 2.0 * r : (D == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r);
@@ -340,6 +341,7 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
     f.balsara = opt.hydro.viscosity.balsara;
     f.grad_norm = opt.hydro.gradient == GradientForm::normalised;
     f.shear_rate = Scene::friction && opt.friction.law == FrictionLaw::inertial;
+    f.crack_moments = Scene::damage && opt.damage.law == GrowthLaw::volume;
     f.evolve_h = opt.evolve_h;
     f.rho_floor = opt.rho_min_ratio * rho_lo;
     f.h_min = opt.h_min_ratio * h_lo;

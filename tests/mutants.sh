@@ -47,10 +47,11 @@ flaws_stop_at_one_each|src/damage.hpp|"while (covered < n) {"|"while (static_cas
 local_strain_undamaged|src/damage.hpp|"return sigma_t / ((1.0 - damage) * E);"|"return sigma_t / E;"
 growth_ignores_flaw_count|src/damage.hpp|"const double g = law == GrowthLaw::count ? static_cast<double>(n_active) : 1.0;"|"const double g = 1.0;"
 damage_cap_dropped|src/damage.hpp|"if (n_tot > 0) p.damage_cbrt[i] = std::min(p.damage_cbrt[i], damage_cap_cbrt(p.flaws_active[i], n_tot));"|"(void)n_tot;"
-damage_grows_in_compression|src/damage.hpp|"if (!(sigma_t > 0.0)) continue;  // compression: no crack grows"|"sigma_t = std::abs(sigma_t);"
+damage_grows_in_compression|src/damage.hpp|"const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());"|"const double sigma_t = std::abs(largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity()));"
 damaged_yield_kept|src/strength.hpp|"limit_to_yield_surface(p.S[i], damaged ? (1.0 - p.damage[i]) * Y : Y);"|"limit_to_yield_surface(p.S[i], Y);"
-damage_tension_rule_dropped|src/hydro.hpp|"if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);"|"if constexpr (Scene::friction) P = damaged_pressure(P, p.damage[i]);"
-crack_speed_longitudinal|src/damage.hpp|"p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, d.crack_speed_fraction * p.c_signal[i], 2.0 * p.h[i]);"|"p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, p.c_signal[i], 2.0 * p.h[i]);"
+damage_tension_rule_dropped|src/hydro.hpp|"P = damaged_pressure(P, p.damage[i]);"|"P = P + 0.0 * p.damage[i];"
+crack_speed_longitudinal|src/damage.hpp|"const double c_g = d.crack_speed_fraction * p.c_signal[i];"|"const double c_g = p.c_signal[i];"
+crack_moment_factor|src/damage.hpp|"p.dcrack_a2_dt[i] = 2.0 * c_g * p.crack_a1[i];"|"p.dcrack_a2_dt[i] = c_g * p.crack_a1[i];"
 lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;"|"x[k][d] = lo[d] + static_cast<double>(rest % n[d]) * dx;"
 EOF
 

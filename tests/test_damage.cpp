@@ -166,6 +166,33 @@ TEST(Damage, OneParticleFollowsTheGrowthLaw) {
     EXPECT_DOUBLE_EQ(one.p.damage[0], 1.0);
 }
 
+// The volume law: D = (4 pi/3) sum_j a_j^3 / V_p with every active crack radius a_j growing
+// at c_g (eq. W4'), here for flaws activated at 0.1, 0.2 and 0.4 us, below the cap.
+TEST(Damage, VolumeLawAddsCrackVolumes) {
+    OneParticle one;
+    one.d.law = GrowthLaw::volume;
+    const double V_p = 1e-6;
+    one.p.flaws = pack_flaws({one.thresholds}, {V_p});
+    one.p.configure({.crack_moments = true});
+    const double rate = 1e3, dt = 1e-10, c_g = one.d.crack_speed_fraction * one.p.c_signal[0];
+    double t = 0.0;
+    for (int step = 0; step < 10000; ++step) {
+        one.strain(rate * t);
+        damage_rates(one.p, one.d, one.G);
+        one.p.damage_cbrt[0] += dt * one.p.ddamage_cbrt_dt[0];
+        one.p.crack_a1[0] += dt * one.p.dcrack_a1_dt[0];
+        one.p.crack_a2[0] += dt * one.p.dcrack_a2_dt[0];
+        apply_damage_cap(one.p);
+        t += dt;
+    }
+    double volume = 0.0;
+    for (double e : one.thresholds) volume += std::pow(c_g * std::max(0.0, t - e / rate), 3);
+    const double exact = 4.0 * std::numbers::pi / 3.0 * volume / V_p;
+    ASSERT_LT(exact, 1.0 / 3.0);  // below the cap: the law itself is checked
+    EXPECT_NEAR(one.p.damage[0], exact, 2e-3 * exact) << "D = " << one.p.damage[0];
+    std::printf("volume law: D = %.6e, exact %.6e\n", one.p.damage[0], exact);
+}
+
 // The single law grows at c_g / R_s whatever the count; nothing grows in compression or
 // below the weakest flaw; the cap holds D at n_max / n_tot when the strain stops rising.
 TEST(Damage, NoGrowthInCompressionOrBelowTheWeakestFlaw) {
@@ -315,6 +342,22 @@ TEST(Problems, TensionFirstCrackSizeLawAndRateScaling) {
     EXPECT_LT(r.value("slope"), 0.22);
     EXPECT_LT(r.value("resolution_spread"), 0.08);
     EXPECT_EQ(r.value("peaked"), 1.0);
+}
+
+// The basalt sphere at a coarse resolution, to 20 us: the impact damages most of the target
+// and breaks it, conserving momentum to round-off and energy to the integrator's accuracy.
+// Bounds a few times around the measured (README table); a crack speed or growth law that
+// is off moves the damaged fraction and the largest fragment out of them.
+TEST(Problems, NakamuraSphereBreaks) {
+    const auto r = run_ok("nakamura", "resolution=8 t_end=2e-5 dt_out=1e-5 out=" + fresh_dir("nakamura"));
+    EXPECT_GT(r.value("damaged_fraction"), 0.6);
+    EXPECT_LT(r.value("damaged_fraction"), 0.9);
+    EXPECT_GT(r.value("largest_fraction"), 0.1);
+    EXPECT_LT(r.value("largest_fraction"), 0.45);
+    EXPECT_GT(r.value("largest_fraction_half_time"), r.value("largest_fraction"));
+    EXPECT_GE(r.value("fragments"), 3.0);
+    EXPECT_LT(std::abs(r.value("energy_drift")), 1e-4);
+    EXPECT_LT(r.value("momentum_drift"), 1e-12);
 }
 
 TEST(Hostile, TensionRefusesImpossibleFlaws) {
