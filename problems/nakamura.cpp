@@ -23,13 +23,16 @@
 //           each body has its own flaws (seeded).
 // Measured: fragments (friends-of-friends, bond 1.5 dx, over the particles with D < 1) at every
 //           snapshot: the largest fragment m_l / M_t and the number of fragments; at t_end the
-//           fragment table and N(>= m) against m / M_t; the damaged mass fraction.
+//           fragment table and N(>= m) against m / M_t, the damaged mass fraction, and the
+//           largest body of all particles linked by distance alone (largest_fraction_all: at
+//           50 us the pieces have not flown apart yet, so it is still about the whole target).
 // Reference: no outcome numbers are published in a source we could read (the reference
 //           file says so): the result is reported, with its change with resolution (make bench),
 //           not compared.
 // Refused:  resolution outside 6-60 particles per radius.
 // Output:   output/nakamura/{params.txt, snap_*.dat, conserved.dat, fragments.dat,
 //           largest.dat}, `result: ... largest_fraction= fragments= damaged_fraction= ...`.
+//           fracture=off runs the same scene without damage (its cost, make bench).
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -57,13 +60,17 @@ Parameters nakamura_parameters() {
     par.add_real("u_melt", 3.4e6, "J/kg", "melt energy", between(1e3, 1e9));
     add_damage_parameters(par, 5e34, 8.5);
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
+    par.add_choice("fracture", "on", {"on", "off"},
+                   "tensile damage on, or off (the same scene without it: what damage costs, make bench)");
     add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = "output/nakamura", .gradient = "corrected"});
     return par;
 }
 
-// --- 2. scene: 3-D solid with strength and damage, Tillotson ----------------------------
-struct NakamuraScene : Scene<3, Tillotson> {
+// --- 2. scene: 3-D solid with strength and damage, Tillotson (fracture=off: no damage) ---
+struct IntactScene : Scene<3, Tillotson> {
     static constexpr bool strength = true;
+};
+struct NakamuraScene : IntactScene {
     static constexpr bool damage = true;
 };
 
@@ -72,8 +79,8 @@ struct Breakup {
     double t, largest, fragments;
 };
 
+template <class S>
 int nakamura(const Parameters& par) {
-    using S = NakamuraScene;
     const Tillotson eos(tillotson_material(par.text("material")));
     const double R = par.real("R"), rho0 = eos.material().rho0, dx = R / static_cast<double>(par.integer("resolution"));
     const double m_p = par.real("m_projectile"), r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho0));
@@ -104,7 +111,9 @@ int nakamura(const Parameters& par) {
     const double M_t = rho0 * std::pow(dx, 3) * static_cast<double>(n_target);
     std::printf("nakamura: target %zu particles (%.4g kg), projectile %zu particles (%.3g kg, r = %.3g mm), "
                 "dx = %.3g mm\n", n_target, M_t, projectile.size(), m_p, r_p * 1e3, dx * 1e3);
-    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "nakamura");
+    if constexpr (S::damage) {
+        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "nakamura");
+    }
 
     // --- 3. run, with the fragments at every snapshot time ----------------------------------
     const double bond = par.real("bond") * dx;
@@ -130,15 +139,20 @@ int nakamura(const Parameters& par) {
     for (const Breakup& h : history) rows += show(h.t) + " " + show(h.largest) + " " + show(h.fragments) + "\n";
     write_file_atomically(opt.out + "/largest.dat", rows);
     double damaged = 0.0;
-    for (std::size_t i = 0; i < n_target; ++i) damaged += p.damage[i] >= 1.0 ? p.m[i] : 0.0;
+    if constexpr (S::damage) {
+        for (std::size_t i = 0; i < n_target; ++i) damaged += p.damage[i] >= 1.0 ? p.m[i] : 0.0;
+    }
+    const auto bodies = find_fragments(p, bond, Box<3>(), 2.0);  // every particle, by distance only
     std::vector<std::pair<std::string, double>> results = {
         {"largest_fraction", largest_fragment_fraction(pieces, M_t)},
+        {"largest_fraction_all", largest_fragment_fraction(bodies, M_t)},
         {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", damaged / M_t},
         {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic},
         {"momentum_drift", (stats.final.momentum - stats.initial.momentum).norm() / stats.initial.momentum.norm()}};
     // its convergence with the end time: the largest fragment at half of t_end
     if (history.size() >= 2) results.push_back({"largest_fraction_half_time", history[history.size() / 2 - 1].largest});
-    print_result(opt, stats, results, {{"resolution", std::to_string(par.integer("resolution"))}});
+    print_result(opt, stats, results,
+                 {{"resolution", std::to_string(par.integer("resolution"))}, {"fracture", par.text("fracture")}});
     return 0;
 }
 
@@ -146,6 +160,7 @@ int main(int argc, char** argv) {
     return guarded_main("nakamura", [&] {
         Parameters par = nakamura_parameters();
         if (!par.parse(argc, argv)) return;
-        nakamura(par);
+        if (par.text("fracture") == "on") nakamura<NakamuraScene>(par);
+        else nakamura<IntactScene>(par);
     });
 }

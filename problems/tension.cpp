@@ -58,8 +58,8 @@ Parameters tension_parameters() {
     par.add_real("rate_min", 1e2, "1/s", "lowest strain rate", between(1e-2, 1e8));
     par.add_real("rate_max", 1e4, "1/s", "highest strain rate", between(1e-2, 1e8));
     par.add_int("rate_count", 5, "-", "strain rates, log-spaced", between(2, 20));
-    par.add_real("strain_end", 8.0, "eps_1", "end strain in units of the weakest flaw's strain", between(1.5, 100.0));
-    par.add_int("steps", 2000, "-", "at least this many steps a run (dt_max)", between(100, 1000000));
+    par.add_real("strain_end", 20.0, "eps_1", "end strain in units of the weakest flaw's strain", between(1.5, 100.0));
+    par.add_int("steps", 5000, "-", "at least this many steps a run (dt_max)", between(10, 1000000));
     add_run_parameters(par, {.out = "output/tension", .gradient = "corrected"});
     return par;
 }
@@ -76,6 +76,7 @@ struct Pull {
     double eps_1 = 0.0, sigma_1_exact = 0.0;          // weakest flaw, E eps_1
     double sigma_first = std::nan(""), sigma_peak = 0.0, strain_peak = 0.0, sigma_end = 0.0;
     double cpu = 0.0;
+    long steps = 0;
 };
 
 // The mean sigma_xx and D of the flawed (not held) particles.
@@ -138,7 +139,7 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
 
     // --- 3. run --------------------------------------------------------------------
     const RunStats stats = run(p, Box<1>(), eos, opt, par, StepObserver<S>(observe));
-    r.cpu = stats.cpu_seconds;
+    r.cpu = stats.cpu_seconds, r.steps = stats.steps;
     write_file_atomically(out + "/stress.dat",
                           "# tension: eps_dot = " + show(rate) + " 1/s, N = " + show(N) + ", V = " + show(r.volume) +
                               " m^3; sigma_1 = E eps_1 = " + show(r.sigma_1_exact) + " Pa\n" +
@@ -188,14 +189,14 @@ int tension(const Parameters& par) {
                    << ", resolutions at eps_dot = " << middle.rate << "\n"
                    << column_legend({"study (0 rate, 1 size, 2 resolution)", "eps_dot [1/s]", "N", "V [m^3]",
                                      "sigma_first [Pa]", "E eps_1 [Pa]", "sigma_peak [Pa]", "strain at peak",
-                                     "sigma_end [Pa]", "cpu [s]"});
+                                     "sigma_end [Pa]", "cpu [s]", "steps"});
     double first_err = 0.0;
     int study = 0;
     for (const auto* set : {&rates, &sizes, &resolutions}) {
         for (const Pull& r : *set) {
             table.stream() << study << ' ' << r.rate << ' ' << r.N << ' ' << r.volume << ' ' << r.sigma_first << ' '
                            << r.sigma_1_exact << ' ' << r.sigma_peak << ' ' << r.strain_peak << ' ' << r.sigma_end
-                           << ' ' << r.cpu << '\n';
+                           << ' ' << r.cpu << ' ' << r.steps << '\n';
             first_err = std::max(first_err, std::abs(r.sigma_first / r.sigma_1_exact - 1.0));
         }
         ++study;
@@ -219,7 +220,7 @@ int tension(const Parameters& par) {
     RunStats total;
     total.N = static_cast<std::size_t>(N);
     for (const auto* set : {&rates, &sizes, &resolutions}) {
-        for (const Pull& r : *set) total.cpu_seconds += r.cpu;
+        for (const Pull& r : *set) total.cpu_seconds += r.cpu, total.steps += r.steps;
     }
     RunOptions opt = read_run_options(par, "tension");
     print_result(opt, total,

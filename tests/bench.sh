@@ -8,8 +8,10 @@
 # summation at N = 1e3, 1e4, 1e5; tree cost against N up to 1e6 with its fitted slope,
 # plots/bench_gravity.png); the shock tests that decide the default kernel gradient (blast
 # at gamma 5/3 and 1.4 in 2-D and 3-D, the strong planar shock, Noh; normalised against
-# standard) and the flyer plate (output/bench/shocks.txt). Takes ~40 minutes.
-# `bash tests/bench.sh shocks` runs only the shock section.
+# standard) and the flyer plate (output/bench/shocks.txt); tensile fracture (the tension
+# study per growth law, the basalt sphere at three resolutions and without damage;
+# output/bench/fracture.txt, plots/bench_{tension,nakamura}.png). Takes ~55 minutes.
+# `bash tests/bench.sh shocks` and `bash tests/bench.sh fracture` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -46,7 +48,35 @@ shocks() {
     line=$(./build/flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000 out=$out/run | grep '^result:')
     echo "flyer iron 3 km/s rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err)" | tee -a $f
 }
+# Tensile fracture (damage.hpp): the tension study for each growth law at two resolutions and
+# two more Weibull exponents; the basalt sphere at three resolutions, and without damage for
+# its cost. Alone: bash tests/bench.sh fracture (about 12 minutes).
+fracture() {
+    local f=$out/fracture.txt
+    echo "# tension (1-D bar, rates 1e2-1e4 1/s): law N m slope slope_grady_kipp resolution_spread first_crack_err size_exponent cpu_s" | tee $f
+    for law in count volume single; do for N in 200 400; do
+        line=$(./build/tension growth_law=$law N=$N out=$out/tension | grep '^result:')
+        echo "tension $law N=$N m=9 $(echo "$line" | get slope) $(echo "$line" | get slope_grady_kipp) $(echo "$line" | get resolution_spread) $(echo "$line" | get first_crack_err) $(echo "$line" | get size_exponent) $(echo "$line" | get cpu_s)" | tee -a $f
+    done; done
+    for mk in "6 1e24" "12 1e44"; do set -- $mk
+        line=$(./build/tension weibull_m=$1 weibull_k=$2 out=$out/tension | grep '^result:')
+        echo "tension count N=200 m=$1 $(echo "$line" | get slope) $(echo "$line" | get slope_grady_kipp) $(echo "$line" | get resolution_spread) $(echo "$line" | get first_crack_err) $(echo "$line" | get size_exponent) $(echo "$line" | get cpu_s)" | tee -a $f
+    done
+    ./build/tension out=$out/tension-plot > /dev/null && gnuplot -e "dir='$out/tension-plot'; png='plots/bench_tension.png'" plots/tension.gp
+    echo "# nakamura (basalt sphere, 3.2 km/s, 50 us): resolution fracture N steps cpu_s updates_per_s bytes_per_particle largest_fraction largest_fraction_half_time fragments damaged_fraction energy_drift" | tee -a $f
+    for res in 10 15 20; do for fr in on off; do
+        [ $res = 20 ] && [ $fr = off ] && continue
+        line=$(./build/nakamura resolution=$res fracture=$fr out=$out/nakamura$res$fr | grep '^result:')
+        echo "nakamura $res $fr $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_fraction_half_time) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
+    done; done
+    gnuplot -e "
+set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_nakamura.png';
+set logscale xy; set grid; set xlabel 'm / M_t'; set ylabel 'N(>= m)';
+set title 'Basalt sphere at 3.2 km/s: fragments at 50 us (D < 1, bond 1.5 dx)';
+plot for [r in '10 15 20'] '$out/nakamura'.r.'on/fragments.dat' u 2:1 w steps lw 2 t 'R/dx = '.r"
+}
 if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
+if [ "${1:-}" = fracture ]; then fracture; exit 0; fi
 row() {  # problem label args...
     local problem=$1 label=$2; shift 2
     local line
@@ -151,4 +181,6 @@ plot '$out/gravity-scaling.dat' u 1:2 w lp pt 7 lw 2 t 'tree', '$out/gravity.dat
 unset multiplot"
 shocks
 cat $out/shocks.txt >> $out/table.txt
-echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png"
+fracture
+cat $out/fracture.txt >> $out/table.txt
+echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png"

@@ -41,6 +41,8 @@ base_args() {
         gravity) echo "N=200 thetas=0.5" ;;
         noh) echo "N=25 t_end=0.6 dt_out=0.6" ;;
         flyer) echo "N=40" ;;
+        tension) echo "N=40 rate_count=2 steps=100" ;;
+        nakamura) echo "resolution=6 t_end=5e-6 dt_out=5e-6" ;;
         *) echo "" ;;
     esac
 }

@@ -2,7 +2,9 @@
 # tests/stress.sh -- `make stress`: Courant-number sweep on Sod and Sedov (largest stable
 # factor), randomly perturbed initial lattices, and a run that deliberately produces a NaN
 # to show the guard; for the solids a Courant sweep on the plate and the rings, the rings
-# without artificial stress, and a plate run over 10 periods with its energy drift.
+# without artificial stress, and a plate run over 10 periods with its energy drift; for
+# fracture a Courant sweep on the tension bar and on the basalt sphere, and a bar in which
+# every particle cracks within a few steps (the step must not collapse).
 # Prints a table; exits 0 (it reports, it does not judge). Takes ~10 minutes.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -65,4 +67,19 @@ echo "# cliff with mu(I) at a large aspect ratio (a=6, n=12), against constant f
 for law in inertial constant; do
     line=$(./build/cliff a=6 n=12 friction=$law out=$out/run 2>&1 | tail -1)
     echo "cliff a=6 friction=$law exit=${PIPESTATUS[0]} runout=$(echo "$line" | get runout) runout_lajeunesse=$(echo "$line" | get runout_lajeunesse) height=$(echo "$line" | get height) kinetic_left=$(echo "$line" | get kinetic_left)"
+done
+echo "# tension: Courant sweep with steps=10 (the Courant and damage limits set dt, not dt_max)"
+for c in 0.1 0.2 0.3 0.5 0.7 1.0; do
+    line=$(./build/tension steps=10 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
+    echo "tension courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) slope=$(echo "$line" | get slope) peak_low_MPa=$(echo "$line" | get peak_low_MPa) peak_high_MPa=$(echo "$line" | get peak_high_MPa) resolution_spread=$(echo "$line" | get resolution_spread)"
+done
+echo "# tension: every particle cracks within a few steps (eps_dot = 1e5 and 1e6 1/s to 100 eps_1, 9 runs of"
+echo "# at least 10 steps): the step must not collapse (exit 0; steps near 9 x 10)"
+line=$(./build/tension rate_min=1e5 rate_max=1e6 rate_count=2 steps=10 strain_end=100 out=$out/crack 2>&1 | tail -1)
+echo "tension cracking at once: exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) peak_high_MPa=$(echo "$line" | get peak_high_MPa)"
+awk '!/^#/ {printf "  run: eps_dot=%g N=%d steps=%d\n", $2, $3, $11}' $out/crack/tension.dat
+echo "# nakamura (resolution 8, 20 us): Courant sweep, damaged fraction and energy drift"
+for c in 0.1 0.3 0.5 0.7; do
+    line=$(./build/nakamura resolution=8 t_end=2e-5 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
+    echo "nakamura courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) largest_fraction=$(echo "$line" | get largest_fraction) damaged_fraction=$(echo "$line" | get damaged_fraction) energy_drift=$(echo "$line" | get energy_drift)"
 done

@@ -360,10 +360,14 @@ TEST(Problems, NakamuraSphereBreaks) {
     EXPECT_LT(r.value("momentum_drift"), 1e-12);
 }
 
-TEST(Hostile, TensionRefusesImpossibleFlaws) {
+TEST(Hostile, FractureProblemsRefuseImpossibleFlaws) {
     expect_rejected("tension", "weibull_k=0", "weibull_k");
     expect_rejected("tension", "weibull_k=-1e35", "weibull_k");
     expect_rejected("tension", "weibull_m=0", "weibull_m");
     expect_rejected("tension", "growth_law=fast", "growth_law");
     expect_rejected("tension", "rate_min=1e4 rate_max=1e2", "rate_max");
+    expect_rejected("nakamura", "weibull_m=-2", "weibull_m");
+    expect_rejected("nakamura", "weibull_k=0", "weibull_k");
+    expect_rejected("nakamura", "growth_law=count,single", "growth_law");
+    expect_rejected("nakamura", "resolution=1000", "resolution");
 }
