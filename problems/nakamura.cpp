@@ -13,14 +13,15 @@
 //           (Tillotson), G = 22.7 GPa, Y = 3.5 GPa (von Mises stress: Y/sqrt(3) on sqrt(J2)),
 //           u_melt = 3.4 MJ/kg, Weibull k = 5e34 m^-3, m = 8.5 (Benz & Asphaug 1994's fit to
 //           this experiment); hit at v = 3.2 km/s, 30 degrees from the normal (impact
-//           parameter b = R sin 30 deg), by a projectile of 0.2 g.
-//           NB: the experiment's projectile is nylon; this code has one material a scene,
-//           so the projectile here is basalt of the same mass and speed (same momentum and
-//           energy, radius 2.6 mm instead of 3.4 mm, a stiffer impactor). Lecture note 07
-//           sec. 7.6 says what that changes.
+//           parameter b = R sin 30 deg), by a 0.2 g nylon projectile, modelled as miluphcuda
+//           does: Lucite (Tillotson `lucite`, rho0 = 1180 kg/m^3, so r_p = 3.43 mm; G = 73 MPa,
+//           Y = 10 MPa, Benz & Asphaug 1994), without flaws (ductile).
 //           Both bodies are lattice balls: the target of spacing dx = R / resolution, the
-//           projectile of spacing min(dx, r_p/2), its particles carrying 0.2 g between them;
-//           each body has its own flaws (seeded).
+//           projectile of spacing min(dx, r_p/2), its particles carrying 0.2 g between them.
+//           The target's flaws are dealt by damage.hpp (seeded).
+//           `projectile=basalt G_projectile=2.27e10 Y_projectile=3.5e9 u_melt_projectile=3.4e6`
+//           shoots a basalt projectile of the same mass instead (radius 2.6 mm).
+//           The fragments include the projectile's particles (0.07% of the target's mass).
 // Measured: fragments (friends-of-friends, bond 1.5 dx, over the particles with D < 1) at every
 //           snapshot: the largest fragment m_l / M_t and the number of fragments; at t_end the
 //           fragment table and N(>= m) against m / M_t, the damaged mass fraction, and the
@@ -54,10 +55,15 @@ Parameters nakamura_parameters() {
     par.add_real("m_projectile", 2e-4, "kg", "projectile mass", between(1e-7, 1.0));
     par.add_real("v_impact", 3200.0, "m/s", "impact speed", between(100.0, 10000.0));
     par.add_real("angle", 30.0, "deg", "impact angle from the normal", between(0.0, 80.0));
-    par.add_choice("material", "basalt_BA99", tillotson_material_names(), "Tillotson material of both bodies");
-    par.add_real("G", 2.27e10, "Pa", "shear modulus", between(1e6, 1e12));
-    par.add_real("Y", 3.5e9, "Pa", "von Mises yield stress sqrt(3 J2) as published", between(0.0, 1e11));
-    par.add_real("u_melt", 3.4e6, "J/kg", "melt energy", between(1e3, 1e9));
+    par.add_choice("material", "basalt_BA99", tillotson_material_names(), "Tillotson material of the target");
+    par.add_real("G", 2.27e10, "Pa", "target: shear modulus", between(1e6, 1e12));
+    par.add_real("Y", 3.5e9, "Pa", "target: von Mises yield stress sqrt(3 J2) as published", between(0.0, 1e11));
+    par.add_real("u_melt", 3.4e6, "J/kg", "target: melt energy", between(1e3, 1e9));
+    par.add_choice("projectile", "lucite", tillotson_material_names(),
+                   "Tillotson material of the projectile (nylon: lucite, as miluphcuda models it)");
+    par.add_real("G_projectile", 7.3e7, "Pa", "projectile: shear modulus", between(1e6, 1e12));
+    par.add_real("Y_projectile", 1e7, "Pa", "projectile: von Mises yield stress as published", between(0.0, 1e11));
+    par.add_real("u_melt_projectile", 2e6, "J/kg", "projectile: melt energy (its Tillotson Eiv)", between(1e3, 1e9));
     add_damage_parameters(par, 5e34, 8.5);
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
     par.add_choice("fracture", "on", {"on", "off"},
@@ -67,8 +73,9 @@ Parameters nakamura_parameters() {
 }
 
 // --- 2. scene: 3-D solid with strength and damage, Tillotson (fracture=off: no damage) ---
-struct IntactScene : Scene<3, Tillotson> {
+struct IntactScene : Scene<3, Materials<Tillotson>> {
     static constexpr bool strength = true;
+    static constexpr bool multi_material = true;  // 0: the target, 1: the projectile
 };
 struct NakamuraScene : IntactScene {
     static constexpr bool damage = true;
@@ -81,14 +88,19 @@ struct Breakup {
 
 template <class S>
 int nakamura(const Parameters& par) {
-    const Tillotson eos(tillotson_material(par.text("material")));
-    const double R = par.real("R"), rho0 = eos.material().rho0, dx = R / static_cast<double>(par.integer("resolution"));
-    const double m_p = par.real("m_projectile"), r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho0));
+    // the published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3)
+    const Materials<Tillotson> materials({
+        {par.text("material"), Tillotson(tillotson_material(par.text("material"))),
+         {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}}},
+        {par.text("projectile"), Tillotson(tillotson_material(par.text("projectile"))),
+         {par.real("G_projectile"), par.real("Y_projectile") / std::sqrt(3.0), par.real("u_melt_projectile"), {}}}});
+    const double rho0 = materials[0].eos.material().rho0, rho_p = materials[1].eos.material().rho0;
+    const double R = par.real("R"), dx = R / static_cast<double>(par.integer("resolution"));
+    const double m_p = par.real("m_projectile"), r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho_p));
     const double angle = par.real("angle") * std::numbers::pi / 180.0, v = par.real("v_impact");
     check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 100.0, par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
     RunOptions opt = read_run_options(par, "nakamura");
-    opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.damage = read_damage_parameters(par);
 
     // target at the origin; the projectile moves along +x, its path b = R sin(angle) above
@@ -102,11 +114,13 @@ int nakamura(const Parameters& par) {
     std::vector<Vec<3>> projectile = lattice_ball<3>(r_p, dx_p, 0.0, start);
     x.insert(x.end(), projectile.begin(), projectile.end());
     auto p = uniform_particles<S>(x, dx, rho0, 0.0);
-    std::vector<int> body(p.size(), 0);
-    for (std::size_t i = n_target; i < p.size(); ++i) {  // 0.2 g between them, at rho0
+    std::vector<int> body(p.size(), 0);  // the target's flaws; the projectile has none
+    for (std::size_t i = n_target; i < p.size(); ++i) {  // 0.2 g between them, at its rho0
         p.m[i] = m_p / static_cast<double>(projectile.size());
+        p.rho[i] = rho_p;
         p.v[i] = Vec<3>(v, 0.0, 0.0);
-        body[i] = 1;
+        p.material[i] = 1;
+        body[i] = -1;
     }
     const double M_t = rho0 * std::pow(dx, 3) * static_cast<double>(n_target);
     std::printf("nakamura: target %zu particles (%.4g kg), projectile %zu particles (%.3g kg, r = %.3g mm), "
@@ -127,7 +141,7 @@ int nakamura(const Parameters& par) {
         std::printf("nakamura: t = %.3g us: largest fragment %.4f M_t, %zu fragments\n", t * 1e6,
                     history.back().largest, pieces.size());
     };
-    const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<S>(observe));
+    const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
 
     // --- 4. the fragments at t_end -----------------------------------------------------------
     const auto pieces = find_fragments(p, bond, Box<3>());

@@ -227,8 +227,9 @@ inline double volume_growth_rate(double damage_cbrt, double A2, int n_active, do
 // (and the crack moments of the volume law). Reads the stress the particle carries (P, S
 // after the yield limit), h, rho, cs and c_signal of the rate evaluation that just ran
 // (hydro.hpp).
-template <class Particles>
-void damage_rates(Particles& p, const DamageParameters& d, double G) {
+template <class Particles, class Eos = void*>
+void damage_rates(Particles& p, const DamageParameters& d, const StrengthParameters& strength,
+                  const Eos& eos = nullptr) {
     const bool volume = d.law == GrowthLaw::volume;
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.ddamage_cbrt_dt[i] = 0.0;
@@ -239,6 +240,7 @@ void damage_rates(Particles& p, const DamageParameters& d, double G) {
         const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
         if (!(sigma_t > 0.0)) continue;  // compression: no crack grows
         const double K = p.rho[i] * p.cs[i] * p.cs[i];
+        const double G = particle_strength(p, i, eos, strength).shear_modulus;
         const double eps = local_strain(sigma_t, p.damage[i], young_modulus(K, G));
         const int n = p.flaws.active(id, eps);
         p.flaws_active[i] = std::max(p.flaws_active[i], n);

@@ -1,6 +1,8 @@
 // eos.hpp -- equations of state P(rho, u) and sound speeds c(rho, u).
 //
-// Interface of every EOS type (a scene names one: `using Eos = IdealGas;`):
+// Interface of every EOS type (a scene names one: `using Eos = IdealGas;`; a scene of
+// several materials names Materials<Tillotson> of strength.hpp, whose evaluate() takes the
+// material index first):
 //   double pressure(double rho, double u) const;       // [Pa]
 //   double sound_speed(double rho, double u) const;    // [m/s]
 //   void   evaluate(double rho, double u, double& P, double& cs) const;  // both at once

@@ -108,13 +108,14 @@ struct HydroOptions {
 
 // --- per-particle terms ------------------------------------------------------------
 
-// The pressure a particle carries: its EOS, then (friction and damage scenes) the damaged
+// The pressure a particle carries: its (material's) EOS, then (friction and damage scenes) the damaged
 // tension rule of friction.hpp, (1 - D) P for P < 0 (damage.hpp eq. W6). The one place every
 // module takes P from.
 template <class Scene>
 void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
                        double& P, double& cs) {
-    eos.evaluate(p.rho[i], p.u[i], P, cs);
+    if constexpr (Scene::multi_material) eos.evaluate(p.material[i], p.rho[i], p.u[i], P, cs);
+    else eos.evaluate(p.rho[i], p.u[i], P, cs);
     if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);
 }
 
@@ -367,7 +368,8 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
             if (as.on()) {
                 w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
             }
-            p.c_signal[i] = longitudinal_speed(p.cs[i], strength.shear_modulus, p.rho[i]);
+            const double G = particle_strength(p, i, eos, strength).shear_modulus;
+            p.c_signal[i] = longitudinal_speed(p.cs[i], G, p.rho[i]);
         }
     }
 }
@@ -494,11 +496,12 @@ void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTe
 // (H11) and the shear rate of mu(I). After drho/dt and du/dt are complete (a porous solid's
 // dS/dt will need them).
 template <class Scene>
-void solid_rates(Particles<Scene>& p, const StrengthParameters& strength, const ParticleTerms<Scene::dim>& w) {
+void solid_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const StrengthParameters& strength,
+                 const ParticleTerms<Scene::dim>& w) {
     constexpr int D = Scene::dim;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (H10)
-        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, strength.shear_modulus);
+        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_strength(p, i, eos, strength).shear_modulus);
         if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
         p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (H11)
     }
@@ -521,7 +524,7 @@ void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs, const Box<S
         accumulate_pair_rates<Scene, Kernel, false>(p, pairs, box, opt, strength, w);
     }
     finish_rates(p, opt, w);                                                // 5
-    if constexpr (Scene::strength) solid_rates(p, strength, w);             // 6
+    if constexpr (Scene::strength) solid_rates(p, eos, strength, w);        // 6
 }
 
 }  // namespace shatter

@@ -122,8 +122,8 @@ public:
     explicit Leapfrog(double h_factor, const StrengthParameters& strength = {},
                       const FrictionParameters& friction = {}, const typename Scene::Eos* eos = nullptr)
         : h_factor_(h_factor), strength_(strength), friction_(friction), eos_(eos) {
-        if (Scene::friction && eos == nullptr) {
-            throw std::invalid_argument("Leapfrog: a friction scene needs its EOS");
+        if ((Scene::friction || Scene::multi_material) && eos == nullptr) {
+            throw std::invalid_argument("Leapfrog: a friction scene or one of several materials needs its EOS");
         }
     }
 
@@ -172,6 +172,8 @@ public:
                 limit_to_yield_surface(p.S[i], yield_strength(friction_, P, p.u[i], strength_.u_melt,
                                                               p.damage[i], rate));
             }
+        } else if constexpr (Scene::multi_material) {
+            limit_stresses(p, strength_, *eos_);  // each material's Y0 and u_melt
         } else if constexpr (Scene::strength) {
             limit_stresses(p, strength_);
         }

@@ -29,6 +29,8 @@
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
 //   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. H6), when it is on;
 //                     lagged by one evaluation, so it is part of the state
+//   material [-]      the material index into the scene's Materials set (strength.hpp):
+//                     multi_material scenes only
 //   fixed   [-]       1 for a particle held in place (a clamped boundary: it takes part
 //                     in every sum, but its acceleration is zero); set by the problem,
 //                     empty if none is
@@ -142,6 +144,7 @@ struct Particles {
     std::vector<double> grad_norm;  // c_i of hydro.hpp eq. H6; the normalised gradient only
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
     std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
+    std::vector<unsigned char> material;  // material index: multi_material scenes only
     std::vector<double> damage;      // D in [0, 1]: friction and damage scenes only
     std::vector<double> damage_cbrt, ddamage_cbrt_dt;  // D^(1/3) and its rate: damage scenes only
     std::vector<int> flaws_active;   // n_max of damage.hpp eq. W5: damage scenes only
@@ -211,6 +214,7 @@ private:
         // c_i and the shear rate are lagged by one evaluation: part of the state
         f(state_field("grad_norm", "1", Sizing::option, o.grad_norm, false), p.grad_norm);
         f(state_field("fixed", "1", Sizing::problem, true, false), p.fixed);
+        f(state_field("material", "1", Sizing::scene, Scene::multi_material), p.material);
         f(state_field("shear_rate", "1/s", Sizing::option, o.shear_rate, false), p.shear_rate);
         f(derived_field("phi", "J/kg", Sizing::scene, self_gravity), p.phi);
     }

@@ -33,6 +33,10 @@ struct Scene {
     // Grady-Kipp tensile damage grown from Weibull flaws (damage.hpp); needs strength.
     // Brings D, D^(1/3), the active-flaw record and the flaw table.
     static constexpr bool damage = false;
+    // Several materials (a target and a projectile): a per-particle material index, and
+    // the scene's Eos is a Materials<Eos> set (strength.hpp): each material's EOS and
+    // strength. Needs strength.
+    static constexpr bool multi_material = false;
     // P-alpha porosity with a crush curve (Jutzi et al. 2008).
     static constexpr bool porosity = false;
     // Self-gravity (gravity.hpp): none, direct summation or a Barnes-Hut tree.
@@ -48,6 +52,8 @@ constexpr void check_scene() {
     static_assert(!S::friction || S::strength, "friction acts on the deviatoric stress: it needs strength");
     static_assert(!S::external_gravity || S::dim >= 2, "external gravity acts along y or z: dim >= 2");
     static_assert(!S::damage || S::strength, "damage grows from the stress and acts on it: it needs strength");
+    static_assert(!S::multi_material || S::strength, "a set of materials carries their strength: it needs strength");
+    static_assert(!S::multi_material || !S::friction, "one friction law per material is not implemented yet");
     static_assert(!S::porosity, "P-alpha porosity is not implemented yet");
 }
 

@@ -308,6 +308,17 @@ void check_particle_count(double count, double h_factor, const std::string& what
     throw InputError(s.str());
 }
 
+// Refuses a particle whose material index is not in the scene's set of materials.
+template <class Scene>
+void check_materials(const Particles<Scene>& p, const typename Scene::Eos& materials) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.material[i] >= materials.size()) {
+            throw InputError("particle " + show(p.id[i]) + " has material " + show(static_cast<long>(p.material[i])) +
+                             ", but the scene has " + show(static_cast<long>(materials.size())) + " materials");
+        }
+    }
+}
+
 // Called after every step with (t, particles): for a problem's time series (a plate's tip).
 template <class Scene>
 using StepObserver = std::function<void(double, const Particles<Scene>&)>;
@@ -371,7 +382,7 @@ struct RateEvaluation {
         pair_sum += static_cast<double>(search.pairs().size());
         ++evaluations;
         compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
-        if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength.shear_modulus);
+        if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos);
         if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.gravity);
         if constexpr (Scene::gravity != GravityModel::none) {
             if constexpr (Scene::gravity == GravityModel::direct) {
@@ -577,6 +588,7 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
     check_initial_state(p);
     if constexpr (Scene::damage) check_flaws(p, opt.damage);
+    if constexpr (Scene::multi_material) check_materials(p, eos);
     check_snapshot_count(opt);
     if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
         throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "

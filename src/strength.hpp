@@ -53,6 +53,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "vectors.hpp"
 
@@ -74,6 +76,40 @@ struct StrengthParameters {
     double u_melt = std::numeric_limits<double>::infinity(); // melt energy [J/kg]
     ArtificialStress artificial_stress;                      // eqs. (S7)-(S9); off by default
 };
+
+// The materials of a scene with several (Scene::multi_material): each one's EOS and
+// strength. It is the scene's Eos: evaluate(k, rho, u, P, cs) is material k's EOS, and
+// strength(k) its G, Y0 and u_melt (RunOptions::strength then keeps only the artificial
+// stress, which acts on all).
+template <class Eos>
+class Materials {
+public:
+    static constexpr const char* name = Eos::name;
+    struct Material {
+        std::string name;
+        Eos eos;
+        StrengthParameters strength;
+    };
+    explicit Materials(std::vector<Material> members) : members_(std::move(members)) {}
+    std::size_t size() const { return members_.size(); }
+    const Material& operator[](std::size_t k) const { return members_[k]; }
+    void evaluate(std::size_t k, double rho, double u, double& P, double& cs) const {
+        members_[k].eos.evaluate(rho, u, P, cs);
+    }
+    const StrengthParameters& strength(std::size_t k) const { return members_[k].strength; }
+
+private:
+    std::vector<Material> members_;
+};
+
+// The strength parameters of particle i: its material's in a set of materials, else the
+// scene's one set.
+template <class Particles, class Eos>
+const StrengthParameters& particle_strength(const Particles& p, std::size_t i, const Eos& eos,
+                                            const StrengthParameters& strength) {
+    if constexpr (requires { eos.strength(std::size_t{0}); }) return eos.strength(p.material[i]);
+    else return strength;
+}
 
 // A D x D velocity gradient in the upper-left block of a 3 x 3 one.
 template <int D>
@@ -117,14 +153,18 @@ inline double limit_to_yield_surface(Tensor3& S, double Y) {
     return f;
 }
 
-// (S5) and (S6) for every particle of a container with fields S and u; where it carries a
-// damage D (damage scenes), with Y -> (1 - D) Y (Benz & Asphaug 1994; damage.hpp eq. W7).
-template <class Particles>
-void limit_stresses(Particles& p, const StrengthParameters& m) {
+// (1 - D) Y, and 0 at D = 1 whatever Y (an infinite Y, no yield, too).
+inline double damaged_yield_strength(double Y, double damage) { return damage >= 1.0 ? 0.0 : (1.0 - damage) * Y; }
+
+// (S5) and (S6) for every particle of a container with fields S and u (with its material's
+// strength, given a set of materials as eos); where it carries a damage D (damage scenes),
+// with Y -> (1 - D) Y (Benz & Asphaug 1994; damage.hpp eq. W7).
+template <class Particles, class Eos = void*>
+void limit_stresses(Particles& p, const StrengthParameters& m, const Eos& eos = nullptr) {
     const bool damaged = !p.damage.empty();
     for (std::size_t i = 0; i < p.S.size(); ++i) {
-        const double Y = von_mises_yield_strength(m, p.u[i]);
-        limit_to_yield_surface(p.S[i], damaged ? (1.0 - p.damage[i]) * Y : Y);
+        const double Y = von_mises_yield_strength(particle_strength(p, i, eos, m), p.u[i]);
+        limit_to_yield_surface(p.S[i], damaged ? damaged_yield_strength(Y, p.damage[i]) : Y);
     }
 }
 

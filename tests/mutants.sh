@@ -48,10 +48,11 @@ local_strain_undamaged|src/damage.hpp|"return sigma_t / ((1.0 - damage) * E);"|"
 growth_ignores_flaw_count|src/damage.hpp|"const double g = law == GrowthLaw::count ? static_cast<double>(n_active) : 1.0;"|"const double g = 1.0;"
 damage_cap_dropped|src/damage.hpp|"if (n_tot > 0) p.damage_cbrt[i] = std::min(p.damage_cbrt[i], damage_cap_cbrt(p.flaws_active[i], n_tot));"|"(void)n_tot;"
 damage_grows_in_compression|src/damage.hpp|"const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());"|"const double sigma_t = std::abs(largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity()));"
-damaged_yield_kept|src/strength.hpp|"limit_to_yield_surface(p.S[i], damaged ? (1.0 - p.damage[i]) * Y : Y);"|"limit_to_yield_surface(p.S[i], Y);"
+damaged_yield_kept|src/strength.hpp|"limit_to_yield_surface(p.S[i], damaged ? damaged_yield_strength(Y, p.damage[i]) : Y);"|"limit_to_yield_surface(p.S[i], Y);"
 damage_tension_rule_dropped|src/hydro.hpp|"P = damaged_pressure(P, p.damage[i]);"|"P = P + 0.0 * p.damage[i];"
 crack_speed_longitudinal|src/damage.hpp|"const double c_g = d.crack_speed_fraction * p.c_signal[i];"|"const double c_g = p.c_signal[i];"
 crack_moment_factor|src/damage.hpp|"p.dcrack_a2_dt[i] = 2.0 * c_g * p.crack_a1[i];"|"p.dcrack_a2_dt[i] = c_g * p.crack_a1[i];"
+material_eos_ignored|src/hydro.hpp|"if constexpr (Scene::multi_material) eos.evaluate(p.material[i], p.rho[i], p.u[i], P, cs);"|"if constexpr (Scene::multi_material) eos.evaluate(0, p.rho[i], p.u[i], P, cs);"
 lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;"|"x[k][d] = lo[d] + static_cast<double>(rest % n[d]) * dx;"
 EOF
 

@@ -189,3 +189,34 @@ TEST(Murnaghan, PressureAndSoundSpeed) {
     }
     EXPECT_THROW(Murnaghan(1000.0, -1.0), InputError);
 }
+
+// A scene of two materials (Scene::multi_material): each particle takes the pressure, the
+// longitudinal speed and the yield strength of its own material.
+struct TwoMaterialScene : Scene<1, Materials<Tillotson>> {
+    static constexpr bool strength = true;
+    static constexpr bool multi_material = true;
+};
+
+TEST(Strength, EachMaterialHasItsEosAndStrength) {
+    const Materials<Tillotson> materials({{"basalt", Tillotson(tillotson_material("basalt")), {2.27e10, 2e9, 1e300, {}}},
+                                          {"lucite", Tillotson(tillotson_material("lucite")), {7.3e7, 5e6, 1e300, {}}}});
+    Particles<TwoMaterialScene> p;
+    p.resize(2);
+    p.material[1] = 1;
+    for (int i = 0; i < 2; ++i) {
+        p.rho[i] = 1.01 * materials[i].eos.material().rho0;
+        p.u[i] = 1e4;
+        p.S[i] = Tensor3::Zero();
+        p.S[i](0, 1) = p.S[i](1, 0) = 1e10;
+    }
+    for (int i = 0; i < 2; ++i) {
+        double P, cs;
+        particle_pressure(p, materials, i, P, cs);
+        EXPECT_DOUBLE_EQ(P, materials[i].eos.pressure(p.rho[i], p.u[i])) << "material " << i;
+        EXPECT_DOUBLE_EQ(particle_strength(p, i, materials, StrengthParameters{}).shear_modulus,
+                         materials.strength(i).shear_modulus);
+    }
+    limit_stresses(p, StrengthParameters{}, materials);
+    EXPECT_NEAR(std::sqrt(second_invariant(p.S[0])), 2e9, 1e-3);
+    EXPECT_NEAR(std::sqrt(second_invariant(p.S[1])), 5e6, 1e-6);
+}
