@@ -6,8 +6,8 @@
 // What it shows: a body in the strength regime breaking into fragments: a crushed zone at
 // the impact point, cracks running through the sphere behind the tensile waves that
 // reflect from its free surface, and the mass distribution of the pieces.
-// Run:      make nakamura                    (dx = R/10: ~4,200 particles; plot plots/nakamura.png)
-//           make nakamura ARGS='resolution=20'   (~33,000 particles, make bench)
+// Run:      make nakamura                    (dx = R/15: ~14,000 particles, ~40 s; plot plots/nakamura.png)
+//           make nakamura ARGS='resolution=20'   (~34,000 particles, ~2 min; make bench)
 // Set-up:   (tests/reference/07_nakamura_fujiwara_basalt.dat, read in miluphcuda's
 //           test_cases/nakamura) a basalt sphere of radius R = 3 cm at rest, basalt_BA99
 //           (Tillotson), G = 22.7 GPa, Y = 3.5 GPa (von Mises stress: Y/sqrt(3) on sqrt(J2)),
@@ -50,7 +50,7 @@ using namespace shatter;
 // --- 1. parameters --------------------------------------------------------------
 Parameters nakamura_parameters() {
     Parameters par("nakamura");
-    par.add_int("resolution", 10, "-", "particles per target radius (dx = R / resolution)", between(6, 60));
+    par.add_int("resolution", 15, "-", "particles per target radius (dx = R / resolution)", between(6, 60));
     par.add_real("R", 0.03, "m", "target radius", between(1e-3, 10.0));
     par.add_real("m_projectile", 2e-4, "kg", "projectile mass", between(1e-7, 1.0));
     par.add_real("v_impact", 3200.0, "m/s", "impact speed", between(100.0, 10000.0));

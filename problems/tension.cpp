@@ -26,7 +26,7 @@
 //           `result: ... slope= slope_grady_kipp= first_crack_err= size_exponent= ...`.
 // Correct:  the first cracking stress to the step's stress increment; the size exponent
 //           -1/m to the same; the slope and the resolution spread are what the model gives
-//           (lecture note 07 sec. 7.5 has the measured values and why they are not 3/(m+3)).
+//           (lecture note 07 sec. 7.5 says why they are not 3/(m+3); the values: README table).
 // Refused:  rate_max below rate_min, and (by damage.hpp) k, m outside their ranges.
 #include <gsl/gsl_fit.h>
 
@@ -75,7 +75,7 @@ struct Pull {
     long N = 0;
     double eps_1 = 0.0, sigma_1_exact = 0.0;          // weakest flaw, E eps_1
     double sigma_first = std::nan(""), sigma_peak = 0.0, strain_peak = 0.0, sigma_end = 0.0;
-    double cpu = 0.0;
+    double cpu = 0.0, updates = 0.0, bytes_per_particle = 0.0, pairs_per_particle = 0.0;
     long steps = 0;
 };
 
@@ -139,7 +139,9 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
 
     // --- 3. run --------------------------------------------------------------------
     const RunStats stats = run(p, Box<1>(), eos, opt, par, StepObserver<S>(observe));
-    r.cpu = stats.cpu_seconds, r.steps = stats.steps;
+    r.cpu = stats.cpu_seconds, r.steps = stats.steps, r.bytes_per_particle = stats.bytes_per_particle;
+    r.pairs_per_particle = stats.pairs_per_particle;
+    r.updates = static_cast<double>(stats.N) * static_cast<double>(stats.steps);
     write_file_atomically(out + "/stress.dat",
                           "# tension: eps_dot = " + show(rate) + " 1/s, N = " + show(N) + ", V = " + show(r.volume) +
                               " m^3; sigma_1 = E eps_1 = " + show(r.sigma_1_exact) + " Pa\n" +
@@ -217,11 +219,15 @@ int tension(const Parameters& par) {
         for (const Pull& r : *set) peaked = peaked && r.sigma_end < 0.5 * r.sigma_peak;
     }
     if (!peaked) std::printf("tension: warning: a run ended before its stress fell below half its peak (raise strain_end)\n");
-    RunStats total;
+    RunStats total;  // of all runs: steps, CPU seconds, updates per second; bytes and pairs at N
     total.N = static_cast<std::size_t>(N);
+    total.bytes_per_particle = rates.front().bytes_per_particle;
+    total.pairs_per_particle = rates.front().pairs_per_particle;
+    double updates = 0.0;
     for (const auto* set : {&rates, &sizes, &resolutions}) {
-        for (const Pull& r : *set) total.cpu_seconds += r.cpu, total.steps += r.steps;
+        for (const Pull& r : *set) total.cpu_seconds += r.cpu, total.steps += r.steps, updates += r.updates;
     }
+    total.updates_per_second = updates / total.cpu_seconds;
     RunOptions opt = read_run_options(par, "tension");
     print_result(opt, total,
                  {{"slope", slope}, {"slope_grady_kipp", slope_gk}, {"slope_err", slope / slope_gk - 1.0},

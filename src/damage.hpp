@@ -1,12 +1,12 @@
 // damage.hpp -- tensile fracture: Grady-Kipp damage grown from Weibull flaws (Grady & Kipp
-// 1980; Benz & Asphaug 1994 sec. 3, 1995 sec. 3; Jutzi 2015 sec. 2.1).
+// 1980; Benz & Asphaug 1994, 1995; Jutzi 2015 sec. 2.2).
 //
 // A brittle body of volume V holds flaws whose activation strains follow the Weibull
 // distribution n(eps) = k eps^m per unit volume: the j-th weakest flaw of the body is
 //   eps_j = (j / (k V))^(1/m),   j = 1, 2, ...                                        (W1)
 // Flaws are dealt to the body's particles at random (probability proportional to the
 // particle's volume m/rho; GSL mt19937, seeded, the seed printed), continuing until every
-// particle holds at least one (Benz & Asphaug 1995 sec. 3.2); the count N_f is then that of
+// particle holds at least one (Benz & Asphaug 1995); the count N_f is then that of
 // the coupon collector, N (ln N + 0.58) on average. Because the j-th flaw does not depend on
 // N, a finer resolution deals the same weakest flaws to smaller particles: the body's
 // strength depends on its size (V^(-1/m)) but not on the resolution.
@@ -20,9 +20,9 @@
 //                  c_l the longitudinal sound speed, R_s the kernel's support radius, and
 //                  the growth law g (GrowthLaw), on which the codes differ:
 //                    count   g = n: each active flaw adds a crack front (Benz & Asphaug
-//                            1995 eq. 11; miluphcuda). The default (lecture note 07).
+//                            1995; miluphcuda). The default (lecture note 07).
 //                    single  g = 1 once n >= 1: one crack per particle (Benz & Asphaug
-//                            1994 eq. 10, Grady-Kipp's single crack).
+//                            1994, Grady-Kipp's single crack).
 //                  or, as Grady & Kipp (1980) count it, by the volume the cracks have
 //                  relaxed: each active flaw's crack radius a_j grows at c_g, and
 //                    volume  D = (4 pi / 3) sum_j a_j^3 / V_p                        (W4')

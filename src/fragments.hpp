@@ -1,5 +1,5 @@
 // fragments.hpp -- the pieces of a broken body: friends-of-friends groups, their masses,
-// centres and velocities, and the cumulative mass distribution (Benz & Asphaug 1994 sec. 5;
+// centres and velocities, and the cumulative mass distribution (Benz & Asphaug 1994;
 // Jutzi 2015 fig. 2).
 //
 // Friends-of-friends: two particles are friends if they lie closer than the bond length b
