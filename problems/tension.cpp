@@ -27,7 +27,9 @@
 // Correct:  the first cracking stress to the step's stress increment; the size exponent
 //           -1/m to the same; the slope and the resolution spread are what the model gives
 //           (lecture note 07 sec. 7.5 says why they are not 3/(m+3); the values: README table).
-// Refused:  rate_max below rate_min, and (by damage.hpp) k, m outside their ranges.
+// Refused:  rate_max below rate_min, and (by damage.hpp) k, m outside their ranges; a run
+//           refused after the study began (its step count) takes back what the study wrote
+//           (io.hpp StudyOutput).
 #include <gsl/gsl_fit.h>
 
 #include <cmath>
@@ -154,15 +156,10 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
     return r;
 }
 
-int tension(const Parameters& par) {
-    const Tillotson eos(tillotson_material(par.text("material")));
+// The three studies of the header, then the comparison.
+int tension_study(const Parameters& par, const Tillotson& eos, const std::string& out) {
     const double rate_min = par.real("rate_min"), rate_max = par.real("rate_max");
     const long N = par.integer("N"), count = par.integer("rate_count");
-    if (!(rate_max > rate_min)) throw InputError("tension: rate_max must exceed rate_min");
-    check_particle_count<TensionScene>(4.0 * static_cast<double>(N), par.real("h_factor"), "4 N (the finest bar)");
-    const std::string out = par.text("out");
-    prepare_output_directory(out);
-    par.write(out + "/params.txt");
 
     // the three studies of the header
     std::vector<Pull> rates, sizes, resolutions;
@@ -186,6 +183,7 @@ int tension(const Parameters& par) {
     for (long factor : {2, 4}) resolutions.push_back(pull_bar(par, eos, middle.rate, factor * N, area, next_dir()));
 
     // --- 4. compare --------------------------------------------------------------------
+    par.write(out + "/params.txt");  // once every run has passed its checks
     AtomicFile table(out + "/tension.dat");
     table.stream() << "# tension study: strain rates at N = " << N << ", sizes at eps_dot = " << rate_min
                    << ", resolutions at eps_dot = " << middle.rate << "\n"
@@ -237,6 +235,23 @@ int tension(const Parameters& par) {
                   {"peaked", peaked ? 1.0 : 0.0}},
                  {{"growth_law", par.text("growth_law")}});
     return 0;
+}
+
+// The study into `out`; a refused input at any run takes back what the study wrote.
+int tension(const Parameters& par) {
+    const Tillotson eos(tillotson_material(par.text("material")));
+    const double rate_min = par.real("rate_min"), rate_max = par.real("rate_max");
+    const long N = par.integer("N");
+    if (!(rate_max > rate_min)) throw InputError("tension: rate_max must exceed rate_min");
+    check_particle_count<TensionScene>(4.0 * static_cast<double>(N), par.real("h_factor"), "4 N (the finest bar)");
+    const std::string out = par.text("out");
+    const StudyOutput study_output(out);
+    try {
+        return tension_study(par, eos, out);
+    } catch (const InputError&) {
+        study_output.refused();  // a refused input leaves nothing, whichever run refused it
+        throw;
+    }
 }
 
 int main(int argc, char** argv) {

@@ -155,4 +155,34 @@ inline std::string column_legend(const std::vector<std::string>& names) {
     return s + "\n";
 }
 
+// The output of a study of several runs in one directory (out/params.txt, out/run_NN/):
+// a later run's input can still be refused (exit 2) after an earlier one wrote. refused()
+// then takes back what the study wrote: the directory if this study created it, else the
+// names it added to it, so that a refused input leaves nothing.
+class StudyOutput {
+public:
+    explicit StudyOutput(const std::string& dir) : dir_(dir), existed_(std::filesystem::exists(dir)) {
+        prepare_output_directory(dir);
+        if (existed_) {
+            for (const auto& entry : std::filesystem::directory_iterator(dir)) before_.push_back(entry.path());
+        }
+    }
+    void refused() const {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        if (!existed_) {
+            fs::remove_all(dir_, ec);
+            return;
+        }
+        for (const auto& entry : fs::directory_iterator(dir_, ec)) {
+            if (std::find(before_.begin(), before_.end(), entry.path()) == before_.end()) fs::remove_all(entry.path(), ec);
+        }
+    }
+
+private:
+    std::string dir_;
+    bool existed_;
+    std::vector<std::filesystem::path> before_;
+};
+
 }  // namespace shatter

@@ -366,6 +366,8 @@ TEST(Hostile, FractureProblemsRefuseImpossibleFlaws) {
     expect_rejected("tension", "weibull_m=0", "weibull_m");
     expect_rejected("tension", "growth_law=fast", "growth_law");
     expect_rejected("tension", "rate_min=1e4 rate_max=1e2", "rate_max");
+    // refused by the first bar's step count, after the study began: still nothing written
+    expect_rejected("tension", "N=40 rate_count=2 steps=100 max_steps=1", "max_steps");
     expect_rejected("nakamura", "weibull_m=-2", "weibull_m");
     expect_rejected("nakamura", "weibull_k=0", "weibull_k");
     expect_rejected("nakamura", "growth_law=count,single", "growth_law");
