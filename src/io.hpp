@@ -161,10 +161,12 @@ inline std::string column_legend(const std::vector<std::string>& names) {
 // names it added to it, so that a refused input leaves nothing.
 class StudyOutput {
 public:
-    explicit StudyOutput(const std::string& dir) : dir_(dir), existed_(std::filesystem::exists(dir)) {
+    explicit StudyOutput(const std::string& dir) : dir_(dir) {
+        std::error_code ec;  // a path that cannot even be looked at is refused just below
+        existed_ = std::filesystem::exists(dir, ec);
         prepare_output_directory(dir);
         if (existed_) {
-            for (const auto& entry : std::filesystem::directory_iterator(dir)) before_.push_back(entry.path());
+            for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) before_.push_back(entry.path());
         }
     }
     void refused() const {
@@ -181,7 +183,7 @@ public:
 
 private:
     std::string dir_;
-    bool existed_;
+    bool existed_ = false;
     std::vector<std::filesystem::path> before_;
 };
 
