@@ -34,6 +34,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -250,6 +251,9 @@ int tension(const Parameters& par) {
         return tension_study(par, eos, out);
     } catch (const InputError&) {
         study_output.refused();  // a refused input leaves nothing, whichever run refused it
+        throw;
+    } catch (const std::bad_alloc&) {  // reported as refused input too (errors.hpp)
+        study_output.refused();
         throw;
     }
 }
