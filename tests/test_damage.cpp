@@ -18,6 +18,7 @@
 #include "integrator.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
+#include "test_drift.hpp"
 #include "test_support.hpp"
 
 using namespace shatter;
@@ -269,33 +270,18 @@ TEST(Damage, ConservationWhileCracking) {
     for (std::size_t i = 0; i < p.size(); ++i) p.h[i] = 1.2 * dx;
     Leapfrog<S> leapfrog(1.2, opt.strength);
     NeighbourSearch<2> search;
-    const auto rates = [&] {
-        search.build(p.x, p.h, box);
-        compute_hydro_rates<S, CubicSpline<2>>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
-        damage_rates(p, opt.damage, opt.strength);
-    };
+    // the drifts of a run of fixed steps of dt from the initial state, and the mean D it reaches
     const auto drifts = [&](double dt, int steps) {
         auto q = p;
-        rates();
-        const Conserved c0 = conserved_quantities(p, 0.0);
-        double dp = 0.0, dl = 0.0, de = 0.0, p_scale = 0.0, l_scale = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            p_scale += p.m[i] * p.v[i].norm();
-            l_scale += p.m[i] * p.x[i].norm() * p.v[i].norm();
-        }
-        for (int s = 0; s < steps; ++s) {
-            leapfrog.kick_drift_predict(p, dt, box);
-            rates();
-            leapfrog.kick(p, dt);
-            const Conserved c = conserved_quantities(p, 0.0);
-            dp = std::max(dp, (c.momentum - c0.momentum).norm() / p_scale);
-            dl = std::max(dl, (c.angular - c0.angular).norm() / l_scale);
-            de = std::max(de, std::abs(c.total() - c0.total()) / c0.kinetic);
-        }
+        const auto rates = [&] {
+            search.build(q.x, q.h, box);
+            compute_hydro_rates<S, CubicSpline<2>>(q, search.pairs(), box, eos, opt.hydro, opt.strength);
+            damage_rates(q, opt.damage, opt.strength);
+        };
+        const Drift d = step_and_measure(q, rates, leapfrog, box, dt, steps, EnergyScale::kinetic);
         double mean_damage = 0.0;
-        for (double D : p.damage) mean_damage += D / p.size();
-        p = q;
-        return std::array<double, 4>{dp, dl, de, mean_damage};
+        for (double D : q.damage) mean_damage += D / q.size();
+        return std::array<double, 4>{d.momentum, d.angular, d.energy, mean_damage};
     };
     const auto coarse = drifts(4e-8, 100), fine = drifts(2e-8, 200);
     std::printf("cracking block: momentum %.2e, angular %.2e, energy %.3e -> %.3e, mean D %.3f\n", coarse[0],
