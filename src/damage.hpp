@@ -87,7 +87,6 @@ struct FlawTable {
     std::vector<double> threshold;    // activation strains [1]
     std::vector<double> volume;       // V_p of each particle [m^3], by id (eq. W4')
 
-    bool empty() const { return offset.empty(); }
     std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
     int count(long id) const { return static_cast<int>(offset[id + 1] - offset[id]); }  // n_tot
     std::span<const double> of(long id) const {
@@ -172,7 +171,7 @@ void assign_weibull_flaws(Particles& p, const std::vector<int>& body, const Dama
         for (std::size_t i = 0; i < n; ++i) {
             if (body[i] != b) continue;
             members.push_back(p.id[i]);
-            volume.push_back(measure * p.m[i] / p.rho[i]);
+            volume.push_back(particle_volume[p.id[i]]);
         }
         double V = 0.0;
         for (double v : volume) V += v;
