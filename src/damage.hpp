@@ -15,6 +15,8 @@
 //                  sigma_t the largest principal value of the stress sigma = -P I + S
 //                  a particle carries (P with the damaged-tension rule below), and
 //   Young modulus  E = 9 K G / (3 K + G),  K = rho c^2 from the EOS                  (W3)
+//                  (G / alpha in a porous solid, porosity.hpp; or a fixed E that a problem
+//                  gives, as the seed does for its gypsum)
 //   active flaws   n = the number of the particle's thresholds <= eps (0 in compression)
 //   growth         d D^(1/3) / dt = g(n) c_g / R_s,  c_g = 0.4 c_l,  R_s = 2h       (W4)
 //                  c_l the longitudinal sound speed, R_s the kernel's support radius, and
@@ -77,6 +79,7 @@ struct DamageParameters {
     double weibull_m = 0.0;             // m [1]
     double crack_speed_fraction = 0.4;  // c_g / c_l [1]
     GrowthLaw law = GrowthLaw::count;
+    double young_modulus = 0.0;         // E [Pa] of (W2) if > 0 (a problem's measured value), else (W3)
 };
 
 // The flaws of every particle, by particle id: the thresholds of particle `id` are
@@ -239,8 +242,10 @@ void damage_rates(Particles& p, const DamageParameters& d, const StrengthParamet
         const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
         if (!(sigma_t > 0.0)) continue;  // compression: no crack grows
         const double K = p.rho[i] * p.cs[i] * p.cs[i];
-        const double G = particle_strength(p, i, eos, strength).shear_modulus;
-        const double eps = local_strain(sigma_t, p.damage[i], young_modulus(K, G));
+        double G = particle_strength(p, i, eos, strength).shear_modulus;
+        if (!p.distention.empty()) G /= p.distention[i];  // a porous solid's (porosity.hpp eq. P6)
+        const double E = d.young_modulus > 0.0 ? d.young_modulus : young_modulus(K, G);
+        const double eps = local_strain(sigma_t, p.damage[i], E);
         const int n = p.flaws.active(id, eps);
         p.flaws_active[i] = std::max(p.flaws_active[i], n);
         if (n == 0 || p.damage_cbrt[i] >= damage_cap_cbrt(p.flaws_active[i], n_tot)) continue;

@@ -82,6 +82,14 @@ public:
         P = pressure(rho, u);
         cs = sound_speed(rho, u);
     }
+    // P and its partial derivatives (the matrix of a porous solid, porosity.hpp eq. P4).
+    struct State {
+        double P, dP_drho, dP_du;
+    };
+    State state(double rho, double u) const {
+        const double c = sound_speed(rho, u);
+        return {pressure(rho, u), c * c, 0.0};
+    }
 
 private:
     double rho0_, K_, n_;

@@ -39,20 +39,8 @@
 
 namespace shatter {
 
-enum class FrictionLaw { constant, inertial };  // mu_d, or mu(I) of eq. (F4)
-enum class IntactTension { cone, constant };    // Y_i for P < 0 in (F1)
-
-struct FrictionParameters {
-    double cohesion = 0.0;                                 // Y0, the strength at P = 0 [Pa]
-    double Y_M = std::numeric_limits<double>::infinity();  // limiting strength [Pa]
-    double mu_i = 0.0;                                     // internal friction, intact [1]
-    double mu_d = 0.0;                                     // friction, damaged [1]
-    FrictionLaw law = FrictionLaw::constant;
-    IntactTension tension = IntactTension::cone;
-    double mu_s = 0.0, mu_2 = 0.0, I0 = 1.0;               // mu(I) [1]
-    double grain_size = 0.0;                               // d [m]
-    double grain_density = 0.0;                            // rho_s [kg/m^3]
-};
+// FrictionParameters (the parameters above) is declared in strength.hpp, so that each
+// material of a scene of several carries its own.
 
 // (F1) with melt softening.
 inline double intact_yield_strength(const FrictionParameters& f, double P, double u, double u_melt) {

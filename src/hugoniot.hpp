@@ -14,11 +14,27 @@
 // EOS. Valid for an overdriven shock, U above the longitudinal speed c_L, where no
 // elastic precursor runs ahead (the caller checks it).
 // A symmetric impact at speed v (equal plates) has u_p = v/2 on each side.
-#pragma once
+//
+// Planar compaction of a porous solid (porosity.hpp; Herrmann 1969, Jutzi, Benz & Michel
+// 2008 sec. 5.1): a piston at speed u_p drives two waves into the porous material at rest
+// (rho0 = rho_s0/alpha_0, u = 0, P = 0):
+//   the elastic precursor, 0 -> e: P rises to P_e and alpha to alpha_e along the elastic
+//     branch (P2); the jump conditions with P = P_e fixed leave one unknown, rho_e:
+//       u_e = (P_e/2)(1/rho0 - 1/rho_e),  P_s(alpha_e rho_e, u_e)/alpha_e = P_e,
+//       U_e^2 = P_e rho_e / (rho0 (rho_e - rho0)),  v_e = P_e / (rho0 U_e)
+//   the compaction wave, e -> 1: the material ends at the piston speed u_p, on the crush
+//     curve alpha_1 = alpha(P_1) (P3). Given P_1, momentum, mass and energy give
+//       U_1 = v_e + (P_1 - P_e) / (rho_e (u_p - v_e)),  rho_1 = rho_e (U_1 - v_e)/(U_1 - u_p),
+//       u_1 = u_e + (P_1 + P_e)/2 (1/rho_e - 1/rho_1)
+//     and P_1 is the root of P_s(alpha_1 rho_1, u_1)/alpha_1 = P_1 (Brent).
+// Speeds are in the frame of the material at rest. Two waves exist while U_1 < U_e (and
+// u_p > v_e); otherwise the input is refused.
 
 #include <algorithm>
 #include <cmath>
 
+#include "errors.hpp"
+#include "porosity.hpp"
 #include "roots.hpp"
 #include "strength.hpp"
 
@@ -60,6 +76,61 @@ ShockedState von_mises_hugoniot_state(const Eos& eos, double rho0, double u_p, c
     return hugoniot_state(eos, rho0, u_p, [&](double, double u) {
         return strength.Y0 * std::max(0.0, 1.0 - u / strength.u_melt);
     });
+}
+
+struct CompactionWaves {
+    double rho0;                       // the porous solid at rest [kg/m^3]
+    double rho_e, u_e, v_e, U_e;       // behind the precursor, and its speed [SI]
+    double alpha_e;
+    double rho_1, u_1, P_1, alpha_1, U_1;  // behind the compaction wave, and its speed
+};
+
+// The two-wave solution above; eos is Porous<Matrix> (porosity.hpp).
+template <class PorousEos>
+CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
+    const CrushCurve& curve = eos.crush();
+    const PorosityParameters& q = curve.parameters();
+    CompactionWaves w;
+    w.rho0 = q.rho_solid / q.alpha_0;
+    w.alpha_e = curve.alpha_e();
+    const auto matrix_pressure = [&](double alpha, double rho, double u) {
+        return eos.matrix().pressure(alpha * rho, u) / alpha;
+    };
+    const auto precursor = [&](double rho_e) {
+        const double u_e = 0.5 * q.P_e * (1.0 / w.rho0 - 1.0 / rho_e);
+        return matrix_pressure(w.alpha_e, rho_e, u_e) - q.P_e;
+    };
+    w.rho_e = brent_root(precursor, w.rho0 * (1.0 + 1e-12), w.rho0 * 1.2, 0.0, 1e-14, "compaction precursor");
+    w.u_e = 0.5 * q.P_e * (1.0 / w.rho0 - 1.0 / w.rho_e);
+    w.U_e = std::sqrt(q.P_e * w.rho_e / (w.rho0 * (w.rho_e - w.rho0)));
+    w.v_e = q.P_e / (w.rho0 * w.U_e);
+    if (!(u_p > w.v_e)) throw InputError("compaction: the piston speed must exceed the precursor's particle speed " + show(w.v_e) + " m/s");
+    const auto behind = [&](double P_1, double& rho_1, double& u_1, double& U_1) {
+        U_1 = w.v_e + (P_1 - q.P_e) / (w.rho_e * (u_p - w.v_e));
+        rho_1 = w.rho_e * (U_1 - w.v_e) / (U_1 - u_p);
+        u_1 = w.u_e + 0.5 * (P_1 + q.P_e) * (1.0 / w.rho_e - 1.0 / rho_1);
+    };
+    const auto compaction = [&](double P_1) {
+        double rho_1, u_1, U_1;
+        behind(P_1, rho_1, u_1, U_1);
+        return matrix_pressure(curve.plastic_distention(P_1), rho_1, u_1) - P_1;
+    };
+    // U_1 > u_p needs P_1 > P_e + rho_e (u_p - v_e)^2; there rho_1 -> infinity (residual > 0).
+    // For a large P_1 the wave is fast, rho_1 -> rho_e and the matrix is in tension (< 0).
+    const double lo = (q.P_e + w.rho_e * (u_p - w.v_e) * (u_p - w.v_e)) * (1.0 + 1e-9);
+    double hi = 2.0 * lo;
+    while (compaction(hi) > 0.0 && hi < 1e15) hi *= 2.0;
+    if (!(compaction(lo) > 0.0 && compaction(hi) <= 0.0)) {
+        throw InputError("compaction: no compaction wave behind the precursor at u_p = " + show(u_p) + " m/s");
+    }
+    w.P_1 = brent_root(compaction, lo, hi, 0.0, 1e-13, "compaction wave");
+    behind(w.P_1, w.rho_1, w.u_1, w.U_1);
+    w.alpha_1 = curve.plastic_distention(w.P_1);
+    if (!(w.U_1 < w.U_e)) {
+        throw InputError("compaction: the compaction wave (U = " + show(w.U_1) + " m/s) overtakes the precursor (" +
+                         show(w.U_e) + " m/s): one wave only, not this problem");
+    }
+    return w;
 }
 
 }  // namespace shatter

@@ -60,7 +60,8 @@
 // (ViscositySpeed; Benz & Asphaug 1994 use the bulk speed there; lecture note 04 sec. 4.3
 // has the measured difference). cs stays the EOS's speed.
 // Friction and damage scenes: the pressure of a damaged particle in tension is (1 - D) P
-// (friction.hpp); particle_pressure() is the one place any module takes P from. The shear
+// (friction.hpp); particle_pressure() is the one place any module takes P from. Porosity
+// scenes: P = P_s(alpha rho, u)/alpha and the shear modulus G/alpha (porosity.hpp). The shear
 // rate is stored for mu(I).
 // Stages of compute_hydro_rates (one function each): particle_terms, gradient_corrections
 // (H12), update_balsara (H5), accumulate_pair_rates (the pair loop: pair_geometry, then
@@ -108,15 +109,34 @@ struct HydroOptions {
 
 // --- per-particle terms ------------------------------------------------------------
 
+// The EOS of particle i: its material's in a scene of several, else the scene's.
+template <class Scene>
+const auto& particle_eos(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i) {
+    if constexpr (Scene::multi_material) return eos[p.material[i]].eos;
+    else return eos;
+}
+
 // The pressure a particle carries: its (material's) EOS, then (friction and damage scenes) the damaged
 // tension rule of friction.hpp, (1 - D) P for P < 0 (damage.hpp eq. W6). The one place every
 // module takes P from.
+// Porosity scenes: the P-alpha pressure of the particle's distention (porosity.hpp eq. P1).
 template <class Scene>
 void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
                        double& P, double& cs) {
-    if constexpr (Scene::multi_material) eos.evaluate(p.material[i], p.rho[i], p.u[i], P, cs);
-    else eos.evaluate(p.rho[i], p.u[i], P, cs);
+    const auto& e = particle_eos<Scene>(p, eos, i);
+    if constexpr (Scene::porosity) e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
+    else e.evaluate(p.rho[i], p.u[i], P, cs);
     if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);
+}
+
+// The shear modulus of particle i: its material's G, over alpha in a porous solid
+// (porosity.hpp eq. P6).
+template <class Scene>
+double particle_shear_modulus(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
+                              const StrengthParameters& strength) {
+    const double G = particle_strength(p, i, eos, strength).shear_modulus;
+    if constexpr (Scene::porosity) return G / p.distention[i];
+    else return G;
 }
 
 // The longitudinal wave speed of a solid: c_L^2 = c^2 + 4 G / (3 rho).
@@ -368,8 +388,7 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
             if (as.on()) {
                 w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
             }
-            const double G = particle_strength(p, i, eos, strength).shear_modulus;
-            p.c_signal[i] = longitudinal_speed(p.cs[i], G, p.rho[i]);
+            p.c_signal[i] = longitudinal_speed(p.cs[i], particle_shear_modulus(p, eos, i, strength), p.rho[i]);
         }
     }
 }
@@ -501,7 +520,7 @@ void solid_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const Stre
     constexpr int D = Scene::dim;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (H10)
-        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_strength(p, i, eos, strength).shear_modulus);
+        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_shear_modulus(p, eos, i, strength));
         if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
         p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (H11)
     }

@@ -10,7 +10,8 @@
 // The evolved q are the fields particles.hpp declares with a rate; a module that evolves a
 // new quantity declares it there and the integrator carries it. After each stage the state
 // is finished in one place (finish_stage): the clamps declared with the fields (the density
-// floor; the bounds of an evolved h; D^(1/3) in [0, 1] and its cap, damage.hpp eq. W5), h
+// floor; the bounds of an evolved h; D^(1/3) in [0, 1] and its cap, damage.hpp eq. W5; the
+// distention returned to its crush curve, porosity.hpp eq. P7), h
 // from the density, and the yield limit (strength.hpp eq. S5, with the strength of
 // friction.hpp in friction scenes, reduced by the damage).
 // For forces that depend on position only this is the symplectic velocity Verlet; with
@@ -22,7 +23,8 @@
 //   acceleration  dt_a = C_acc   min_i sqrt(h_i / |a_i|)
 //   rate limiter  dt_q = C_rate  min_i (|q_i| + q_floor) / |dq_i/dt|  for every evolved
 //                 scalar declared with a limiter: rho (floor rho_min), u (floor u_floor;
-//                 off when u_floor = 0) and D^(1/3) (floor 1, damage scenes).
+//                 off when u_floor = 0) and D^(1/3) (floor 1, damage scenes);
+//                 dt_alpha = delta_alpha / |dalpha/dt| for the distention (porosity scenes)
 // Density floor: rho >= rho_min (vacuum). A particle whose neighbours fly apart (the
 //   centre of a blast, a fragment's edge) keeps a drho/dt set by its neighbours' mass, not
 //   by its own rho, so its continuity density falls to ~0 in a few steps and would collapse
@@ -79,7 +81,9 @@ TimeStep choose_time_step(const Particles<Scene>& p, const StepControl& ctl,
                 const auto& dq = (rate, ...);
                 for (std::size_t i = 0; i < q.size(); ++i) {
                     const double r = std::abs(dq[i]);
-                    if (r > 0.0) take(ctl.rate * (std::abs(q[i]) + s.limiter_floor) / r, s.limiter, i);
+                    if (!(r > 0.0)) continue;
+                    take(s.limiter_step > 0.0 ? s.limiter_step / r : ctl.rate * (std::abs(q[i]) + s.limiter_floor) / r,
+                         s.limiter, i);
                 }
             }
         }
@@ -122,8 +126,8 @@ public:
     explicit Leapfrog(double h_factor, const StrengthParameters& strength = {},
                       const FrictionParameters& friction = {}, const typename Scene::Eos* eos = nullptr)
         : h_factor_(h_factor), strength_(strength), friction_(friction), eos_(eos) {
-        if ((Scene::friction || Scene::multi_material) && eos == nullptr) {
-            throw std::invalid_argument("Leapfrog: a friction scene or one of several materials needs its EOS");
+        if ((Scene::friction || Scene::multi_material || Scene::porosity) && eos == nullptr) {
+            throw std::invalid_argument("Leapfrog: a friction, porous or multi-material scene needs its EOS");
         }
     }
 
@@ -158,6 +162,9 @@ public:
     void finish_stage(Particles<Scene>& p) const {
         apply_field_clamps(p);
         if constexpr (Scene::damage) apply_damage_cap(p);  // damage.hpp eq. W5, then D
+        if constexpr (Scene::porosity) {  // porosity.hpp eq. P7, before the yield limit takes P
+            return_to_crush_curves(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos_, i); });
+        }
         if (!p.options.evolve_h) {
             for (std::size_t i = 0; i < p.size(); ++i) {
                 p.h[i] = std::clamp(h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D), p.options.h_min,
@@ -169,8 +176,9 @@ public:
                 double P, cs;
                 particle_pressure(p, *eos_, i, P, cs);
                 const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
-                limit_to_yield_surface(p.S[i], yield_strength(friction_, P, p.u[i], strength_.u_melt,
-                                                              p.damage[i], rate));
+                const double u_melt = particle_strength(p, i, *eos_, strength_).u_melt;
+                limit_to_yield_surface(p.S[i], yield_strength(particle_friction(p, i, *eos_, friction_), P,
+                                                              p.u[i], u_melt, p.damage[i], rate));
             }
         } else if constexpr (Scene::multi_material) {
             limit_stresses(p, strength_, *eos_);  // each material's Y0 and u_melt

@@ -43,6 +43,8 @@
 //   flaws_active [-]  n_max, the most flaws active so far (damage.hpp eq. W5)
 //   crack_a1, crack_a2 [m, m^2]  the sums of the crack radii and of their squares, evolved:
 //                     the volume growth law only (damage.hpp eq. W4')
+//   distention [-]    alpha = rho_s / rho >= 1 of a porous solid (porosity.hpp), evolved with
+//                     ddistention_dt (eq. P4); porosity scenes only
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
 // Not a field: `flaws`, the activation thresholds of every particle by id (damage.hpp
@@ -85,6 +87,7 @@ struct FieldSpec {
     bool evolved = false;             // integrated by the leapfrog in this run
     const char* limiter = nullptr;    // time-step limiter label ("rate:rho"), nullptr if none
     double limiter_floor = 0.0;       // dt <= C_rate (|q| + floor) / |dq/dt|
+    double limiter_step = 0.0;        // > 0: dt <= limiter_step / |dq/dt| instead (a change per step)
     double clamp_lo = -std::numeric_limits<double>::infinity();  // after each stage (scalars)
     double clamp_hi = std::numeric_limits<double>::infinity();
 
@@ -94,6 +97,10 @@ struct FieldSpec {
     }
     FieldSpec& limited(const char* label, double floor) {
         limiter = label, limiter_floor = floor;
+        return *this;
+    }
+    FieldSpec& limited_change(const char* label, double step) {
+        limiter = label, limiter_step = step;
         return *this;
     }
 
@@ -129,6 +136,7 @@ struct FieldOptions {
     double h_min = 0.0;          // bounds of h [m]
     double h_max = std::numeric_limits<double>::infinity();
     double u_floor = 0.0;        // limiter floor of u [J/kg]; 0: u is not limited
+    double delta_alpha = 0.01;   // the largest change of the distention in a step (porosity.hpp)
 };
 
 template <class Scene>
@@ -149,6 +157,7 @@ struct Particles {
     std::vector<double> damage_cbrt, ddamage_cbrt_dt;  // D^(1/3) and its rate: damage scenes only
     std::vector<int> flaws_active;   // n_max of damage.hpp eq. W5: damage scenes only
     std::vector<double> crack_a1, dcrack_a1_dt, crack_a2, dcrack_a2_dt;  // eq. W4' moments: volume law only
+    std::vector<double> distention, ddistention_dt;  // alpha = rho_s/rho and its rate: porosity scenes only
     FlawTable flaws;                 // thresholds by particle id: damage scenes only
     std::vector<double> shear_rate;  // |gamma_dot| [1/s] for mu(I); empty unless that law is used
     std::vector<double> phi;         // gravitational potential [J/kg]: self-gravity scenes only
@@ -207,6 +216,10 @@ private:
         } else {
             f(state_field("damage", "1", Sizing::scene, friction).allowed(0.0, 1.0), p.damage);
         }
+        // alpha in [1, alpha_0] (porosity.hpp); a change of at most delta_alpha per step
+        f(evolved_field("distention", "1", "ddistention_dt", Sizing::scene, Scene::porosity)
+              .allowed(1.0, inf).clamped(1.0, inf).limited_change("rate:alpha", o.delta_alpha),
+          p.distention, p.ddistention_dt);
         f(evolved_field("S", "Pa", "dS_dt", Sizing::scene, strength), p.S, p.dS_dt);
         f(derived_field("c_signal", "m/s", Sizing::scene, strength), p.c_signal);
         f(derived_field("mu_max", "m/s"), p.mu_max);
@@ -286,12 +299,12 @@ private:
         if constexpr (std::is_arithmetic_v<T>) return T(0);
         else return T::Zero();
     }
-    // The Balsara factor and c_i start at 1 (no limiting, the plain gradient).
+    // The Balsara factor and c_i start at 1 (no limiting, the plain gradient), alpha at 1 (compact).
     template <class T>
     static T initial_value(const FieldSpec& s, const std::vector<T>& field) {
         if constexpr (std::is_same_v<T, double>) {
             const std::string name = s.name;
-            if (name == "balsara" || name == "grad_norm") return 1.0;
+            if (name == "balsara" || name == "grad_norm" || name == "distention") return 1.0;
         }
         return zero_of(field);
     }

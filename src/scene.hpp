@@ -37,14 +37,17 @@ struct Scene {
     // the scene's Eos is a Materials<Eos> set (strength.hpp): each material's EOS and
     // strength. Needs strength.
     static constexpr bool multi_material = false;
-    // P-alpha porosity with a crush curve (Jutzi et al. 2008).
+    // P-alpha porosity with a crush curve (porosity.hpp): the per-particle distention, and
+    // the scene's Eos is Porous<Matrix> (or Materials<Porous<Matrix>>), a matrix EOS with
+    // its crush curve.
     static constexpr bool porosity = false;
     // Self-gravity (gravity.hpp): none, direct summation or a Barnes-Hut tree.
     static constexpr GravityModel gravity = GravityModel::none;
 };
 
 // Refuses, at compile time, a scene that asks for physics this code does not have yet
-// (strength: strength.hpp; friction: friction.hpp; damage: damage.hpp; gravity: gravity.hpp),
+// (strength: strength.hpp; friction: friction.hpp; damage: damage.hpp; porosity: porosity.hpp;
+// gravity: gravity.hpp),
 // or a combination
 // that makes no sense.
 template <class S>
@@ -53,8 +56,6 @@ constexpr void check_scene() {
     static_assert(!S::external_gravity || S::dim >= 2, "external gravity acts along y or z: dim >= 2");
     static_assert(!S::damage || S::strength, "damage grows from the stress and acts on it: it needs strength");
     static_assert(!S::multi_material || S::strength, "a set of materials carries their strength: it needs strength");
-    static_assert(!S::multi_material || !S::friction, "one friction law per material is not implemented yet");
-    static_assert(!S::porosity, "P-alpha porosity is not implemented yet");
 }
 
 }  // namespace shatter

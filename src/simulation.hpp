@@ -62,6 +62,7 @@
 #include "neighbours.hpp"
 #include "parameters.hpp"
 #include "particles.hpp"
+#include "porosity.hpp"
 #include "scene.hpp"
 
 namespace shatter {
@@ -76,6 +77,7 @@ struct RunOptions {
     StrengthParameters strength;  // strength scenes: set by the problem (G, Y0, u_melt)
     FrictionParameters friction;  // friction scenes: set by the problem (friction.hpp)
     DamageParameters damage;      // damage scenes: read_damage_parameters (damage.hpp)
+    double alpha_step = 0.01;     // porosity scenes: the largest change of alpha in a step
     double gravity = 0.0;         // external_gravity scenes: g [m/s^2] along -y (2-D), -z (3-D)
     GravityOptions self_gravity;  // self-gravity scenes (gravity.hpp): G, softening, theta
     StepControl step;
@@ -169,6 +171,36 @@ inline void add_damage_parameters(Parameters& par, double k, double m) {
 
 inline DamageParameters read_damage_parameters(const Parameters& par) {
     return {par.real("weibull_k"), par.real("weibull_m"), par.real("crack_speed"), growth_law(par.text("growth_law"))};
+}
+
+// The crush curve of a porous problem (porosity.hpp eqs. P2, P3), its defaults `d`; alpha_0
+// and the matrix density are the problem's.
+inline void add_crush_curve_parameters(Parameters& par, const PorosityParameters& d) {
+    par.add_choice("crush_curve", d.form == CrushForm::steep ? "steep" : "quadratic", {"quadratic", "steep"},
+                   "crush curve f(P) of porosity.hpp eq. P3: quadratic (Jutzi et al. 2008) or steep (2009)");
+    par.add_real("P_e", d.P_e, "Pa", "elastic limit of the crush curve", between(0.0, 1e12));
+    par.add_real("P_s", d.P_s, "Pa", "pressure of full compaction", between(1.0, 1e13));
+    par.add_real("c_s", d.c_solid, "m/s", "sound speed of the matrix (porosity.hpp eq. P2)", between(1.0, 1e5));
+    par.add_real("c_e", d.c_elastic, "m/s", "elastic wave speed of the uncrushed porous solid", between(1.0, 1e5));
+    par.add_real("P_t", d.P_t, "Pa", "steep curve: transition pressure", between(0.0, 1e13));
+    par.add_real("alpha_E", d.alpha_E, "1", "steep curve: shape distention a_E", between(1.0, 100.0));
+    par.add_real("alpha_t", d.alpha_t, "1", "steep curve: distention at P_t", between(1.0, 100.0));
+    par.add_real("n1", d.n1, "1", "steep curve: exponent below P_t", between(1.0, 50.0));
+    par.add_real("n2", d.n2, "1", "steep curve: exponent of the last branch", between(1.0, 50.0));
+    par.add_real("alpha_step", 0.01, "1", "time-step limit: the largest change of alpha in one step",
+                 between(1e-5, 1.0));
+}
+
+inline PorosityParameters read_crush_curve(const Parameters& par, double alpha_0, double rho_solid) {
+    PorosityParameters q;
+    q.form = par.text("crush_curve") == "steep" ? CrushForm::steep : CrushForm::quadratic;
+    q.alpha_0 = alpha_0;
+    q.rho_solid = rho_solid;
+    q.P_e = par.real("P_e"), q.P_s = par.real("P_s");
+    q.c_solid = par.real("c_s"), q.c_elastic = par.real("c_e");
+    q.P_t = par.real("P_t"), q.alpha_E = par.real("alpha_E"), q.alpha_t = par.real("alpha_t");
+    q.n1 = par.real("n1"), q.n2 = par.real("n2");
+    return q;
 }
 
 inline GradientForm gradient_form(const std::string& name) {
@@ -319,6 +351,22 @@ void check_materials(const Particles<Scene>& p, const typename Scene::Eos& mater
     }
 }
 
+// Refuses a porous particle whose state lies beyond its crush curve (more distended than
+// the curve allows at its pressure; porosity.hpp), or beyond alpha_0.
+template <class Scene>
+void check_distention(const Particles<Scene>& p, const typename Scene::Eos& eos) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto& e = particle_eos<Scene>(p, eos, i);
+        double P, cs;
+        e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
+        const double allowed = e.porous() ? e.crush().distention(P) : 1.0;
+        if (p.distention[i] <= allowed * (1.0 + 1e-12)) continue;
+        throw InputError("particle " + show(p.id[i]) + " starts with distention alpha = " + show(p.distention[i]) +
+                         " at P = " + show(P) + " Pa, beyond its crush curve (alpha <= " + show(allowed) +
+                         "): a porous solid starts at rho = rho_s0 / alpha_0 and P <= 0, or on the curve");
+    }
+}
+
 // Called after every step with (t, particles): for a problem's time series (a plate's tip).
 template <class Scene>
 using StepObserver = std::function<void(double, const Particles<Scene>&)>;
@@ -358,6 +406,7 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
     f.h_min = opt.h_min_ratio * h_lo;
     f.h_max = h_max;
     f.u_floor = opt.u_floor;
+    f.delta_alpha = opt.alpha_step;
     return f;
 }
 
@@ -383,6 +432,9 @@ struct RateEvaluation {
         ++evaluations;
         compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
         if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos);
+        if constexpr (Scene::porosity) {
+            distention_rates(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, eos, i); });
+        }
         if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.gravity);
         if constexpr (Scene::gravity != GravityModel::none) {
             if constexpr (Scene::gravity == GravityModel::direct) {
@@ -589,6 +641,7 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     check_initial_state(p);
     if constexpr (Scene::damage) check_flaws(p, opt.damage);
     if constexpr (Scene::multi_material) check_materials(p, eos);
+    if constexpr (Scene::porosity) check_distention(p, eos);
     check_snapshot_count(opt);
     if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
         throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "

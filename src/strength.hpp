@@ -70,6 +70,23 @@ struct ArtificialStress {
     bool on() const { return epsilon > 0.0; }
 };
 
+enum class FrictionLaw { constant, inertial };  // mu_d, or mu(I) of friction.hpp eq. (F4)
+enum class IntactTension { cone, constant };    // Y_i for P < 0 in friction.hpp eq. (F1)
+
+// The parameters of pressure-dependent strength and friction (friction.hpp, which has the
+// laws); declared here so that each material of a scene of several carries its own.
+struct FrictionParameters {
+    double cohesion = 0.0;                                 // Y0, the strength at P = 0 [Pa]
+    double Y_M = std::numeric_limits<double>::infinity();  // limiting strength [Pa]
+    double mu_i = 0.0;                                     // internal friction, intact [1]
+    double mu_d = 0.0;                                     // friction, damaged [1]
+    FrictionLaw law = FrictionLaw::constant;
+    IntactTension tension = IntactTension::cone;
+    double mu_s = 0.0, mu_2 = 0.0, I0 = 1.0;               // mu(I) [1]
+    double grain_size = 0.0;                               // d [m]
+    double grain_density = 0.0;                            // rho_s [kg/m^3]
+};
+
 struct StrengthParameters {
     double shear_modulus = 0.0;                              // G [Pa]
     double Y0 = std::numeric_limits<double>::infinity();     // yield strength [Pa]
@@ -77,10 +94,11 @@ struct StrengthParameters {
     ArtificialStress artificial_stress;                      // eqs. (S7)-(S9); off by default
 };
 
-// The materials of a scene with several (Scene::multi_material): each one's EOS and
-// strength. It is the scene's Eos: evaluate(k, rho, u, P, cs) is material k's EOS, and
-// strength(k) its G, Y0 and u_melt (RunOptions::strength then keeps only the artificial
-// stress, which acts on all).
+// The materials of a scene with several (Scene::multi_material): each one's EOS, strength
+// and (friction scenes) friction. It is the scene's Eos: evaluate(k, rho, u, P, cs) is
+// material k's EOS, strength(k) its G, Y0 and u_melt (RunOptions::strength then keeps only
+// the artificial stress, which acts on all), friction(k) its cohesion and friction
+// (RunOptions::friction is then unused).
 template <class Eos>
 class Materials {
 public:
@@ -89,6 +107,7 @@ public:
         std::string name;
         Eos eos;
         StrengthParameters strength;
+        FrictionParameters friction = {};  // friction scenes only
     };
     explicit Materials(std::vector<Material> members) : members_(std::move(members)) {}
     std::size_t size() const { return members_.size(); }
@@ -97,6 +116,7 @@ public:
         members_[k].eos.evaluate(rho, u, P, cs);
     }
     const StrengthParameters& strength(std::size_t k) const { return members_[k].strength; }
+    const FrictionParameters& friction(std::size_t k) const { return members_[k].friction; }
 
 private:
     std::vector<Material> members_;
@@ -109,6 +129,15 @@ const StrengthParameters& particle_strength(const Particles& p, std::size_t i, c
                                             const StrengthParameters& strength) {
     if constexpr (requires { eos.strength(std::size_t{0}); }) return eos.strength(p.material[i]);
     else return strength;
+}
+
+// The friction parameters of particle i: its material's in a set of materials, else the
+// scene's one set.
+template <class Particles, class Eos>
+const FrictionParameters& particle_friction(const Particles& p, std::size_t i, const Eos& eos,
+                                            const FrictionParameters& friction) {
+    if constexpr (requires { eos.friction(std::size_t{0}); }) return eos.friction(p.material[i]);
+    else return friction;
 }
 
 // A D x D velocity gradient in the upper-left block of a 3 x 3 one.

@@ -10,8 +10,10 @@
 # at gamma 5/3 and 1.4 in 2-D and 3-D, the strong planar shock, Noh; normalised against
 # standard) and the flyer plate (output/bench/shocks.txt); tensile fracture (the tension
 # study per growth law, the basalt sphere at three resolutions and without damage;
-# output/bench/fracture.txt, plots/bench_{tension,nakamura}.png). Takes ~55 minutes.
-# `bash tests/bench.sh shocks` and `bash tests/bench.sh fracture` run only that section.
+# output/bench/fracture.txt, plots/bench_{tension,nakamura}.png); porosity (compaction
+# errors against CPU, the gypsum impacts at two resolutions; output/bench/porosity.txt,
+# plots/bench_gypsum.png). Takes ~80 minutes.
+# `bash tests/bench.sh shocks`, `... fracture` and `... porosity` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -75,8 +77,42 @@ set logscale xy; set grid; set xlabel 'm / M_t'; set ylabel 'N(>= m)';
 set title 'Basalt sphere at 3.2 km/s: fragments at 50 us (D < 1, bond 1.5 dx)';
 plot for [r in '10 15 20'] '$out/nakamura'.r.'on/fragments.dat' u 2:1 w steps lw 2 t 'R/dx = '.r"
 }
+# Porosity (porosity.hpp): compaction errors against CPU at 5 resolutions (work-precision),
+# the cost of a porous step against a solid one, and the gypsum impacts (runs 1 and 2 at two
+# resolutions, von Mises at run 1). Alone: bash tests/bench.sh porosity (about 25 minutes).
+porosity() {
+    local f=$out/porosity.txt
+    echo "# compaction (porous aluminium, u_p = 458 m/s): N U_e_err U_c_err rho_err P_err u_err P_e_err energy_drift steps cpu_s updates_per_s" | tee $f
+    for N in 100 200 400 800 1600; do
+        line=$(./build/compaction N=$N out=$out/compaction | grep '^result:')
+        echo "compaction $N $(echo "$line" | get U_e_err) $(echo "$line" | get U_c_err) $(echo "$line" | get rho_err) $(echo "$line" | get P_err) $(echo "$line" | get u_err) $(echo "$line" | get P_e_err) $(echo "$line" | get energy_drift) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s)" | tee -a $f
+    done
+    echo "# compaction, steep pumice curve (alpha_0 = 3, u_p = 1000 m/s): N U_e_err U_c_err rho_err P_err steps cpu_s" | tee -a $f
+    for N in 200 800; do
+        line=$(./build/compaction N=$N 'material=pumice_Spheral(matrix)' alpha_0=3 crush_curve=steep P_e=1e6 P_t=6.8e7 P_s=2.13e8 alpha_E=4.64 alpha_t=1.9 n1=12 n2=3 c_s=3387 c_e=1700 u_piston=1000 out=$out/compaction | grep '^result:')
+        echo "compaction-steep $N $(echo "$line" | get U_e_err) $(echo "$line" | get U_c_err) $(echo "$line" | get rho_err) $(echo "$line" | get P_err) $(echo "$line" | get steps) $(echo "$line" | get cpu_s)" | tee -a $f
+    done
+    echo "# cost of a porous step: the same plates (N=1600) as solid matrix (pores=off) and porous, one after the other" | tee -a $f
+    for pores in off on off on; do
+        line=$(./build/compaction N=1600 pores=$pores out=$out/compaction | grep '^result:')
+        echo "compaction pores=$pores updates_per_s=$(echo "$line" | get updates_per_s) steps=$(echo "$line" | get steps) bytes_per_particle=$(echo "$line" | get bytes_per_particle)" | tee -a $f
+    done
+    echo "# gypsum (Okamoto & Arakawa 2009): run resolution strength N steps cpu_s largest_fraction largest_experiment v_antipode fragments damaged_fraction crushed_fraction energy_drift" | tee -a $f
+    for rs in "1 10 collins" "1 15 collins" "1 20 collins" "2 15 collins" "2 20 collins" "1 15 von_mises"; do set -- $rs
+        line=$(./build/gypsum run=$1 resolution=$2 strength=$3 out=$out/gypsum$1-$2-$3 | grep '^result:')
+        echo "gypsum $1 $2 $3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
+    done
+    gnuplot -e "
+set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_gypsum.png';
+set logscale xy; set grid; set xlabel 'm / M_t'; set ylabel 'N(>= m)'; set xrange [1e-4:1];
+set title 'Porous gypsum (Okamoto & Arakawa 2009): fragments at 60 us; arrows: the experiments largest';
+set arrow from 0.377,1 to 0.377,3 lc rgb '#1f77b4' lw 2; set arrow from 0.281,1 to 0.281,3 lc rgb '#d62728' lw 2;
+plot for [c in '1-15 1-20'] '$out/gypsum'.c.'-collins/fragments.dat' u 2:1 w steps lw 2 lc rgb '#1f77b4' t 'run '.c, \
+     for [c in '2-15 2-20'] '$out/gypsum'.c.'-collins/fragments.dat' u 2:1 w steps lw 2 lc rgb '#d62728' t 'run '.c"
+}
 if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
 if [ "${1:-}" = fracture ]; then fracture; exit 0; fi
+if [ "${1:-}" = porosity ]; then porosity; exit 0; fi
 row() {  # problem label args...
     local problem=$1 label=$2; shift 2
     local line
@@ -183,4 +219,6 @@ shocks
 cat $out/shocks.txt >> $out/table.txt
 fracture
 cat $out/fracture.txt >> $out/table.txt
-echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png"
+porosity
+cat $out/porosity.txt >> $out/table.txt
+echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png plots/bench_gypsum.png"

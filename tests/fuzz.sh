@@ -43,6 +43,8 @@ base_args() {
         flyer) echo "N=40" ;;
         tension) echo "N=40 rate_count=2 steps=100" ;;
         nakamura) echo "resolution=6 t_end=5e-6 dt_out=5e-6" ;;
+        compaction) echo "N=40" ;;
+        gypsum) echo "resolution=6 t_end=4e-6 dt_out=4e-6" ;;
         *) echo "" ;;
     esac
 }

@@ -4,7 +4,9 @@
 # to show the guard; for the solids a Courant sweep on the plate and the rings, the rings
 # without artificial stress, and a plate run over 10 periods with its energy drift; for
 # fracture a Courant sweep on the tension bar and on the basalt sphere, and a bar in which
-# every particle cracks within a few steps (the step must not collapse).
+# every particle cracks within a few steps (the step must not collapse); for porosity a
+# Courant sweep on the compaction problem and on the gypsum sphere, and the steep pumice
+# curve under strong pistons.
 # Prints a table; exits 0 (it reports, it does not judge). Takes ~10 minutes.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -82,4 +84,20 @@ echo "# nakamura (resolution 8, 20 us): Courant sweep, damaged fraction and ener
 for c in 0.1 0.3 0.5 0.7; do
     line=$(./build/nakamura resolution=8 t_end=2e-5 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
     echo "nakamura courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) largest_fraction=$(echo "$line" | get largest_fraction) damaged_fraction=$(echo "$line" | get damaged_fraction) energy_drift=$(echo "$line" | get energy_drift)"
+done
+echo "# compaction: Courant sweep (porous aluminium, N=400): the errors against the exact solution"
+for c in 0.1 0.2 0.3 0.5 0.7 1.0; do
+    line=$(./build/compaction courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
+    echo "compaction courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) U_e_err=$(echo "$line" | get U_e_err) U_c_err=$(echo "$line" | get U_c_err) rho_err=$(echo "$line" | get rho_err) energy_drift=$(echo "$line" | get energy_drift)"
+done
+echo "# the steep pumice curve (alpha_0 = 3) under strong pistons: the step must not collapse (exit 0);"
+echo "# alpha_step 0.01 (default) and 0.001"
+for up in 1000 3000; do for da in 0.01 0.001; do
+    line=$(./build/compaction 'material=pumice_Spheral(matrix)' alpha_0=3 crush_curve=steep P_e=1e6 P_t=6.8e7 P_s=2.13e8 alpha_E=4.64 alpha_t=1.9 n1=12 n2=3 c_s=3387 c_e=1700 u_piston=$up alpha_step=$da out=$out/run 2>&1 | tail -1)
+    echo "compaction steep u_piston=$up alpha_step=$da exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) U_c_err=$(echo "$line" | get U_c_err) rho_err=$(echo "$line" | get rho_err) energy_drift=$(echo "$line" | get energy_drift)"
+done; done
+echo "# gypsum run 1 (resolution 10): Courant sweep"
+for c in 0.15 0.3 0.5; do
+    line=$(./build/gypsum resolution=10 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
+    echo "gypsum courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) largest_fraction=$(echo "$line" | get largest_fraction) v_antipode=$(echo "$line" | get v_antipode) energy_drift=$(echo "$line" | get energy_drift)"
 done

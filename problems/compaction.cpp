@@ -1,0 +1,145 @@
+// compaction.cpp -- planar compaction of porous aluminium (1-D, P-alpha porosity) against
+// the exact two-wave solution: an elastic precursor and a compaction wave (Jutzi, Benz &
+// Michel 2008 sec. 5.1; src/hugoniot.hpp compaction_waves).
+//
+// What it shows: the P-alpha model of porosity.hpp in the one problem whose answer is
+// exact: the precursor runs at about the elastic speed c_e and stops at P_e; behind it the
+// crush curve compacts the solid to the state that the jump conditions give.
+// Run:      make compaction                    (u_p = 458 m/s, 400 particles per plate)
+//           make compaction ARGS='N=1600 u_piston=800'
+// Set-up:   two plates of porous aluminium (Tillotson aluminum_Melosh1989 matrix,
+//           tests/reference/04_tillotson_eos_SI.dat), each L = 1 cm thick, alpha_0 = 1.275,
+//           rho0 = rho_s0 / alpha_0, u = 0, P = 0, meet at x = 0 at +-u_p: in the frame of
+//           the contact that is a piston at u_p driving into material at rest. Quadratic crush
+//           curve P_e = 8e7 Pa, P_s = 7e8 Pa, c_s = 5350 m/s, c_e = 4110 m/s (JBM08 sec. 5.1,
+//           the values of the issue and of miluphcuda's example). No strength: a porous fluid,
+//           as JBM08's test. The run ends at 0.6 L/U_e, before the precursor reaches the far
+//           ends.
+// Exact:    compaction_waves() (src/hugoniot.hpp), printed: U_e, P_e (its plateau), U_c, and
+//           rho_1, P_1, alpha_1 behind the compaction wave.
+// Measured: the fronts (the largest |x| where P > P_e/2: the precursor; where alpha falls
+//           below (alpha_e + alpha_1)/2: the compaction wave) give U = |x|/t + u_p; the
+//           medians of rho, P, alpha between 0.2 and 0.8 of the compacted zone, and of P
+//           between the two fronts: U_e_err, U_c_err, rho_err, P_err, alpha_err, P_e_err.
+// Cost:     pores=off runs the same plates as solid matrix (no comparison), for make bench.
+// Output:   output/compaction/{params.txt, snap_*.dat, conserved.dat, profile.dat, exact.dat},
+//           `result: ...`; plots/compaction.gp draws P, rho and alpha over the exact ones.
+#include <cmath>
+#include <vector>
+
+#include "compare.hpp"
+#include "eos.hpp"
+#include "hugoniot.hpp"
+#include "porosity.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace shatter;
+
+// --- 1. parameters --------------------------------------------------------------
+Parameters compaction_parameters() {
+    Parameters par("compaction");
+    par.add_int("N", 400, "-", "particles per plate", between(20, 100000));
+    par.add_real("L", 0.01, "m", "plate thickness", between(1e-4, 10.0));
+    par.add_real("u_piston", 458.0, "m/s", "piston speed (each plate moves at it towards the contact)",
+                 between(1.0, 10000.0));
+    par.add_choice("material", "aluminum_Melosh1989", tillotson_material_names(), "Tillotson material of the matrix");
+    par.add_real("alpha_0", 1.275, "1", "initial distention rho_s0 / rho0", between(1.0, 100.0));
+    add_crush_curve_parameters(par, {.P_e = 8e7, .P_s = 7e8, .c_solid = 5350.0, .c_elastic = 4110.0});
+    par.add_real("run_to", 0.6, "L/U_e", "end time in units of the precursor's transit time", between(0.1, 0.9));
+    par.add_choice("pores", "on", {"on", "off"},
+                   "off: the same plates and steps as solid matrix (no porosity, no comparison): what pores cost");
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/compaction"});
+    return par;
+}
+
+// --- 2. scene: a 1-D porous fluid, P-alpha over Tillotson (pores=off: the matrix alone)
+struct CompactionScene : Scene<1, Porous<Tillotson>> {
+    static constexpr bool porosity = true;
+};
+using MatrixScene = Scene<1, Tillotson>;
+
+// pores=off: the plates of solid matrix at rho_s0, the same N, speed and end time, for the
+// cost of a step without porosity (make bench).
+int matrix_plates(const Parameters& par, const Tillotson& matrix, RunOptions opt, double u_p, double dx, long N) {
+    auto p = uniform_particles<MatrixScene>(cubic_lattice<1>(-par.real("L"), 2 * N, dx), dx, matrix.material().rho0, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
+    const RunStats stats = run(p, Box<1>(), matrix, opt, par);
+    print_result(opt, stats, {}, {{"pores", "off"}});
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return guarded_main("compaction", [&] {
+        Parameters par = compaction_parameters();
+        if (!par.parse(argc, argv)) return;
+        using S = CompactionScene;
+        const Tillotson matrix(tillotson_material(par.text("material")));
+        const double rho_s0 = matrix.material().rho0;
+        const Porous<Tillotson> eos(matrix, read_crush_curve(par, par.real("alpha_0"), rho_s0));
+        const double u_p = par.real("u_piston"), L = par.real("L");
+        const CompactionWaves exact = compaction_waves(eos, u_p);
+        RunOptions opt = read_run_options(par, "compaction");
+        if (par.given("t_end") || par.given("dt_out")) throw InputError("compaction: set the end time with run_to");
+        opt.alpha_step = par.real("alpha_step");
+        opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U_e;
+        const long N = par.integer("N");
+        const double dx = L / static_cast<double>(N);
+        if (par.text("pores") == "off") {
+            matrix_plates(par, matrix, opt, u_p, dx, N);
+            return;
+        }
+        auto p = uniform_particles<S>(cubic_lattice<1>(-L, 2 * N, dx), dx, exact.rho0, 0.0);
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
+            p.distention[i] = eos.initial_distention();
+        }
+        std::printf("compaction: exact U_e = %.6g m/s (c_e = %.6g), P_e = %.4g Pa; U_c = %.6g m/s, rho_1 = %.6g, "
+                    "P_1 = %.6g Pa, u_1 = %.6g J/kg, alpha_1 = %.6g\n", exact.U_e, par.real("c_e"), par.real("P_e"),
+                    exact.U_1, exact.rho_1, exact.P_1, exact.u_1, exact.alpha_1);
+
+        // --- 3. run ----------------------------------------------------------------------
+        const RunStats stats = run(p, Box<1>(), eos, opt, par);
+
+        // --- 4. compare with the two-wave solution ---------------------------------------
+        const double t = opt.t_end, x_c = (exact.U_1 - u_p) * t, x_e = (exact.U_e - u_p) * t;
+        const double alpha_mid = 0.5 * (exact.alpha_e + exact.alpha_1), P_e = par.real("P_e");
+        double front_e = 0.0, front_c = 0.0;
+        std::vector<double> rho, P, alpha, u, P_precursor;
+        AtomicFile profile(opt.out + "/profile.dat");
+        profile.stream() << "# compaction at t = " << t << " s\n"
+                         << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]", "u [J/kg]"});
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double x = std::abs(p.x[i][0]);
+            if (p.P[i] > 0.5 * P_e) front_e = std::max(front_e, x);
+            if (p.distention[i] < alpha_mid) front_c = std::max(front_c, x);
+            if (x > 0.2 * x_c && x < 0.8 * x_c) {
+                rho.push_back(p.rho[i]), P.push_back(p.P[i]), alpha.push_back(p.distention[i]), u.push_back(p.u[i]);
+            }
+            if (x > x_c + 0.2 * (x_e - x_c) && x < x_c + 0.8 * (x_e - x_c)) P_precursor.push_back(p.P[i]);
+            profile.stream() << p.x[i][0] << ' ' << p.v[i][0] << ' ' << p.rho[i] << ' ' << p.P[i] << ' '
+                             << p.distention[i] << ' ' << p.u[i] << '\n';
+        }
+        profile.commit();
+        // the exact profile on x >= 0 (the left half is its mirror image)
+        AtomicFile table(opt.out + "/exact.dat");
+        table.stream() << "# exact two-wave solution at t = " << t << " s (x >= 0)\n"
+                       << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]"});
+        const double alpha_0 = par.real("alpha_0");
+        const std::vector<std::vector<double>> rows = {
+            {0.0, 0.0, exact.rho_1, exact.P_1, exact.alpha_1}, {x_c, 0.0, exact.rho_1, exact.P_1, exact.alpha_1},
+            {x_c, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e}, {x_e, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e},
+            {x_e, -u_p, exact.rho0, 0.0, alpha_0}, {L - u_p * t, -u_p, exact.rho0, 0.0, alpha_0}};
+        for (const auto& r : rows) table.stream() << r[0] << ' ' << r[1] << ' ' << r[2] << ' ' << r[3] << ' ' << r[4] << '\n';
+        table.commit();
+        const double U_e = front_e / t + u_p, U_c = front_c / t + u_p;
+        print_result(opt, stats,
+                     {{"U_e", U_e}, {"U_e_exact", exact.U_e}, {"U_e_err", U_e / exact.U_e - 1.0},
+                      {"U_c", U_c}, {"U_c_exact", exact.U_1}, {"U_c_err", U_c / exact.U_1 - 1.0},
+                      {"rho_err", median(rho) / exact.rho_1 - 1.0}, {"P_err", median(P) / exact.P_1 - 1.0},
+                      {"u_err", median(u) / exact.u_1 - 1.0}, {"alpha_err", median(alpha) / exact.alpha_1 - 1.0},
+                      {"P_e_err", median(P_precursor) / P_e - 1.0},
+                      {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.total()}},
+                     {{"crush_curve", par.text("crush_curve")}});
+    });
+}

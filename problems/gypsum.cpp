@@ -1,0 +1,221 @@
+// gypsum.cpp -- porous gypsum spheres broken in the laboratory (Okamoto & Arakawa 2009), the
+// seed's test of its whole failure model (Jutzi 2015 sec. 2.3.2, Table 1 runs 1 and 2):
+// P-alpha porosity (src/porosity.hpp), Collins strength with friction of damaged rock
+// (src/friction.hpp), Grady-Kipp damage from Weibull flaws (src/damage.hpp), fragments
+// (src/fragments.hpp).
+//
+// What it shows: a porous body breaking: the impact crushes pores under the projectile, the
+// compressive wave weakens fast in the crushable solid, and the tensile waves reflected at
+// the free surface crack the sphere into a few large pieces.
+// Run:      make gypsum                      (run 1, dx = R/15: ~14,000 particles, a few minutes)
+//           make gypsum ARGS='run=2'          (the seed's prediction with the k fitted on run 1)
+//           make gypsum ARGS='strength=von_mises'   (von Mises at Y = Y_M, the seed's comparison)
+// Set-up:   tests/reference/00_seed_jutzi2015.dat (A): run 1: M_t = 12.1 g, D_t = 28.8 mm; run 2:
+//           8.44 g, 25.5 mm; hit head-on at 3.33 / 3.30 km/s by a projectile of
+//           m_p = 2 Q M_t / V_i^2 = 7.0 mg (from the tabled Q). The target's bulk density is
+//           M_t / (pi D_t^3 / 6) (967 / 972 kg/m^3).
+//           Matrix: no Tillotson set for gypsum was found (tests/reference/04_tillotson_eos_SI.dat
+//           says so); we take `pumice_Spheral(matrix)`, the basalt form at rho_s0 = 2327 kg/m^3,
+//           the density of gypsum crystals (2.32 g/cm^3), so alpha_0 = rho_s0 / rho_bulk = 2.41 / 2.39.
+//           Crush curve (the seed): quadratic, P_e = 1e8 dyn/cm^2 = 1e7 Pa, P_s = 4e9 dyn/cm^2 =
+//           4e8 Pa; the elastic branch gives the measured longitudinal speed c_l = 2 km/s: with a
+//           Poisson ratio nu = 0.25 (our choice) the bulk elastic speed is c_e = c_l sqrt(5/9)
+//           = 1491 m/s, and the shear modulus of the porous solid G/alpha_0 = 3 rho c_l^2 / 4 (1 -
+//           5/9) = rho c_l^2 / 3.
+//           Strength (the seed, sqrt(J2) measure): Collins mu_i = 1.5, Y_M = 3.5 GPa, friction of
+//           damaged rock mu_d = 0.55; the cohesion Y0 is not stated: we take 2.5 MPa, the
+//           measured tensile strength. Damage: Weibull m = 9.5 (the seed), E = 5.3e11 dyn/cm^2
+//           = 5.3e10 Pa in the local strain (damage.hpp W2), as the seed's statement of its
+//           strain threshold uses it; k fitted on run 1, as the seed did: 8e50 m^-3 (8e44 cm^-3;
+//           the seed's 8e37 cm^-3 leaves the target nearly whole in this model: lecture note
+//           08 sec. 8.7), kept for run 2.
+//           Projectile: nylon as Lucite (Tillotson `lucite`, G = 73 MPa, Y = 10 MPa; as in
+//           nakamura.cpp), no flaws, not porous (r_p = 1.12 mm), on a lattice of spacing
+//           min(dx, r_p/2).
+// Measured: fragments (friends-of-friends, bond 1.5 dx, particles with D < 1) at every snapshot:
+//           the largest m_l / M_t against the experiment's 0.377 / 0.281; at t_end the fragment
+//           table N(>= m) (the seed's figure 2); the antipodal speed: the mass-weighted mean
+//           velocity along the impact axis of the target's particles that start within 2 dx of
+//           the antipode, against ~5 m/s (5.08 / 5.00).
+// Output:   output/gypsum/{params.txt, snap_*.dat, conserved.dat, fragments.dat, largest.dat},
+//           `result: ... largest_fraction= largest_err= v_antipode= v_antipode_err= ...`.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "eos.hpp"
+#include "fragments.hpp"
+#include "porosity.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace shatter;
+
+// Okamoto & Arakawa 2009 runs 1 and 2 (the seed's Table 1; tests/reference/00_seed_jutzi2015.dat).
+struct GypsumShot {
+    double M_t, D_t, largest, v_impact, Q, v_antipode;
+};
+const GypsumShot gypsum_shots[2] = {{0.0121, 0.0288, 0.377, 3330.0, 3.21e3, 5.08},
+                                    {0.00844, 0.0255, 0.281, 3300.0, 4.51e3, 5.00}};
+
+// --- 1. parameters --------------------------------------------------------------
+Parameters gypsum_parameters() {
+    Parameters par("gypsum");
+    par.add_choice("run", "1", {"1", "2"}, "Okamoto & Arakawa 2009 run (the seed's Table 1)");
+    par.add_int("resolution", 15, "-", "particles per target radius (dx = R / resolution)", between(6, 60));
+    par.add_choice("matrix", "pumice_Spheral(matrix)", tillotson_material_names(), "Tillotson material of the matrix");
+    par.add_real("c_l", 2000.0, "m/s", "longitudinal sound speed of the porous target (measured)", between(10.0, 1e4));
+    add_crush_curve_parameters(par, {.P_e = 1e7, .P_s = 4e8, .c_solid = 3387.0, .c_elastic = 1491.0});
+    par.add_choice("strength", "collins", {"collins", "von_mises"},
+                   "Collins with friction of damaged rock (friction.hpp), or von Mises at Y = Y_M");
+    par.add_real("cohesion", 2.5e6, "Pa", "Collins Y0 (sqrt(J2) measure; not in the seed)", between(0.0, 1e10));
+    par.add_real("mu_i", 1.5, "1", "internal friction of intact rock", between(0.0, 10.0));
+    par.add_real("mu_d", 0.55, "1", "friction of damaged rock", between(0.0, 10.0));
+    par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
+    par.add_real("u_melt", 1e7, "J/kg", "target: melt energy", between(1e3, 1e9));
+    add_damage_parameters(par, 8e50, 9.5);  // k fitted on run 1 (lecture note 08 sec. 8.7)
+    par.add_real("young_modulus", 5.3e10, "Pa",
+                 "E of the local strain (damage.hpp W2; the seed's); 0: from the porous solid's K and G (W3)",
+                 between(0.0, 1e13));
+    par.add_choice("projectile", "lucite", tillotson_material_names(), "Tillotson material of the projectile (nylon)");
+    par.add_real("G_projectile", 7.3e7, "Pa", "projectile: shear modulus", between(1e6, 1e12));
+    par.add_real("Y_projectile", 1e7, "Pa", "projectile: von Mises yield stress sqrt(3 J2) as published", between(0.0, 1e11));
+    par.add_real("u_melt_projectile", 2e6, "J/kg", "projectile: melt energy", between(1e3, 1e9));
+    par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
+    add_run_parameters(par, {.t_end = 6e-5, .dt_out = 5e-6, .out = "output/gypsum", .gradient = "corrected"});
+    return par;
+}
+
+// --- 2. scenes: 3-D porous solid with damage and Collins strength + friction (or von Mises)
+struct GypsumVonMisesScene : Scene<3, Materials<Porous<Tillotson>>> {
+    static constexpr bool strength = true;
+    static constexpr bool damage = true;
+    static constexpr bool multi_material = true;  // 0: the target, 1: the projectile
+    static constexpr bool porosity = true;
+};
+struct GypsumScene : GypsumVonMisesScene {
+    static constexpr bool friction = true;
+};
+
+// The fragments at one time: m_l / M_t and their count.
+struct Breakup {
+    double t, largest, fragments;
+};
+
+template <class S>
+int gypsum(const Parameters& par) {
+    const GypsumShot& shot = gypsum_shots[par.text("run") == "2" ? 1 : 0];
+    const double R = 0.5 * shot.D_t, rho_bulk = shot.M_t / (std::numbers::pi * std::pow(shot.D_t, 3) / 6.0);
+    const double m_p = 2.0 * shot.Q * shot.M_t / (shot.v_impact * shot.v_impact);
+    const Tillotson matrix(tillotson_material(par.text("matrix")));
+    const double rho_s0 = matrix.material().rho0, alpha_0 = rho_s0 / rho_bulk;
+    const PorosityParameters crush = read_crush_curve(par, alpha_0, rho_s0);
+    const double c_l = par.real("c_l"), c_e = crush.c_elastic;
+    if (!(c_l > c_e)) throw InputError("gypsum: the longitudinal speed c_l must exceed the bulk elastic speed c_e");
+    const double G = alpha_0 * 0.75 * rho_bulk * (c_l * c_l - c_e * c_e);  // G/alpha_0 of the porous solid
+    const FrictionParameters collins{.cohesion = par.real("cohesion"), .Y_M = par.real("Y_M"),
+                                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+    if (!(collins.Y_M > collins.cohesion)) throw InputError("gypsum: Y_M must exceed the cohesion");
+    // von Mises at Y = Y_M (sqrt(J2)); the projectile's published Y caps sqrt(3 J2): Y/sqrt(3)
+    const double Y_p = par.real("Y_projectile") / std::sqrt(3.0);
+    const FrictionParameters projectile_strength{.cohesion = Y_p, .Y_M = std::numeric_limits<double>::infinity()};
+    const Materials<Porous<Tillotson>> materials({
+        {"gypsum", Porous<Tillotson>(matrix, crush), {G, par.real("Y_M"), par.real("u_melt"), {}}, collins},
+        {par.text("projectile"), Porous<Tillotson>(Tillotson(tillotson_material(par.text("projectile")))),
+         {par.real("G_projectile"), Y_p, par.real("u_melt_projectile"), {}}, projectile_strength}});
+    const double rho_p = materials[1].eos.matrix().material().rho0, alpha_e = materials[0].eos.crush().alpha_e();
+    const double r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho_p));
+    const double dx = R / static_cast<double>(par.integer("resolution"));
+    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 1000.0, par.real("h_factor"),
+                            "resolution = " + show(par.integer("resolution")));
+    RunOptions opt = read_run_options(par, "gypsum");
+    opt.damage = read_damage_parameters(par);
+    opt.damage.young_modulus = par.real("young_modulus");
+    opt.alpha_step = par.real("alpha_step");
+
+    // the target at the origin, at rest, alpha_0 and P = 0; the projectile moves along +x
+    // towards its centre, one spacing short of contact
+    std::vector<Vec<3>> x = lattice_ball<3>(R, dx);
+    const std::size_t n_target = x.size();
+    const double dx_p = std::min(dx, 0.5 * r_p);
+    std::vector<Vec<3>> projectile = lattice_ball<3>(r_p, dx_p, 0.0, Vec<3>(-(R + r_p + dx), 0.0, 0.0));
+    x.insert(x.end(), projectile.begin(), projectile.end());
+    auto p = uniform_particles<S>(x, dx, rho_bulk, 0.0);
+    std::vector<int> body(p.size(), 0);  // the target's flaws; the projectile has none
+    std::vector<std::size_t> antipode;   // the target's particles within 2 dx of the antipode
+    for (std::size_t i = 0; i < n_target; ++i) {
+        p.distention[i] = alpha_0;
+        if (p.x[i][0] > R - 2.0 * dx) antipode.push_back(i);
+    }
+    for (std::size_t i = n_target; i < p.size(); ++i) {
+        p.m[i] = m_p / static_cast<double>(projectile.size());
+        p.rho[i] = rho_p;
+        p.v[i] = Vec<3>(shot.v_impact, 0.0, 0.0);
+        p.material[i] = 1;
+        body[i] = -1;
+    }
+    const double M_t = rho_bulk * std::pow(dx, 3) * static_cast<double>(n_target);
+    std::printf("gypsum: run %s: target %zu particles (%.4g kg, alpha_0 = %.4g, alpha_e = %.6g, G/alpha_0 = %.4g Pa), "
+                "projectile %zu particles (%.3g kg, r = %.3g mm) at %.4g m/s, dx = %.3g mm\n",
+                par.text("run").c_str(), n_target, M_t, alpha_0, alpha_e, G / alpha_0,
+                projectile.size(), m_p, r_p * 1e3, shot.v_impact, dx * 1e3);
+    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "gypsum");
+
+    // --- 3. run, with the fragments at every snapshot time -----------------------------------
+    const double bond = par.real("bond") * dx;
+    std::vector<Breakup> history;
+    double next = opt.dt_out;
+    const auto observe = [&](double t, const Particles<S>& q) {
+        if (t < next * (1.0 - 1e-9)) return;
+        next += opt.dt_out;
+        const auto pieces = find_fragments(q, bond, Box<3>());
+        history.push_back({t, largest_fragment_fraction(pieces, M_t), static_cast<double>(pieces.size())});
+        std::printf("gypsum: t = %.3g us: largest fragment %.4f M_t, %zu fragments\n", t * 1e6,
+                    history.back().largest, pieces.size());
+    };
+    const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
+
+    // --- 4. against the experiment -------------------------------------------------------------
+    const auto pieces = find_fragments(p, bond, Box<3>());
+    write_fragment_table(opt.out + "/fragments.dat", pieces, M_t,
+                         "gypsum run " + par.text("run") + " fragments at t = " + show(opt.t_end) + " s (bond " +
+                             show(par.real("bond")) + " dx, particles with D < 1); experiment m_l/M_t = " +
+                             show(shot.largest));
+    std::string rows = "# gypsum: the largest fragment against time\n" + column_legend({"t [s]", "m_l/M_t", "fragments"});
+    for (const Breakup& h : history) rows += show(h.t) + " " + show(h.largest) + " " + show(h.fragments) + "\n";
+    write_file_atomically(opt.out + "/largest.dat", rows);
+    double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0;
+    for (std::size_t i : antipode) cap_mass += p.m[i];
+    // particles are reordered during the run: find the cap by id
+    std::vector<char> in_cap(p.size(), 0);
+    for (std::size_t i : antipode) in_cap[i] = 1;  // ids 0 .. N-1 were the initial slots
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto id = static_cast<std::size_t>(p.id[i]);
+        if (id < n_target && in_cap[id]) cap_momentum += p.m[i] * p.v[i][0];
+        if (id < n_target && p.damage[i] >= 1.0) damaged += p.m[i];
+        if (id < n_target && p.distention[i] < alpha_e) crushed += p.m[i];  // beyond the elastic branch
+    }
+    const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = cap_momentum / cap_mass;
+    std::vector<std::pair<std::string, double>> results = {
+        {"largest_fraction", largest}, {"largest_experiment", shot.largest}, {"largest_err", largest - shot.largest},
+        {"v_antipode", v_antipode}, {"v_antipode_err", v_antipode / shot.v_antipode - 1.0},
+        {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", damaged / M_t},
+        {"crushed_fraction", crushed / M_t},
+        {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
+    if (history.size() >= 2) results.push_back({"largest_fraction_half_time", history[history.size() / 2 - 1].largest});
+    print_result(opt, stats, results,
+                 {{"run", par.text("run")}, {"resolution", std::to_string(par.integer("resolution"))},
+                  {"strength", par.text("strength")}});
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return guarded_main("gypsum", [&] {
+        Parameters par = gypsum_parameters();
+        if (!par.parse(argc, argv)) return;
+        if (par.text("strength") == "collins") gypsum<GypsumScene>(par);
+        else gypsum<GypsumVonMisesScene>(par);
+    });
+}

@@ -1,0 +1,298 @@
+// porosity.hpp -- P-alpha porosity: pores below the resolution, crushed by pressure
+// (Herrmann 1969; Carroll & Holt 1972; SPH: Jutzi, Benz & Michel 2008, "JBM08").
+//
+// The distention alpha = rho_s / rho >= 1 relates the bulk density rho of the porous
+// material to the density rho_s of its solid matrix (porosity 1 - 1/alpha). The matrix
+// obeys the scene's EOS P_s(rho_s, u) (Tillotson, Murnaghan); the bulk pressure is
+//   P = P_s(alpha rho, u) / alpha                                                  (P1)
+// (u per unit mass is the same in bulk and matrix: the pores carry no mass).
+// The crush curve alpha(P) says how far a pressure P has crushed the pores:
+//   elastic    P < P_e: the pores deform reversibly, with the elastic slope
+//              dalpha/dP = alpha^2 / (rho_s0 c_s^2) (1 - 1/H(alpha)^2),
+//              H(alpha) = 1 + (alpha - 1)(c_e - c_s) / (c_s (alpha_0 - 1))          (P2)
+//              which makes the bulk wave speed H c_s: c_e at alpha_0, c_s at alpha = 1
+//              (lecture note 08 sec. 8.3). alpha_e, the distention at P_e, follows from
+//              integrating (P2) from (0, alpha_0) (GSL ODE, once at set-up).
+//   plastic    P_e <= P < P_s: alpha = 1 + (alpha_e - 1) f(P),  f(P_e) = 1, f(P_s) = 0  (P3)
+//              quadratic (JBM08):  f = ((P_s - P) / (P_s - P_e))^2
+//              steep (Jutzi et al. 2009, pumice; miluphcuda crushcurve_style 1):
+//                f = [(a_E - a_t) ((P_t - P)/(P_t - P_e))^n1 (P < P_t only)
+//                     + (a_t - 1) ((P_s - P)/(P_s - P_e))^n2] / (a_E - 1)
+//                with a_E, a_t, P_t, n1, n2 the fit's shape parameters
+//   solid      P >= P_s: alpha = 1.
+// Evolution (JBM08 eq. 13; derived in lecture note 08 sec. 8.2): with alpha = alpha(P) while
+// the pores are being crushed, dP/dt from (P1) and dalpha/dt = (dalpha/dP) dP/dt give
+//   dalpha/dt = dalpha/dP (alpha dP_s/drho_s drho/dt + dP_s/du du/dt)
+//               / (alpha + dalpha/dP (P - rho dP_s/drho_s))                         (P4)
+//   with the partial derivatives of the matrix EOS at (rho_s, u). Which slope: the
+//   curve's, (P2) below P_e and (P3) above, where the state is on the curve
+//   (alpha >= alpha(P)); none inside it (a state crushed at a higher pressure before,
+//   now at a lower one: it keeps its pores, so alpha is the curve's value at the largest
+//   pressure reached, and pressure cycles do not ratchet it down). Pores never re-open:
+//   dalpha/dt <= 0, and 1 <= alpha <= alpha_0 after every integrator stage.
+// Sound speed (the peers' interpolation, JBM08 eq. 16):  c = H(alpha) c_matrix(rho_s, u) (P5)
+//   which is c_e for the uncrushed solid and the matrix speed when fully compacted: the
+//   Courant step then uses at least the elastic speed.
+// Deviatoric stress of a porous solid (strength scenes): S = S_s / alpha, the matrix
+//   deviator shared over the bulk (JBM08 sec. 3.3). With Hooke's law for S_s,
+//   dS/dt = 2 (G/alpha) (eps_dot - tr eps_dot/3 I) + Jaumann terms - (dalpha/dt / alpha) S (P6)
+//   so the bulk shear modulus is G/alpha; the yield strength takes the bulk pressure P
+//   (the seed, Jutzi 2015 sec. 2.3.2). Damage from compaction, used by some codes, is off:
+//   crushing does not damage the solid here (lecture note 08 sec. 8.4).
+// Return to the curve (after every integrator stage): where a step has left alpha above the
+//   curve at its own pressure, alpha' = alpha(P(alpha')) with rho and u fixed              (P7)
+//   (u fixed: total energy is untouched; the pressure is that of the crushed state).
+// Time step: dt <= delta_alpha / |dalpha/dt| ("rate:alpha"), a change of at most
+//   delta_alpha per step (default 0.01, the peers' value).
+// Parameters: alpha_0 [1], P_e, P_s [Pa], c_s (matrix) and c_e (elastic, uncrushed) [m/s],
+// the matrix reference density rho_s0 [kg/m^3]; steep: P_t [Pa], a_E, a_t, n1, n2 [1].
+#pragma once
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_interp.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "errors.hpp"
+#include "roots.hpp"
+
+namespace shatter {
+
+enum class CrushForm { quadratic, steep };
+
+struct PorosityParameters {
+    CrushForm form = CrushForm::quadratic;
+    double alpha_0 = 1.0;     // initial distention [1]
+    double P_e = 0.0;         // elastic limit [Pa]
+    double P_s = 0.0;         // pressure of full compaction [Pa]
+    double c_solid = 0.0;     // c_s, sound speed of the matrix [m/s]
+    double c_elastic = 0.0;   // c_e, elastic wave speed of the uncrushed porous solid [m/s]
+    double rho_solid = 0.0;   // rho_s0, matrix reference density [kg/m^3]
+    // steep form only (Jutzi et al. 2009)
+    double P_t = 0.0, alpha_E = 1.0, alpha_t = 1.0, n1 = 1.0, n2 = 1.0;
+};
+
+// The crush curve of one porous material, with alpha_e found once from (P2).
+class CrushCurve {
+public:
+    CrushCurve() = default;
+    explicit CrushCurve(const PorosityParameters& q) : q_(q) {
+        check();
+        tabulate_elastic_branch();
+    }
+    const PorosityParameters& parameters() const { return q_; }
+    double alpha_e() const { return alpha_e_; }
+
+    // H of (P2): the bulk wave speed over the matrix speed at distention alpha.
+    double speed_ratio(double alpha) const {
+        if (!(q_.alpha_0 > 1.0)) return 1.0;
+        return 1.0 + (alpha - 1.0) * (q_.c_elastic - q_.c_solid) / (q_.c_solid * (q_.alpha_0 - 1.0));
+    }
+    // (P2): dalpha/dP on the elastic branch [1/Pa].
+    double elastic_slope(double alpha) const {
+        const double H = speed_ratio(alpha);
+        return alpha * alpha / (q_.rho_solid * q_.c_solid * q_.c_solid) * (1.0 - 1.0 / (H * H));
+    }
+    // f of (P3) and its derivative df/dP, for P_e <= P <= P_s.
+    double shape(double P) const {
+        const double s = (q_.P_s - P) / (q_.P_s - q_.P_e);
+        if (q_.form == CrushForm::quadratic) return s * s;
+        const double t = P < q_.P_t ? std::pow((q_.P_t - P) / (q_.P_t - q_.P_e), q_.n1) : 0.0;
+        return ((q_.alpha_E - q_.alpha_t) * t + (q_.alpha_t - 1.0) * std::pow(s, q_.n2)) / (q_.alpha_E - 1.0);
+    }
+    double shape_slope(double P) const {
+        const double s = (q_.P_s - P) / (q_.P_s - q_.P_e);
+        if (q_.form == CrushForm::quadratic) return -2.0 * s / (q_.P_s - q_.P_e);
+        const double dt = P < q_.P_t ? -q_.n1 * std::pow((q_.P_t - P) / (q_.P_t - q_.P_e), q_.n1 - 1.0) /
+                                           (q_.P_t - q_.P_e)
+                                     : 0.0;
+        const double ds = -q_.n2 * std::pow(s, q_.n2 - 1.0) / (q_.P_s - q_.P_e);
+        return ((q_.alpha_E - q_.alpha_t) * dt + (q_.alpha_t - 1.0) * ds) / (q_.alpha_E - 1.0);
+    }
+    // (P3): the plastic branch alpha(P) (alpha_e below P_e, 1 above P_s) and its slope.
+    double plastic_distention(double P) const {
+        if (P <= q_.P_e) return alpha_e_;
+        if (P >= q_.P_s) return 1.0;
+        return 1.0 + (alpha_e_ - 1.0) * shape(P);
+    }
+    double plastic_slope(double P) const {
+        if (P < q_.P_e || P >= q_.P_s) return 0.0;
+        return (alpha_e_ - 1.0) * shape_slope(P);
+    }
+    // The whole curve alpha(P) of a first loading from (0, alpha_0): (P2), from its table
+    // (a cubic spline through the ODE's solution, GSL), then (P3).
+    double distention(double P) const {
+        if (P <= 0.0 || elastic_P_.empty()) return P >= q_.P_s ? 1.0 : q_.alpha_0;
+        if (P < q_.P_e) return gsl_interp_eval(elastic_.get(), elastic_P_.data(), elastic_alpha_.data(), P, nullptr);
+        return plastic_distention(P);
+    }
+    // The slope of the curve at P: (P2) below P_e, (P3) above.
+    double curve_slope(double P) const {
+        if (P <= 0.0 || P >= q_.P_s || !(q_.alpha_0 > 1.0)) return 0.0;
+        return P < q_.P_e ? elastic_slope(distention(P)) : plastic_slope(P);
+    }
+    // The slope dalpha/dP that (P4) uses in state (alpha, P): the curve's, where the state
+    // is on it (or beyond: the return P7 brings it back); 0 inside it, where a state
+    // crushed at a higher pressure before keeps its pores (no ratchet: alpha is the curve's
+    // value at the largest pressure reached).
+    double slope(double alpha, double P) const {
+        if (!(alpha > 1.0)) return 0.0;
+        return alpha >= distention(P) * (1.0 - 1e-12) ? curve_slope(P) : 0.0;
+    }
+
+    // alpha on the elastic branch (P2) at pressure P in [0, P_e], by GSL's ODE solver.
+    double elastic_distention(double P) const {
+        if (!(q_.alpha_0 > 1.0) || P <= 0.0) return q_.alpha_0;
+        gsl_odeiv2_system system{
+            [](double, const double y[], double dydt[], void* self) -> int {
+                dydt[0] = static_cast<const CrushCurve*>(self)->elastic_slope(y[0]);
+                return GSL_SUCCESS;
+            },
+            nullptr, 1, const_cast<CrushCurve*>(this)};
+        gsl_odeiv2_driver* driver =
+            gsl_odeiv2_driver_alloc_y_new(&system, gsl_odeiv2_step_rkf45, 1e-3 * P, 1e-14, 1e-12);
+        double pressure = 0.0, y[1] = {q_.alpha_0};
+        const int status = gsl_odeiv2_driver_apply(driver, &pressure, P, y);
+        gsl_odeiv2_driver_free(driver);
+        if (status != GSL_SUCCESS) throw InputError("porosity: the elastic branch (P2) could not be integrated");
+        return y[0];
+    }
+
+private:
+    // alpha on the elastic branch at 65 pressures in [0, P_e], in one pass of the ODE; alpha_e.
+    void tabulate_elastic_branch() {
+        if (!(q_.alpha_0 > 1.0)) return;
+        const int n = 65;
+        elastic_P_.resize(n), elastic_alpha_.resize(n);
+        elastic_P_[0] = 0.0, elastic_alpha_[0] = q_.alpha_0;
+        for (int k = 1; k < n; ++k) {
+            elastic_P_[k] = q_.P_e * k / (n - 1);
+            elastic_alpha_[k] = elastic_distention(elastic_P_[k]);
+        }
+        alpha_e_ = elastic_alpha_.back();
+        elastic_.reset(gsl_interp_alloc(gsl_interp_cspline, n), gsl_interp_free);
+        gsl_interp_init(elastic_.get(), elastic_P_.data(), elastic_alpha_.data(), n);
+    }
+
+    // The bounds the issue and the physics ask for: a clear error, before anything runs.
+    void check() const {
+        const auto fail = [](const std::string& why) { throw InputError("porosity: " + why); };
+        if (!(q_.alpha_0 >= 1.0 && std::isfinite(q_.alpha_0))) fail("alpha_0 must be >= 1 (alpha_0 = " + show(q_.alpha_0) + ")");
+        if (!(q_.P_e >= 0.0 && q_.P_s > q_.P_e && std::isfinite(q_.P_s))) {
+            fail("the crush curve needs 0 <= P_e < P_s (P_e = " + show(q_.P_e) + " Pa, P_s = " + show(q_.P_s) + " Pa)");
+        }
+        if (!(q_.c_solid > 0.0 && q_.c_elastic > 0.0 && q_.c_elastic <= q_.c_solid)) {
+            fail("the speeds need 0 < c_e <= c_s (c_e = " + show(q_.c_elastic) + " m/s, c_s = " + show(q_.c_solid) +
+                 " m/s): pores make a solid softer, not stiffer");
+        }
+        if (!(q_.rho_solid > 0.0)) fail("the matrix density must be > 0");
+        if (q_.form == CrushForm::steep) {
+            if (!(q_.P_t >= q_.P_e && q_.P_t <= q_.P_s)) fail("the steep curve needs P_e <= P_t <= P_s");
+            if (!(q_.alpha_E > q_.alpha_t && q_.alpha_t >= 1.0)) fail("the steep curve needs a_E > a_t >= 1");
+            if (!(q_.n1 >= 1.0 && q_.n2 >= 1.0)) fail("the steep curve needs n1, n2 >= 1");
+        }
+    }
+
+    PorosityParameters q_;
+    double alpha_e_ = 1.0;
+    std::vector<double> elastic_P_, elastic_alpha_;  // the table of (P2)
+    std::shared_ptr<gsl_interp> elastic_;            // its spline (shared by copies: it does not change)
+};
+
+
+// (P4): dalpha/dt of one particle (<= 0: pores only close).
+inline double distention_rate(double alpha, double slope, double P, double rho, double dPs_drho_s,
+                              double dPs_du, double drho_dt, double du_dt) {
+    if (slope == 0.0) return 0.0;
+    const double rate = slope * (alpha * dPs_drho_s * drho_dt + dPs_du * du_dt) /
+                        (alpha + slope * (P - rho * dPs_drho_s));
+    return std::min(rate, 0.0);
+}
+
+// (P5): the sound speed of the porous solid from the matrix speed.
+inline double porous_sound_speed(const CrushCurve& curve, double alpha, double c_matrix) {
+    return curve.speed_ratio(alpha) * c_matrix;
+}
+
+// (P7) for every particle (eos_of(i) as below), after each integrator stage.
+template <class Particles, class EosOf>
+void return_to_crush_curves(Particles& p, EosOf&& eos_of) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.distention[i] = eos_of(i).crushed_distention(p.rho[i], p.u[i], p.distention[i]);
+    }
+}
+
+// (P4) for every particle, after the other rates are complete (it needs drho/dt and du/dt),
+// and the last term of (P6) in strength scenes. eos_of(i) is particle i's Porous EOS.
+template <class Particles, class EosOf>
+void distention_rates(Particles& p, EosOf&& eos_of) {
+    const bool solid = !p.S.empty();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double alpha = p.distention[i];
+        const double rate = eos_of(i).distention_rate(p.rho[i], p.u[i], alpha, p.P[i], p.drho_dt[i], p.du_dt[i]);
+        p.ddistention_dt[i] = rate;
+        if (solid && rate != 0.0) p.dS_dt[i] -= (rate / alpha) * p.S[i];
+    }
+}
+
+// The EOS of a porous material: the matrix EOS (any type with evaluate() and state(), eos.hpp)
+// and its crush curve. A solid of the same matrix (a projectile among porous targets) is
+// Porous(matrix) without a curve: its distention stays 1. A porosity scene names it as its
+// Eos (or Materials<Porous<...>>); evaluate() then takes the particle's distention.
+template <class Matrix>
+class Porous {
+public:
+    static constexpr const char* name = "p_alpha";
+    Porous(Matrix matrix, const PorosityParameters& q) : matrix_(std::move(matrix)), crush_(q), porous_(true) {}
+    explicit Porous(Matrix matrix) : matrix_(std::move(matrix)) {}
+    const Matrix& matrix() const { return matrix_; }
+    const CrushCurve& crush() const { return crush_; }
+    bool porous() const { return porous_; }
+    double initial_distention() const { return porous_ ? crush_.parameters().alpha_0 : 1.0; }
+
+    // (P1) and (P5) at bulk density rho and distention alpha.
+    void evaluate(double rho, double u, double alpha, double& P, double& cs) const {
+        double P_s, c_matrix;
+        matrix_.evaluate(alpha * rho, u, P_s, c_matrix);
+        P = P_s / alpha;
+        cs = porous_ ? porous_sound_speed(crush_, alpha, c_matrix) : c_matrix;
+    }
+    // (P4) from the rates of rho and u, with the bulk pressure P the particle carries.
+    double distention_rate(double rho, double u, double alpha, double P, double drho_dt, double du_dt) const {
+        if (!porous_) return 0.0;
+        const double slope = crush_.slope(alpha, P);
+        if (slope == 0.0) return 0.0;
+        const auto s = matrix_.state(alpha * rho, u);
+        return shatter::distention_rate(alpha, slope, P, rho, s.dP_drho, s.dP_du, drho_dt, du_dt);
+    }
+
+    // (P7): the state on the crush curve. Where the step has left (rho, u, alpha) beyond
+    // the curve (alpha > alpha(P(alpha)): more pores than the pressure allows),
+    // alpha is returned to the curve at fixed rho and u, the largest alpha' <= alpha with
+    // alpha' = alpha(P(alpha')) (Brent), as a yield limit returns S to its surface.
+    // It removes the drift of (P4) and sets alpha = 1 wherever P >= P_s.
+    double crushed_distention(double rho, double u, double alpha) const {
+        if (!porous_ || !(alpha > 1.0)) return alpha;
+        const auto beyond = [&](double a) {
+            double P, cs;
+            evaluate(rho, u, a, P, cs);
+            return a - crush_.distention(P);
+        };
+        if (!(beyond(alpha) > 0.0)) return alpha;
+        if (beyond(1.0) >= 0.0) return 1.0;
+        return brent_root(beyond, 1.0, alpha, 1e-13, 0.0, "crush curve");
+    }
+
+private:
+    Matrix matrix_;
+    CrushCurve crush_;
+    bool porous_ = false;
+};
+
+}  // namespace shatter
