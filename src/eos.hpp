@@ -1,12 +1,15 @@
 // eos.hpp -- equations of state P(rho, u) and sound speeds c(rho, u).
 //
 // Interface of every EOS type (a scene names one: `using Eos = IdealGas;`; a scene of
-// several materials names Materials<Tillotson> of strength.hpp, whose evaluate() takes the
-// material index first):
+// several materials names Materials<Tillotson> of strength.hpp, each member's EOS used per
+// particle; a porous one Porous<Tillotson> of porosity.hpp, whose evaluate() also takes
+// the distention):
 //   double pressure(double rho, double u) const;       // [Pa]
 //   double sound_speed(double rho, double u) const;    // [m/s]
 //   void   evaluate(double rho, double u, double& P, double& cs) const;  // both at once
 //   static constexpr const char* name;
+//   State state(double rho, double u) const;           // {P, dP/drho, dP/du}: the matrix of
+//                                                      // a porous solid (Murnaghan, Tillotson)
 // Inputs: density rho [kg/m^3], specific internal energy u [J/kg].
 //
 // Murnaghan: P = K/n ((rho/rho0)^n - 1) (n = 1: linear), for the elastic tests.

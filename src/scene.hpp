@@ -34,8 +34,8 @@ struct Scene {
     // Brings D, D^(1/3), the active-flaw record and the flaw table.
     static constexpr bool damage = false;
     // Several materials (a target and a projectile): a per-particle material index, and
-    // the scene's Eos is a Materials<Eos> set (strength.hpp): each material's EOS and
-    // strength. Needs strength.
+    // the scene's Eos is a Materials<Eos> set (strength.hpp): each material's EOS,
+    // strength and (friction scenes) friction. Needs strength.
     static constexpr bool multi_material = false;
     // P-alpha porosity with a crush curve (porosity.hpp): the per-particle distention, and
     // the scene's Eos is Porous<Matrix> (or Materials<Porous<Matrix>>), a matrix EOS with
