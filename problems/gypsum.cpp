@@ -99,11 +99,6 @@ struct GypsumScene : GypsumVonMisesScene {
     static constexpr bool friction = true;
 };
 
-// The fragments at one time: m_l / M_t and their count.
-struct Breakup {
-    double t, largest, fragments;
-};
-
 template <class S>
 int gypsum(const Parameters& par) {
     const GypsumShot& shot = gypsum_shots[par.text("run") == "2" ? 1 : 0];
@@ -137,44 +132,24 @@ int gypsum(const Parameters& par) {
 
     // the target at the origin, at rest, alpha_0 and P = 0; the projectile moves along +x
     // towards its centre, one spacing short of contact
-    std::vector<Vec<3>> x = lattice_ball<3>(R, dx);
-    const std::size_t n_target = x.size();
-    const double dx_p = std::min(dx, 0.5 * r_p);
-    std::vector<Vec<3>> projectile = lattice_ball<3>(r_p, dx_p, 0.0, Vec<3>(-(R + r_p + dx), 0.0, 0.0));
-    x.insert(x.end(), projectile.begin(), projectile.end());
-    auto p = uniform_particles<S>(x, dx, rho_bulk, 0.0);
-    std::vector<int> body(p.size(), 0);  // the target's flaws; the projectile has none
-    std::vector<std::size_t> antipode;   // the target's particles within 2 dx of the antipode
+    auto [p, n_target, body] = impact_particles<S>(R, dx, rho_bulk, r_p, m_p, rho_p, Vec<3>(-(R + r_p + dx), 0.0, 0.0),
+                                                   Vec<3>(shot.v_impact, 0.0, 0.0));
+    std::vector<std::size_t> antipode;  // the target's particles within 2 dx of the antipode
     for (std::size_t i = 0; i < n_target; ++i) {
         p.distention[i] = alpha_0;
         if (p.x[i][0] > R - 2.0 * dx) antipode.push_back(i);
-    }
-    for (std::size_t i = n_target; i < p.size(); ++i) {
-        p.m[i] = m_p / static_cast<double>(projectile.size());
-        p.rho[i] = rho_p;
-        p.v[i] = Vec<3>(shot.v_impact, 0.0, 0.0);
-        p.material[i] = 1;
-        body[i] = -1;
     }
     const double M_t = rho_bulk * std::pow(dx, 3) * static_cast<double>(n_target);
     std::printf("gypsum: run %s: target %zu particles (%.4g kg, alpha_0 = %.4g, alpha_e = %.6g, G/alpha_0 = %.4g Pa), "
                 "projectile %zu particles (%.3g kg, r = %.3g mm) at %.4g m/s, dx = %.3g mm\n",
                 par.text("run").c_str(), n_target, M_t, alpha_0, alpha_e, G / alpha_0,
-                projectile.size(), m_p, r_p * 1e3, shot.v_impact, dx * 1e3);
+                p.size() - n_target, m_p, r_p * 1e3, shot.v_impact, dx * 1e3);
     assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "gypsum");
 
     // --- 3. run, with the fragments at every snapshot time -----------------------------------
     const double bond = par.real("bond") * dx;
-    std::vector<Breakup> history;
-    double next = opt.dt_out;
-    const auto observe = [&](double t, const Particles<S>& q) {
-        if (t < next * (1.0 - 1e-9)) return;
-        next += opt.dt_out;
-        const auto pieces = find_fragments(q, bond, Box<3>());
-        history.push_back({t, largest_fragment_fraction(pieces, M_t), static_cast<double>(pieces.size())});
-        std::printf("gypsum: t = %.3g us: largest fragment %.4f M_t, %zu fragments\n", t * 1e6,
-                    history.back().largest, pieces.size());
-    };
+    FragmentHistory<S> history("gypsum", opt.dt_out, bond, M_t);
+    const auto observe = [&](double t, const Particles<S>& q) { history.observe(t, q); };
     const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
 
     // --- 4. against the experiment -------------------------------------------------------------
@@ -183,9 +158,7 @@ int gypsum(const Parameters& par) {
                          "gypsum run " + par.text("run") + " fragments at t = " + show(opt.t_end) + " s (bond " +
                              show(par.real("bond")) + " dx, particles with D < 1); experiment m_l/M_t = " +
                              show(shot.largest));
-    std::string rows = "# gypsum: the largest fragment against time\n" + column_legend({"t [s]", "m_l/M_t", "fragments"});
-    for (const Breakup& h : history) rows += show(h.t) + " " + show(h.largest) + " " + show(h.fragments) + "\n";
-    write_file_atomically(opt.out + "/largest.dat", rows);
+    history.write(opt.out + "/largest.dat");
     double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0;
     for (std::size_t i : antipode) cap_mass += p.m[i];
     // particles are reordered during the run: find the cap by id
@@ -204,7 +177,7 @@ int gypsum(const Parameters& par) {
         {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", damaged / M_t},
         {"crushed_fraction", crushed / M_t},
         {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
-    if (history.size() >= 2) results.push_back({"largest_fraction_half_time", history[history.size() / 2 - 1].largest});
+    if (history.has_half_time()) results.push_back({"largest_fraction_half_time", history.largest_at_half_time()});
     print_result(opt, stats, results,
                  {{"run", par.text("run")}, {"resolution", std::to_string(par.integer("resolution"))},
                   {"strength", par.text("strength")}});

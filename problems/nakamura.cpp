@@ -81,11 +81,6 @@ struct NakamuraScene : IntactScene {
     static constexpr bool damage = true;
 };
 
-// The fragments of the target and projectile at one time: m_l / M_t and their count.
-struct Breakup {
-    double t, largest, fragments;
-};
-
 template <class S>
 int nakamura(const Parameters& par) {
     // the published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3)
@@ -104,43 +99,22 @@ int nakamura(const Parameters& par) {
     opt.damage = read_damage_parameters(par);
 
     // target at the origin; the projectile moves along +x, its path b = R sin(angle) above
-    // the target's centre, starting one spacing short of contact
-    std::vector<Vec<3>> x = lattice_ball<3>(R, dx);
-    const std::size_t n_target = x.size();
+    // the target's centre, starting one spacing short of contact; 0.2 g at its rho0
     const double b = R * std::sin(angle), reach = R + r_p + dx;
     const Vec<3> start(-std::sqrt(reach * reach - b * b), b, 0.0);
-    // the projectile on a lattice of its own, at least two spacings to its radius
-    const double dx_p = std::min(dx, 0.5 * r_p);
-    std::vector<Vec<3>> projectile = lattice_ball<3>(r_p, dx_p, 0.0, start);
-    x.insert(x.end(), projectile.begin(), projectile.end());
-    auto p = uniform_particles<S>(x, dx, rho0, 0.0);
-    std::vector<int> body(p.size(), 0);  // the target's flaws; the projectile has none
-    for (std::size_t i = n_target; i < p.size(); ++i) {  // 0.2 g between them, at its rho0
-        p.m[i] = m_p / static_cast<double>(projectile.size());
-        p.rho[i] = rho_p;
-        p.v[i] = Vec<3>(v, 0.0, 0.0);
-        p.material[i] = 1;
-        body[i] = -1;
-    }
+    auto [p, n_target, body] = impact_particles<S>(R, dx, rho0, r_p, m_p, rho_p, start, Vec<3>(v, 0.0, 0.0));
+    const std::size_t n_projectile = p.size() - n_target;
     const double M_t = rho0 * std::pow(dx, 3) * static_cast<double>(n_target);
     std::printf("nakamura: target %zu particles (%.4g kg), projectile %zu particles (%.3g kg, r = %.3g mm), "
-                "dx = %.3g mm\n", n_target, M_t, projectile.size(), m_p, r_p * 1e3, dx * 1e3);
+                "dx = %.3g mm\n", n_target, M_t, n_projectile, m_p, r_p * 1e3, dx * 1e3);
     if constexpr (S::damage) {
         assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "nakamura");
     }
 
     // --- 3. run, with the fragments at every snapshot time ----------------------------------
     const double bond = par.real("bond") * dx;
-    std::vector<Breakup> history;
-    double next = opt.dt_out;
-    const auto observe = [&](double t, const Particles<S>& q) {
-        if (t < next * (1.0 - 1e-9)) return;
-        next += opt.dt_out;
-        const auto pieces = find_fragments(q, bond, Box<3>());
-        history.push_back({t, largest_fragment_fraction(pieces, M_t), static_cast<double>(pieces.size())});
-        std::printf("nakamura: t = %.3g us: largest fragment %.4f M_t, %zu fragments\n", t * 1e6,
-                    history.back().largest, pieces.size());
-    };
+    FragmentHistory<S> history("nakamura", opt.dt_out, bond, M_t);
+    const auto observe = [&](double t, const Particles<S>& q) { history.observe(t, q); };
     const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
 
     // --- 4. the fragments at t_end -----------------------------------------------------------
@@ -148,10 +122,7 @@ int nakamura(const Parameters& par) {
     write_fragment_table(opt.out + "/fragments.dat", pieces, M_t,
                          "nakamura fragments at t = " + show(opt.t_end) + " s (bond " + show(par.real("bond")) +
                              " dx, particles with D < 1)");
-    std::string rows = "# nakamura: the largest fragment against time\n" +
-                       column_legend({"t [s]", "m_l/M_t", "fragments"});
-    for (const Breakup& h : history) rows += show(h.t) + " " + show(h.largest) + " " + show(h.fragments) + "\n";
-    write_file_atomically(opt.out + "/largest.dat", rows);
+    history.write(opt.out + "/largest.dat");
     double damaged = 0.0;
     if constexpr (S::damage) {
         for (std::size_t i = 0; i < n_target; ++i) damaged += p.damage[i] >= 1.0 ? p.m[i] : 0.0;
@@ -164,7 +135,7 @@ int nakamura(const Parameters& par) {
         {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic},
         {"momentum_drift", (stats.final.momentum - stats.initial.momentum).norm() / stats.initial.momentum.norm()}};
     // its convergence with the end time: the largest fragment at half of t_end
-    if (history.size() >= 2) results.push_back({"largest_fraction_half_time", history[history.size() / 2 - 1].largest});
+    if (history.has_half_time()) results.push_back({"largest_fraction_half_time", history.largest_at_half_time()});
     print_result(opt, stats, results,
                  {{"resolution", std::to_string(par.integer("resolution"))}, {"fracture", par.text("fracture")}});
     return 0;

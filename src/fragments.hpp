@@ -10,11 +10,13 @@
 // only (the variant used once the debris has flown apart).
 // Per fragment: mass m, centre of mass, velocity of the centre of mass, particle count.
 // Distribution: N(>= m), the number of fragments of mass m or more, against m / M_target;
-// the largest fragment m_l / M_t.
+// the largest fragment m_l / M_t; FragmentHistory: m_l / M_t and the count during a run.
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "diagnostics.hpp"
@@ -90,5 +92,42 @@ void write_fragment_table(const std::string& path, const std::vector<Fragment<D>
     }
     file.commit();
 }
+
+// The largest fragment and the fragment count at every dt_out of a run: a step observer
+// (simulation.hpp StepObserver) that prints each entry, and the table largest.dat.
+template <class Scene>
+class FragmentHistory {
+public:
+    struct Entry {
+        double t, largest, fragments;
+    };
+    FragmentHistory(std::string problem, double dt_out, double bond, double target_mass)
+        : problem_(std::move(problem)), dt_out_(dt_out), next_(dt_out), bond_(bond), target_mass_(target_mass) {}
+
+    void observe(double t, const Particles<Scene>& q) {
+        if (t < next_ * (1.0 - 1e-9)) return;
+        next_ += dt_out_;
+        const auto pieces = find_fragments(q, bond_, Box<Scene::dim>());
+        entries_.push_back({t, largest_fragment_fraction(pieces, target_mass_), static_cast<double>(pieces.size())});
+        std::printf("%s: t = %.3g us: largest fragment %.4f M_t, %zu fragments\n", problem_.c_str(), t * 1e6,
+                    entries_.back().largest, pieces.size());
+    }
+    const std::vector<Entry>& entries() const { return entries_; }
+    // m_l / M_t at half the run (its convergence with the end time), if there are two entries
+    bool has_half_time() const { return entries_.size() >= 2; }
+    double largest_at_half_time() const { return entries_[entries_.size() / 2 - 1].largest; }
+
+    void write(const std::string& path) const {
+        std::string rows = "# " + problem_ + ": the largest fragment against time\n" +
+                           column_legend({"t [s]", "m_l/M_t", "fragments"});
+        for (const Entry& e : entries_) rows += show(e.t) + " " + show(e.largest) + " " + show(e.fragments) + "\n";
+        write_file_atomically(path, rows);
+    }
+
+private:
+    std::string problem_;
+    double dt_out_, next_, bond_, target_mass_;
+    std::vector<Entry> entries_;
+};
 
 }  // namespace shatter

@@ -13,6 +13,7 @@
 
 #include <gsl/gsl_rng.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -88,6 +89,38 @@ Particles<Scene> uniform_particles(const std::vector<Vec<Scene::dim>>& x, double
         p.u[i] = u;
     }
     return p;
+}
+
+// A target and a projectile, both lattice balls: the target of radius R and spacing dx at
+// the origin, at rest, density rho (flaw body 0); the projectile of radius r_p on a lattice
+// of spacing min(dx, r_p/2) (at least two spacings to its radius) centred at `start`, its
+// particles sharing the mass m_p at density rho_p, moving at v (flaw body -1: no flaws;
+// material 1 in a scene of several). The projectile's particles follow the target's.
+template <class Scene>
+struct ImpactSetup {
+    Particles<Scene> p;
+    std::size_t n_target = 0;
+    std::vector<int> body;  // for damage.hpp assign_weibull_flaws
+};
+
+template <class Scene>
+ImpactSetup<Scene> impact_particles(double R, double dx, double rho, double r_p, double m_p, double rho_p,
+                                    const Vec<Scene::dim>& start, const Vec<Scene::dim>& v) {
+    ImpactSetup<Scene> s;
+    std::vector<Vec<Scene::dim>> x = lattice_ball<Scene::dim>(R, dx);
+    s.n_target = x.size();
+    const std::vector<Vec<Scene::dim>> projectile = lattice_ball<Scene::dim>(r_p, std::min(dx, 0.5 * r_p), 0.0, start);
+    x.insert(x.end(), projectile.begin(), projectile.end());
+    s.p = uniform_particles<Scene>(x, dx, rho, 0.0);
+    s.body.assign(s.p.size(), 0);
+    for (std::size_t i = s.n_target; i < s.p.size(); ++i) {
+        s.p.m[i] = m_p / static_cast<double>(projectile.size());
+        s.p.rho[i] = rho_p;
+        s.p.v[i] = v;
+        if constexpr (Scene::multi_material) s.p.material[i] = 1;
+        s.body[i] = -1;
+    }
+    return s;
 }
 
 // The box [lo, hi]^D, periodic on every axis.
