@@ -6,7 +6,7 @@ if (!exists("dir")) dir = 'output/compaction'
 if (!exists("png")) png = 'plots/compaction.png'
 set terminal pngcairo size 1500,480 font ",11"
 set output png
-set multiplot layout 1,3 title "Planar compaction (P-alpha, quadratic crush curve): SPH (points) and the exact precursor + compaction wave (lines)"
+set multiplot layout 1,3 title "Planar compaction (P-alpha): SPH (points) and the exact precursor + compaction wave (lines)"
 set xlabel "x [mm]"
 set key top left
 set ylabel "P [GPa]"

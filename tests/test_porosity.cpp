@@ -139,6 +139,35 @@ TEST(Porosity, ParticleFollowsTheCurveAndKeepsItsCompaction) {
     EXPECT_NEAR(alpha, curve.distention(P), 1e-9);
 }
 
+// (P4) against the curve itself: from a state on the plastic branch, advance rho and u by
+// their rates over a short dt, return the state to the curve (P7): the change of alpha
+// over dt is the rate (P4) predicts (the energy term included: a hot matrix is stiffer).
+// And (P5): the sound speed is H(alpha) times the matrix's.
+TEST(Porosity, DistentionRateFollowsTheCurve) {
+    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    for (double P_target : {1.5e8, 4e8}) {
+        const double alpha = eos.crush().plastic_distention(P_target), u = 2e5;
+        const double rho = brent_root([&](double r) {
+            double P, cs;
+            eos.evaluate(r, u, alpha, P, cs);
+            return P - P_target;
+        }, 1000.0, 2700.0, 0.0, 1e-15, "test density");
+        for (const auto& [drho_dt, du_dt] : {std::pair{1e6, 0.0}, std::pair{1e6, 1e10}, std::pair{0.0, 1e10}}) {
+            const double rate = eos.distention_rate(rho, u, alpha, P_target, drho_dt, du_dt);
+            const double dt = 1e-9;
+            const double moved = eos.crushed_distention(rho + dt * drho_dt, u + dt * du_dt, alpha);
+            EXPECT_LT(rate, 0.0);
+            EXPECT_NEAR(rate / ((moved - alpha) / dt), 1.0, 1e-4) << "P = " << P_target << " du/dt = " << du_dt;
+        }
+        double P, cs, P_m, c_m;
+        eos.evaluate(rho, u, alpha, P, cs);
+        eos.matrix().evaluate(alpha * rho, u, P_m, c_m);
+        EXPECT_NEAR(P, P_m / alpha, 1e-9 * P);
+        EXPECT_NEAR(cs, eos.crush().speed_ratio(alpha) * c_m, 1e-12 * cs);
+        EXPECT_LT(cs, c_m);
+    }
+}
+
 namespace {
 template <int D>
 struct PorousGas : Scene<D, Porous<Tillotson>> {
