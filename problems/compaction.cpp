@@ -17,6 +17,8 @@
 //           ends.
 // Exact:    compaction_waves() (src/hugoniot.hpp), printed: U_e, P_e (its plateau), U_c, and
 //           rho_1, P_1, alpha_1 behind the compaction wave.
+// One wave: a piston fast enough for the compaction wave to overtake the precursor drives it
+//           alone (`waves=1` in the result; U_e is then its speed, P_e_err is not measured).
 // Measured: the fronts (the largest |x| where P > P_e/2: the precursor; where alpha falls
 //           below (alpha_e + alpha_1)/2: the compaction wave) give U = |x|/t + u_p; the
 //           medians of rho, P, alpha between 0.2 and 0.8 of the compacted zone, and of P
@@ -103,7 +105,8 @@ int main(int argc, char** argv) {
 
         // --- 4. compare with the two-wave solution ---------------------------------------
         const double t = opt.t_end, x_c = (exact.U_1 - u_p) * t, x_e = (exact.U_e - u_p) * t;
-        const double alpha_mid = 0.5 * (exact.alpha_e + exact.alpha_1), P_e = par.real("P_e");
+        const double alpha_0 = par.real("alpha_0"), P_e = par.real("P_e");
+        const double alpha_mid = 0.5 * ((exact.waves == 2 ? exact.alpha_e : alpha_0) + exact.alpha_1);
         double front_e = 0.0, front_c = 0.0;
         std::vector<double> rho, P, alpha, u, P_precursor;
         AtomicFile profile(opt.out + "/profile.dat");
@@ -125,7 +128,6 @@ int main(int argc, char** argv) {
         AtomicFile table(opt.out + "/exact.dat");
         table.stream() << "# exact two-wave solution at t = " << t << " s (x >= 0)\n"
                        << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]"});
-        const double alpha_0 = par.real("alpha_0");
         const std::vector<std::vector<double>> rows = {
             {0.0, 0.0, exact.rho_1, exact.P_1, exact.alpha_1}, {x_c, 0.0, exact.rho_1, exact.P_1, exact.alpha_1},
             {x_c, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e}, {x_e, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e},
@@ -138,8 +140,8 @@ int main(int argc, char** argv) {
                       {"U_c", U_c}, {"U_c_exact", exact.U_1}, {"U_c_err", U_c / exact.U_1 - 1.0},
                       {"rho_err", median(rho) / exact.rho_1 - 1.0}, {"P_err", median(P) / exact.P_1 - 1.0},
                       {"u_err", median(u) / exact.u_1 - 1.0}, {"alpha_err", median(alpha) / exact.alpha_1 - 1.0},
-                      {"P_e_err", median(P_precursor) / P_e - 1.0},
+                      {"P_e_err", exact.waves == 2 ? median(P_precursor) / P_e - 1.0 : 0.0},
                       {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.total()}},
-                     {{"crush_curve", par.text("crush_curve")}});
+                     {{"crush_curve", par.text("crush_curve")}, {"waves", std::to_string(exact.waves)}});
     });
 }

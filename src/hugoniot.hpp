@@ -27,8 +27,9 @@
 //       U_1 = v_e + (P_1 - P_e) / (rho_e (u_p - v_e)),  rho_1 = rho_e (U_1 - v_e)/(U_1 - u_p),
 //       u_1 = u_e + (P_1 + P_e)/2 (1/rho_e - 1/rho_1)
 //     and P_1 is the root of P_s(alpha_1 rho_1, u_1)/alpha_1 = P_1 (Brent).
-// Speeds are in the frame of the material at rest. Two waves exist while U_1 < U_e (and
-// u_p > v_e); otherwise the input is refused.
+// Speeds are in the frame of the material at rest. Two waves exist while U_1 < U_e; a faster
+// piston drives one compaction wave from the state at rest (the same jump conditions with
+// P_e = 0). u_p <= v_e (no compaction wave) is refused.
 
 #include <algorithm>
 #include <cmath>
@@ -83,9 +84,42 @@ struct CompactionWaves {
     double rho_e, u_e, v_e, U_e;       // behind the precursor, and its speed [SI]
     double alpha_e;
     double rho_1, u_1, P_1, alpha_1, U_1;  // behind the compaction wave, and its speed
+    int waves = 2;                     // 1: overdriven, the compaction wave runs alone
 };
 
-// The two-wave solution above; eos is Porous<Matrix> (porosity.hpp).
+// The compaction wave into the upstream state (rho_a, u_a, P_a, v_a): P_1, rho_1, u_1, U_1,
+// alpha_1 of w.
+template <class PorousEos>
+void compaction_wave(const PorousEos& eos, double u_p, double rho_a, double u_a, double P_a, double v_a,
+                     CompactionWaves& w) {
+    const CrushCurve& curve = eos.crush();
+    const auto behind = [&](double P_1, double& rho_1, double& u_1, double& U_1) {
+        U_1 = v_a + (P_1 - P_a) / (rho_a * (u_p - v_a));
+        rho_1 = rho_a * (U_1 - v_a) / (U_1 - u_p);
+        u_1 = u_a + 0.5 * (P_1 + P_a) * (1.0 / rho_a - 1.0 / rho_1);
+    };
+    const auto residual = [&](double P_1) {
+        double rho_1, u_1, U_1;
+        behind(P_1, rho_1, u_1, U_1);
+        const double alpha_1 = curve.plastic_distention(P_1);
+        return eos.matrix().pressure(alpha_1 * rho_1, u_1) / alpha_1 - P_1;
+    };
+    // U_1 > u_p needs P_1 > P_a + rho_a (u_p - v_a)^2; there rho_1 -> infinity (residual > 0).
+    // For a large P_1 the wave is fast, rho_1 -> rho_a and the matrix is in tension (< 0).
+    const double lo = (P_a + rho_a * (u_p - v_a) * (u_p - v_a)) * (1.0 + 1e-9);
+    double hi = 2.0 * lo;
+    while (residual(hi) > 0.0 && hi < 1e15) hi *= 2.0;
+    if (!(residual(lo) > 0.0 && residual(hi) <= 0.0)) {
+        throw InputError("compaction: no compaction wave at u_p = " + show(u_p) + " m/s");
+    }
+    w.P_1 = brent_root(residual, lo, hi, 0.0, 1e-13, "compaction wave");
+    behind(w.P_1, w.rho_1, w.u_1, w.U_1);
+    w.alpha_1 = curve.plastic_distention(w.P_1);
+}
+
+// The two-wave solution above (one wave if the compaction wave would overtake the
+// precursor: then U_e = U_1 and the "precursor" state is the compacted one); eos is
+// Porous<Matrix> (porosity.hpp).
 template <class PorousEos>
 CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
     const CrushCurve& curve = eos.crush();
@@ -105,30 +139,11 @@ CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
     w.U_e = std::sqrt(q.P_e * w.rho_e / (w.rho0 * (w.rho_e - w.rho0)));
     w.v_e = q.P_e / (w.rho0 * w.U_e);
     if (!(u_p > w.v_e)) throw InputError("compaction: the piston speed must exceed the precursor's particle speed " + show(w.v_e) + " m/s");
-    const auto behind = [&](double P_1, double& rho_1, double& u_1, double& U_1) {
-        U_1 = w.v_e + (P_1 - q.P_e) / (w.rho_e * (u_p - w.v_e));
-        rho_1 = w.rho_e * (U_1 - w.v_e) / (U_1 - u_p);
-        u_1 = w.u_e + 0.5 * (P_1 + q.P_e) * (1.0 / w.rho_e - 1.0 / rho_1);
-    };
-    const auto compaction = [&](double P_1) {
-        double rho_1, u_1, U_1;
-        behind(P_1, rho_1, u_1, U_1);
-        return matrix_pressure(curve.plastic_distention(P_1), rho_1, u_1) - P_1;
-    };
-    // U_1 > u_p needs P_1 > P_e + rho_e (u_p - v_e)^2; there rho_1 -> infinity (residual > 0).
-    // For a large P_1 the wave is fast, rho_1 -> rho_e and the matrix is in tension (< 0).
-    const double lo = (q.P_e + w.rho_e * (u_p - w.v_e) * (u_p - w.v_e)) * (1.0 + 1e-9);
-    double hi = 2.0 * lo;
-    while (compaction(hi) > 0.0 && hi < 1e15) hi *= 2.0;
-    if (!(compaction(lo) > 0.0 && compaction(hi) <= 0.0)) {
-        throw InputError("compaction: no compaction wave behind the precursor at u_p = " + show(u_p) + " m/s");
-    }
-    w.P_1 = brent_root(compaction, lo, hi, 0.0, 1e-13, "compaction wave");
-    behind(w.P_1, w.rho_1, w.u_1, w.U_1);
-    w.alpha_1 = curve.plastic_distention(w.P_1);
-    if (!(w.U_1 < w.U_e)) {
-        throw InputError("compaction: the compaction wave (U = " + show(w.U_1) + " m/s) overtakes the precursor (" +
-                         show(w.U_e) + " m/s): one wave only, not this problem");
+    compaction_wave(eos, u_p, w.rho_e, w.u_e, q.P_e, w.v_e, w);
+    if (!(w.U_1 < w.U_e)) {  // overdriven: one wave from the state at rest
+        w.waves = 1;
+        compaction_wave(eos, u_p, w.rho0, 0.0, 0.0, 0.0, w);
+        w.U_e = w.U_1, w.rho_e = w.rho_1, w.u_e = w.u_1, w.v_e = u_p, w.alpha_e = w.alpha_1;
     }
     return w;
 }

@@ -94,7 +94,7 @@ echo "# the steep pumice curve (alpha_0 = 3) under strong pistons: the step must
 echo "# alpha_step 0.01 (default) and 0.001"
 for up in 1000 3000; do for da in 0.01 0.001; do
     line=$(./build/compaction 'material=pumice_Spheral(matrix)' alpha_0=3 crush_curve=steep P_e=1e6 P_t=6.8e7 P_s=2.13e8 alpha_E=4.64 alpha_t=1.9 n1=12 n2=3 c_s=3387 c_e=1700 u_piston=$up alpha_step=$da out=$out/run 2>&1 | tail -1)
-    echo "compaction steep u_piston=$up alpha_step=$da exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) U_c_err=$(echo "$line" | get U_c_err) rho_err=$(echo "$line" | get rho_err) energy_drift=$(echo "$line" | get energy_drift)"
+    echo "compaction steep u_piston=$up alpha_step=$da exit=${PIPESTATUS[0]} waves=$(echo "$line" | get waves) steps=$(echo "$line" | get steps) U_c_err=$(echo "$line" | get U_c_err) rho_err=$(echo "$line" | get rho_err) energy_drift=$(echo "$line" | get energy_drift)"
 done; done
 echo "# gypsum run 1 (resolution 10): Courant sweep"
 for c in 0.15 0.3 0.5; do
