@@ -102,13 +102,7 @@ porosity() {
         line=$(./build/gypsum run=$1 resolution=$2 strength=$3 out=$out/gypsum$1-$2-$3 | grep '^result:')
         echo "gypsum $1 $2 $3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done
-    gnuplot -e "
-set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_gypsum.png';
-set logscale xy; set grid; set xlabel 'm / M_t'; set ylabel 'N(>= m)'; set xrange [1e-4:1];
-set title 'Porous gypsum (Okamoto & Arakawa 2009): fragments at 60 us; arrows: the experiments largest';
-set arrow from 0.377,1 to 0.377,3 lc rgb '#1f77b4' lw 2; set arrow from 0.281,1 to 0.281,3 lc rgb '#d62728' lw 2;
-plot for [c in '1-15 1-20'] '$out/gypsum'.c.'-collins/fragments.dat' u 2:1 w steps lw 2 lc rgb '#1f77b4' t 'run '.c, \
-     for [c in '2-15 2-20'] '$out/gypsum'.c.'-collins/fragments.dat' u 2:1 w steps lw 2 lc rgb '#d62728' t 'run '.c"
+    gnuplot -e "dir='$out'" plots/bench_gypsum.gp
 }
 if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
 if [ "${1:-}" = fracture ]; then fracture; exit 0; fi
