@@ -12,7 +12,8 @@
 //              H(alpha) = 1 + (alpha - 1)(c_e - c_s) / (c_s (alpha_0 - 1))          (P2)
 //              which makes the bulk wave speed H c_s: c_e at alpha_0, c_s at alpha = 1
 //              (lecture note 08 sec. 8.3). alpha_e, the distention at P_e, follows from
-//              integrating (P2) from (0, alpha_0) (GSL ODE, once at set-up).
+//              integrating (P2) from (0, alpha_0) (GSL ODE, once at set-up, tabulated
+//              at 65 pressures and read through a GSL cubic spline).
 //   plastic    P_e <= P < P_s: alpha = 1 + (alpha_e - 1) f(P),  f(P_e) = 1, f(P_s) = 0  (P3)
 //              quadratic (JBM08):  f = ((P_s - P) / (P_s - P_e))^2
 //              steep (Jutzi et al. 2009, pumice; miluphcuda crushcurve_style 1):
@@ -20,7 +21,7 @@
 //                     + (a_t - 1) ((P_s - P)/(P_s - P_e))^n2] / (a_E - 1)
 //                with a_E, a_t, P_t, n1, n2 the fit's shape parameters
 //   solid      P >= P_s: alpha = 1.
-// Evolution (JBM08 eq. 13; derived in lecture note 08 sec. 8.2): with alpha = alpha(P) while
+// Evolution (JBM08; derived in lecture note 08 sec. 8.3): with alpha = alpha(P) while
 // the pores are being crushed, dP/dt from (P1) and dalpha/dt = (dalpha/dP) dP/dt give
 //   dalpha/dt = dalpha/dP (alpha dP_s/drho_s drho/dt + dP_s/du du/dt)
 //               / (alpha + dalpha/dP (P - rho dP_s/drho_s))                         (P4)
@@ -30,7 +31,7 @@
 //   now at a lower one: it keeps its pores, so alpha is the curve's value at the largest
 //   pressure reached, and pressure cycles do not ratchet it down). Pores never re-open:
 //   dalpha/dt <= 0, and 1 <= alpha <= alpha_0 after every integrator stage.
-// Sound speed (the peers' interpolation, JBM08 eq. 16):  c = H(alpha) c_matrix(rho_s, u) (P5)
+// Sound speed (the peers' interpolation):  c = H(alpha) c_matrix(rho_s, u)              (P5)
 //   which is c_e for the uncrushed solid and the matrix speed when fully compacted: the
 //   Courant step then uses at least the elastic speed.
 // Deviatoric stress of a porous solid (strength scenes): S = S_s / alpha, the matrix
