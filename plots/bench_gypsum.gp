@@ -10,7 +10,7 @@ set xlabel "m / M_t"
 set ylabel "N(>= m)"
 set xrange [1e-4:1]
 set yrange [0.8:*]
-set title "Porous gypsum: fragments at 60 us (D < 1); arrows: the largest in the experiments"
+set title "Porous gypsum: fragments at t_end (D < 1); arrows: the largest in the experiments"
 set arrow from 0.377,1 to 0.377,3 lc rgb "#1f77b4" lw 2
 set arrow from 0.281,1 to 0.281,3 lc rgb "#d62728" lw 2
 plot dir.'/gypsum1-15-collins/fragments.dat' u 2:1 w steps lw 2 lc rgb "#1f77b4" t "run 1, R/dx = 15", \

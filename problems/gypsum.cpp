@@ -7,7 +7,8 @@
 // What it shows: a porous body breaking: the impact crushes pores under the projectile, the
 // compressive wave weakens fast in the crushable solid, and the tensile waves reflected at
 // the free surface crack the sphere into a few large pieces.
-// Run:      make gypsum                      (run 1, dx = R/15: ~14,000 particles, a few minutes)
+// Run:      make gypsum                      (run 1, dx = R/15: ~14,000 particles, ~80 s, to 50 us:
+//                                             m_l has settled by then, within 1% of its 60 us value)
 //           make gypsum ARGS='run=2'          (the seed's prediction with the k fitted on run 1)
 //           make gypsum ARGS='strength=von_mises'   (von Mises at Y = Y_M, the seed's comparison)
 // Set-up:   tests/reference/00_seed_jutzi2015.dat (A): run 1: M_t = 12.1 g, D_t = 28.8 mm; run 2:
@@ -84,7 +85,7 @@ Parameters gypsum_parameters() {
     par.add_real("Y_projectile", 1e7, "Pa", "projectile: von Mises yield stress sqrt(3 J2) as published", between(0.0, 1e11));
     par.add_real("u_melt_projectile", 2e6, "J/kg", "projectile: melt energy", between(1e3, 1e9));
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
-    add_run_parameters(par, {.t_end = 6e-5, .dt_out = 5e-6, .out = "output/gypsum", .gradient = "corrected"});
+    add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = "output/gypsum", .gradient = "corrected"});
     return par;
 }
 
