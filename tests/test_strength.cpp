@@ -220,3 +220,21 @@ TEST(Strength, EachMaterialHasItsEosAndStrength) {
     EXPECT_NEAR(std::sqrt(second_invariant(p.S[0])), 2e9, 1e-3);
     EXPECT_NEAR(std::sqrt(second_invariant(p.S[1])), 5e6, 1e-6);
 }
+
+// ... and, in a friction scene, its own cohesion and friction (particle_friction).
+TEST(Strength, EachMaterialHasItsFriction) {
+    const FrictionParameters rock{.cohesion = 2.5e6, .Y_M = 3.5e9, .mu_i = 1.5, .mu_d = 0.55};
+    const FrictionParameters nylon{.cohesion = 5.8e6};
+    const Materials<Tillotson> materials({{"rock", Tillotson(tillotson_material("basalt")), {2.27e10, 2e9, 1e300, {}}, rock},
+                                          {"nylon", Tillotson(tillotson_material("lucite")), {7.3e7, 5e6, 1e300, {}}, nylon}});
+    Particles<TwoMaterialScene> p;
+    p.resize(2);
+    p.material[1] = 1;
+    for (int i = 0; i < 2; ++i) {
+        const FrictionParameters& f = particle_friction(p, i, materials, FrictionParameters{});
+        EXPECT_EQ(f.cohesion, materials.friction(i).cohesion) << "material " << i;
+        EXPECT_EQ(f.mu_i, materials.friction(i).mu_i) << "material " << i;
+    }
+    // the projectile's Collins with mu_i = 0 is von Mises at its cohesion, at any pressure
+    EXPECT_DOUBLE_EQ(intact_yield_strength(nylon, 1e9, 0.0, 1e300), 5.8e6);
+}
