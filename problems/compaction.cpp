@@ -18,7 +18,8 @@
 // Exact:    compaction_waves() (src/hugoniot.hpp), printed: U_e, P_e (its plateau), U_c, and
 //           rho_1, P_1, alpha_1 behind the compaction wave.
 // One wave: a piston fast enough for the compaction wave to overtake the precursor drives it
-//           alone (`waves=1` in the result; U_e is then its speed, P_e_err is not measured).
+//           alone (`waves=1` in the result; U_e is then its speed, its front where P > P_1/2,
+//           and P_e_err is not measured).
 // Measured: the fronts (the largest |x| where P > P_e/2: the precursor; where alpha falls
 //           below (alpha_e + alpha_1)/2: the compaction wave) give U = |x|/t + u_p; the
 //           medians of rho, P, alpha between 0.2 and 0.8 of the compacted zone, and of P
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
                          << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]", "u [J/kg]"});
         for (std::size_t i = 0; i < p.size(); ++i) {
             const double x = std::abs(p.x[i][0]);
-            if (p.P[i] > 0.5 * P_e) front_e = std::max(front_e, x);
+            if (p.P[i] > 0.5 * (exact.waves == 2 ? P_e : exact.P_1)) front_e = std::max(front_e, x);
             if (p.distention[i] < alpha_mid) front_c = std::max(front_c, x);
             if (x > 0.2 * x_c && x < 0.8 * x_c) {
                 rho.push_back(p.rho[i]), P.push_back(p.P[i]), alpha.push_back(p.distention[i]), u.push_back(p.u[i]);

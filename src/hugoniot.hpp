@@ -130,11 +130,22 @@ CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
     const auto matrix_pressure = [&](double alpha, double rho, double u) {
         return eos.matrix().pressure(alpha * rho, u) / alpha;
     };
+    if (!(q.P_e > 0.0)) {  // no elastic branch: one compaction wave from the state at rest
+        w.waves = 1;
+        compaction_wave(eos, u_p, w.rho0, 0.0, 0.0, 0.0, w);
+        w.U_e = w.U_1, w.rho_e = w.rho_1, w.u_e = w.u_1, w.v_e = u_p, w.alpha_e = w.alpha_1;
+        return w;
+    }
     const auto precursor = [&](double rho_e) {
         const double u_e = 0.5 * q.P_e * (1.0 / w.rho0 - 1.0 / rho_e);
         return matrix_pressure(w.alpha_e, rho_e, u_e) - q.P_e;
     };
-    w.rho_e = brent_root(precursor, w.rho0 * (1.0 + 1e-12), w.rho0 * 1.2, 0.0, 1e-14, "compaction precursor");
+    double rho_hi = 1.2 * w.rho0;
+    while (precursor(rho_hi) < 0.0 && rho_hi < 100.0 * w.rho0) rho_hi *= 1.5;
+    if (!(precursor(w.rho0 * (1.0 + 1e-12)) < 0.0 && precursor(rho_hi) >= 0.0)) {
+        throw InputError("compaction: no elastic precursor reaches P_e = " + show(q.P_e) + " Pa in this matrix");
+    }
+    w.rho_e = brent_root(precursor, w.rho0 * (1.0 + 1e-12), rho_hi, 0.0, 1e-14, "compaction precursor");
     w.u_e = 0.5 * q.P_e * (1.0 / w.rho0 - 1.0 / w.rho_e);
     w.U_e = std::sqrt(q.P_e * w.rho_e / (w.rho0 * (w.rho_e - w.rho0)));
     w.v_e = q.P_e / (w.rho0 * w.U_e);

@@ -129,9 +129,10 @@ public:
     // The whole curve alpha(P) of a first loading from (0, alpha_0): (P2), from its table
     // (a cubic spline through the ODE's solution, GSL), then (P3).
     double distention(double P) const {
-        if (P <= 0.0 || elastic_P_.empty()) return P >= q_.P_s ? 1.0 : q_.alpha_0;
-        if (P < q_.P_e) return gsl_interp_eval(elastic_.get(), elastic_P_.data(), elastic_alpha_.data(), P, nullptr);
-        return plastic_distention(P);
+        if (!(q_.alpha_0 > 1.0)) return 1.0;
+        if (P >= q_.P_e) return plastic_distention(P);
+        if (P <= 0.0) return q_.alpha_0;
+        return gsl_interp_eval(elastic_.get(), elastic_P_.data(), elastic_alpha_.data(), P, nullptr);
     }
     // The slope of the curve at P: (P2) below P_e, (P3) above.
     double curve_slope(double P) const {
@@ -159,7 +160,9 @@ public:
         gsl_odeiv2_driver* driver =
             gsl_odeiv2_driver_alloc_y_new(&system, gsl_odeiv2_step_rkf45, 1e-3 * P, 1e-14, 1e-12);
         double pressure = 0.0, y[1] = {q_.alpha_0};
+        gsl_error_handler_t* handler = gsl_set_error_handler_off();  // a failure is a status here
         const int status = gsl_odeiv2_driver_apply(driver, &pressure, P, y);
+        gsl_set_error_handler(handler);
         gsl_odeiv2_driver_free(driver);
         if (status != GSL_SUCCESS) throw InputError("porosity: the elastic branch (P2) could not be integrated");
         return y[0];
@@ -169,6 +172,10 @@ private:
     // alpha on the elastic branch at 65 pressures in [0, P_e], in one pass of the ODE; alpha_e.
     void tabulate_elastic_branch() {
         if (!(q_.alpha_0 > 1.0)) return;
+        if (!(q_.P_e > 0.0)) {  // no elastic branch: crushing starts at once
+            alpha_e_ = q_.alpha_0;
+            return;
+        }
         const int n = 65;
         elastic_P_.resize(n), elastic_alpha_.resize(n);
         elastic_P_[0] = 0.0, elastic_alpha_[0] = q_.alpha_0;

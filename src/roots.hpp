@@ -1,6 +1,7 @@
 // roots.hpp -- a bracketed root of f(x) = 0 by GSL's Brent solver, for any callable f.
-// Used by the exact solutions (riemann.hpp, sedov.hpp). Throws if it does not converge
-// to |hi - lo| < abs_tol + rel_tol |x| within 300 iterations.
+// Used by the exact solutions (riemann.hpp, sedov.hpp, hugoniot.hpp) and the return to the
+// crush curve (porosity.hpp). Throws if f(lo) and f(hi) have the same sign, or if it does
+// not converge to |hi - lo| < abs_tol + rel_tol |x| within 300 iterations.
 #pragma once
 
 #include <gsl/gsl_errno.h>
@@ -16,6 +17,10 @@ double brent_root(F f, double lo, double hi, double abs_tol, double rel_tol, con
     gsl_function function;
     function.function = [](double x, void* callable) { return (*static_cast<F*>(callable))(x); };
     function.params = &f;
+    const double f_lo = f(lo), f_hi = f(hi);
+    if (!(f_lo * f_hi <= 0.0)) {  // (GSL would abort the program on it)
+        throw std::runtime_error(std::string(what) + ": the root is not bracketed");
+    }
     gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     gsl_root_fsolver_set(solver, &function, lo, hi);
     int status = GSL_CONTINUE;

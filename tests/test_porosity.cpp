@@ -334,6 +334,19 @@ TEST(Problems, GypsumSphereCrushesAndBreaks) {
     EXPECT_LT(std::abs(r.value("energy_drift")), 2e-4);
 }
 
+// P_e = 0: no elastic branch, the pores crush from the first pascal (a fuzz case once
+// aborted in GSL's spline on it).
+TEST(Porosity, CurveWithoutElasticBranch) {
+    PorosityParameters q = aluminium_pores();
+    q.P_e = 0.0;
+    const CrushCurve curve(q);
+    EXPECT_EQ(curve.alpha_e(), 1.275);
+    EXPECT_EQ(curve.distention(-1e6), 1.275);
+    EXPECT_NEAR(curve.distention(0.5 * 7e8), 1.0 + 0.25 * 0.275, 1e-12);
+    const auto r = run_ok("compaction", "P_e=0 N=40 out=" + fresh_dir("compaction-pe0"));
+    EXPECT_EQ(r.value("alpha_err"), 0.0);
+}
+
 TEST(Hostile, PorousProblemsRefuseImpossibleCurves) {
     expect_rejected("compaction", "alpha_0=0.9", "alpha_0");
     expect_rejected("compaction", "P_e=8e8", "P_e < P_s");
