@@ -54,9 +54,11 @@ inline std::string shown(const std::string& text) {
     return s;
 }
 
-// Runs a problem's body and turns its exceptions into a message and an exit code.
+// Runs a problem's body and turns its exceptions into a message and an exit code. Standard
+// output is line-buffered, also when redirected: a long run's log grows as it runs.
 template <class Body>
 int guarded_main(const char* program, Body&& body) {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // every line reaches a log file when printed
     try {
         body();
         return 0;

@@ -25,6 +25,9 @@
 //   max_steps                    refuse a run whose first time step puts t_end more than
 //                                max_steps steps away (exit 2, nothing written); stop a run
 //                                that reaches max_steps (exit 3)
+//   quiet, progress_every [s]    no progress line; otherwise one every progress_every
+//                                seconds of wall time (5): t / t_end, step, dt and its
+//                                limiter, updates/s, ETA
 //   max_cpu_s [s]                stop a run once the process has used this much CPU time,
 //                                set-up included (exit 3), 0 = no limit
 //   inject_nan_step              debugging aid for the guard: at this step the velocity
@@ -37,6 +40,7 @@
 // good step and the snapshots already on disk are kept.
 #pragma once
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -87,7 +91,9 @@ struct RunOptions {
     long max_steps = 1000000;
     long max_snapshots = 1000;
     double max_cpu_s = 0.0;  // 0: no limit
-    bool verbose = true;
+    bool verbose = true;     // a line at every snapshot
+    bool quiet = false;      // no progress line (quiet=true)
+    double progress_every_s = 5.0;  // wall seconds between progress lines
 };
 
 // Defaults a problem chooses for the common parameters. Every member has a default, so a
@@ -140,6 +146,8 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_int("max_snapshots", 1000, "-", "refuse a run whose t_end/dt_out asks for more snapshots",
                 between(1, 100000));
     par.add_real("max_cpu_s", 0.0, "s", "stop the run after this much CPU time (0: no limit)", between(0.0, 1e9));
+    par.add_bool("quiet", false, "no progress line (t / t_end, step, dt, updates/s, ETA every few seconds)");
+    par.add_real("progress_every", 5.0, "s", "wall time between progress lines", between(1e-3, 1e6));
 }
 
 // Artificial stress (strength.hpp eqs. S7-S9) for a solid problem: its default epsilon.
@@ -237,6 +245,8 @@ inline RunOptions read_run_options(const Parameters& par, const std::string& pro
     o.max_steps = par.integer("max_steps");
     o.max_snapshots = par.integer("max_snapshots");
     o.max_cpu_s = par.real("max_cpu_s");
+    o.quiet = par.flag("quiet");
+    o.progress_every_s = par.real("progress_every");
     return o;
 }
 
@@ -558,6 +568,33 @@ inline void check_run_limits(const RunOptions& opt, long step, double t, double 
     }
 }
 
+// The progress line of a long run: at most every `every` seconds of wall time, t / t_end,
+// the step, dt and what limits it, particle-updates per second since the last line, and
+// the time left at the mean rate of simulated time so far (a plain estimate: it is low
+// where the step shrinks later, as in a collapse).
+class ProgressLine {
+public:
+    using Clock = std::chrono::steady_clock;
+    explicit ProgressLine(double every) : every_(every), start_(Clock::now()), last_(start_) {}
+    void update(const RunOptions& opt, double t, long step, const TimeStep& ts, std::size_t n) {
+        const Clock::time_point now = Clock::now();
+        const double since = std::chrono::duration<double>(now - last_).count();
+        if (opt.quiet || since < every_) return;
+        const double elapsed = std::chrono::duration<double>(now - start_).count();
+        const double rate = static_cast<double>(n) * static_cast<double>(step - last_step_) / since;
+        const double eta = t > 0.0 ? elapsed * (opt.t_end - t) / t : 0.0;
+        std::printf("%s: progress t/t_end = %.4f  step %ld  dt = %.3g s (%s)  %.3g updates/s  ETA %.0f s\n",
+                    opt.problem.c_str(), t / opt.t_end, step, ts.dt, ts.limited_by, rate, eta);
+        last_ = now;
+        last_step_ = step;
+    }
+
+private:
+    double every_;
+    Clock::time_point start_, last_;
+    long last_step_ = 0;
+};
+
 template <class Scene, class Kernel>
 RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
                 const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
@@ -581,6 +618,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     output.snapshot(p, t);
     double next_out = std::min(opt.dt_out, opt.t_end);
     const double t_tiny = 1e-12 * opt.t_end;
+    ProgressLine progress(opt.progress_every_s);
 
     try {
         while (t < opt.t_end - t_tiny) {
@@ -606,6 +644,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             if (step == opt.inject_nan_step) p.v[p.size() / 2][0] = std::nan("");
             check_finite(p, t, step);
             if (observe) observe(t, p);
+            progress.update(opt, t, step, ts, p.size());
             const bool snapshot_due = t >= next_out - t_tiny;
             if (step % opt.conserved_every == 0 || snapshot_due) output.record(p, t);
             if (snapshot_due) {

@@ -287,3 +287,18 @@ TEST(Problems, GravityTreeErrorAtThetaHalf) {
     EXPECT_LT(r.value("tree_err_theta05"), 1.5e-3);
     EXPECT_LT(r.value("a_err_analytic"), 0.13);  // Poisson noise of 3000 random points (seeds 1-4: 0.096-0.109)
 }
+
+// The progress line of a long run: printed every progress_every seconds of wall time with
+// t / t_end, step, dt, its limiter, updates/s and an ETA; quiet=true turns it off.
+TEST(Problems, ProgressLineAndQuiet) {
+    const auto loud = run_ok("sod", "N=400 progress_every=0.001 out=" + fresh_dir("sod-progress"));
+    const auto at = loud.output.find("sod: progress t/t_end = ");
+    ASSERT_NE(at, std::string::npos) << loud.output;
+    const std::string line = loud.output.substr(at, loud.output.find('\n', at) - at);
+    for (const char* part : {" step ", " dt = ", " s (", " updates/s", " ETA "}) {
+        EXPECT_NE(line.find(part), std::string::npos) << line;
+    }
+    const auto quiet = run_ok("sod", "N=400 progress_every=0.001 quiet=true out=" + fresh_dir("sod-quiet"));
+    EXPECT_EQ(quiet.output.find("progress"), std::string::npos);
+    EXPECT_EQ(quiet.value("L1_rho"), loud.value("L1_rho"));  // output only: the same run
+}
