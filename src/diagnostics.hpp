@@ -170,6 +170,21 @@ void put_snapshot_values(std::string& row, const T& value) {
     }
 }
 
+// The numbers of one field's value, in the order of its snapshot columns.
+template <class T>
+void append_snapshot_values(std::vector<double>& out, const T& value) {
+    if constexpr (std::is_arithmetic_v<T>) {
+        out.push_back(static_cast<double>(value));
+    } else if constexpr (std::is_same_v<T, Tensor3>) {
+        for (double x : {value(0, 0), value(1, 1), value(2, 2), value(0, 1), value(0, 2), value(1, 2),
+                         std::sqrt(second_invariant(value))}) {
+            out.push_back(x);
+        }
+    } else {
+        for (int d = 0; d < value.size(); ++d) out.push_back(value[d]);
+    }
+}
+
 // The snapshot's columns: the fields particles.hpp declares as snapshot columns, in order.
 template <class Scene>
 std::vector<std::string> snapshot_columns(const Particles<Scene>& p) {
@@ -195,6 +210,54 @@ void write_snapshot(const std::string& path, const Particles<Scene>& p, double t
             if (s.snapshot && s.on) put_snapshot_values(row, field[i]);
         });
         out << row << '\n';
+    }
+    file.commit();
+}
+
+// The same snapshot for ParaView: a VTK legacy ASCII polydata file, the positions as points
+// (z = 0 in 2-D), one vertex per particle, and every other snapshot column as a point-data
+// scalar named as its column (without the unit), with the snapshot's ten digits.
+template <class Scene>
+void write_vtk_snapshot(const std::string& path, const Particles<Scene>& p, double time, const std::string& problem) {
+    constexpr int D = Scene::dim;
+    const std::size_t n = p.size();
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> columns;  // per column, the values of every particle
+    p.for_each_field([&](const FieldSpec& s, const auto& field, const auto&...) {
+        if (!s.snapshot || !s.on || std::string(s.name) == "x") return;
+        std::vector<std::string> field_names;
+        add_snapshot_columns<D>(field_names, s, field);
+        const std::size_t first = columns.size();
+        columns.resize(first + field_names.size(), std::vector<double>(n));
+        std::vector<double> values;
+        for (std::size_t i = 0; i < n; ++i) {
+            values.clear();
+            append_snapshot_values(values, field[i]);
+            for (std::size_t c = 0; c < values.size(); ++c) columns[first + c][i] = values[c];
+        }
+        for (const std::string& name : field_names) names.push_back(name.substr(0, name.find(' ')));
+    });
+    AtomicFile file(path);
+    auto& out = file.stream();
+    char buffer[64];
+    out << "# vtk DataFile Version 3.0\nshatter snapshot of " << problem << ", t = " << time
+        << " s\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int d = 0; d < 3; ++d) {
+            std::snprintf(buffer, sizeof buffer, d ? " %.10e" : "%.10e", d < D ? p.x[i][d] : 0.0);
+            out << buffer;
+        }
+        out << '\n';
+    }
+    out << "VERTICES " << n << ' ' << 2 * n << '\n';
+    for (std::size_t i = 0; i < n; ++i) out << "1 " << i << '\n';
+    out << "POINT_DATA " << n << '\n';
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        out << "SCALARS " << names[c] << " double 1\nLOOKUP_TABLE default\n";
+        for (double x : columns[c]) {
+            std::snprintf(buffer, sizeof buffer, "%.10e\n", x);
+            out << buffer;
+        }
     }
     file.commit();
 }

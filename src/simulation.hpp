@@ -25,6 +25,7 @@
 //   max_steps                    refuse a run whose first time step puts t_end more than
 //                                max_steps steps away (exit 2, nothing written); stop a run
 //                                that reaches max_steps (exit 3)
+//   vtk                          also write every snapshot as snap_NNNN.vtk (ParaView)
 //   quiet, progress_every [s]    no progress line; otherwise one every progress_every
 //                                seconds of wall time (5): t / t_end, step, dt and its
 //                                limiter, updates/s, ETA
@@ -35,7 +36,8 @@
 // Every check on the input (the parameters, the initial state, the particle count against
 // the memory, the number of steps and snapshots) comes before the first file is written.
 // Output files: params.txt (resolved parameters with units), snap_NNNN.dat (t = 0, every
-// dt_out, t_end), conserved.dat (time series), all written whole or not at all. On a
+// dt_out, t_end; with vtk=true also snap_NNNN.vtk), conserved.dat (time series), all
+// written whole or not at all. On a
 // non-finite value the run stops (NonFiniteError), conserved.dat is written up to the last
 // good step and the snapshots already on disk are kept.
 #pragma once
@@ -93,6 +95,7 @@ struct RunOptions {
     double max_cpu_s = 0.0;  // 0: no limit
     bool verbose = true;     // a line at every snapshot
     bool quiet = false;      // no progress line (quiet=true)
+    bool vtk = false;        // each snapshot also as a VTK file for ParaView (vtk=true)
     double progress_every_s = 5.0;  // wall seconds between progress lines
 };
 
@@ -148,6 +151,7 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_real("max_cpu_s", 0.0, "s", "stop the run after this much CPU time (0: no limit)", between(0.0, 1e9));
     par.add_bool("quiet", false, "no progress line (t / t_end, step, dt, updates/s, ETA every few seconds)");
     par.add_real("progress_every", 5.0, "s", "wall time between progress lines", between(1e-3, 1e6));
+    par.add_bool("vtk", false, "also write each snapshot as snap_NNNN.vtk (VTK legacy polydata, for ParaView)");
 }
 
 // Artificial stress (strength.hpp eqs. S7-S9) for a solid problem: its default epsilon.
@@ -247,6 +251,7 @@ inline RunOptions read_run_options(const Parameters& par, const std::string& pro
     o.max_cpu_s = par.real("max_cpu_s");
     o.quiet = par.flag("quiet");
     o.progress_every_s = par.real("progress_every");
+    o.vtk = par.flag("vtk");
     return o;
 }
 
@@ -479,8 +484,9 @@ public:
     void write_conserved() const { write_file_atomically(opt_.out + "/conserved.dat", conserved_text_); }
     void snapshot(const Particles<Scene>& p, double t) {
         char name[64];
-        std::snprintf(name, sizeof name, "/snap_%04d.dat", number_++);
-        write_snapshot(opt_.out + name, p, t, opt_.problem);
+        std::snprintf(name, sizeof name, "/snap_%04d", number_++);
+        write_snapshot(opt_.out + name + ".dat", p, t, opt_.problem);
+        if (opt_.vtk) write_vtk_snapshot(opt_.out + name + ".vtk", p, t, opt_.problem);
         write_conserved();
     }
     int snapshots() const { return number_; }

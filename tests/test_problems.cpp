@@ -302,3 +302,67 @@ TEST(Problems, ProgressLineAndQuiet) {
     EXPECT_EQ(quiet.output.find("progress"), std::string::npos);
     EXPECT_EQ(quiet.value("L1_rho"), loud.value("L1_rho"));  // output only: the same run
 }
+
+// vtk=true: each snapshot also as a VTK legacy polydata file (ParaView). It follows the
+// format's rules (header, POINTS N, one vertex each, POINT_DATA N, SCALARS with N values)
+// and holds the same positions and field values as the text snapshot.
+TEST(Problems, VtkSnapshotsHoldTheTextSnapshot) {
+    const std::string dir = fresh_dir("sedov-vtk");
+    run_ok("sedov", "dim=2 N=16 t_end=0.02 dt_out=0.02 vtk=true out=" + dir);
+    std::ifstream vtk(dir + "/snap_0001.vtk");
+    std::string line, word;
+    std::getline(vtk, line);
+    EXPECT_EQ(line, "# vtk DataFile Version 3.0");
+    std::getline(vtk, line);  // title
+    std::getline(vtk, line);
+    EXPECT_EQ(line, "ASCII");
+    std::getline(vtk, line);
+    EXPECT_EQ(line, "DATASET POLYDATA");
+    std::size_t n = 0;
+    vtk >> word >> n >> line;
+    ASSERT_EQ(word, "POINTS");
+    const auto snapshot = read_table(dir + "/snap_0001.dat");  // id x y v_x v_y m rho ...
+    ASSERT_EQ(n, snapshot.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        double x, y, z;
+        vtk >> x >> y >> z;
+        EXPECT_EQ(x, snapshot[i][1]);
+        EXPECT_EQ(y, snapshot[i][2]);
+        EXPECT_EQ(z, 0.0);
+    }
+    std::size_t vertices = 0, size = 0;
+    vtk >> word >> vertices >> size;
+    EXPECT_EQ(word, "VERTICES");
+    EXPECT_EQ(vertices, n);
+    EXPECT_EQ(size, 2 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t one, index;
+        vtk >> one >> index;
+        EXPECT_EQ(one, 1u);
+        EXPECT_EQ(index, i);
+    }
+    std::size_t points = 0;
+    vtk >> word >> points;
+    EXPECT_EQ(word, "POINT_DATA");
+    EXPECT_EQ(points, n);
+    // every SCALARS array in the order of the snapshot's columns after x, y
+    const std::size_t columns = snapshot[0].size();
+    std::size_t arrays = 0;
+    std::string name, type, table, label;
+    int components = 0;
+    while (vtk >> word) {
+        ASSERT_EQ(word, "SCALARS");
+        vtk >> name >> type >> components >> table >> label;
+        EXPECT_EQ(type, "double");
+        EXPECT_EQ(components, 1);
+        const std::size_t column = arrays == 0 ? 0 : arrays + 2;  // id first, then after x and y
+        ASSERT_LT(column, columns) << name;
+        for (std::size_t i = 0; i < n; ++i) {
+            double value;
+            vtk >> value;
+            EXPECT_EQ(value, snapshot[i][column]) << name << " particle " << i;
+        }
+        ++arrays;
+    }
+    EXPECT_EQ(arrays + 2, columns);  // every column but x and y
+}
