@@ -161,13 +161,12 @@ int gypsum(const Parameters& par) {
                              show(shot.largest));
     history.write(opt.out + "/largest.dat");
     double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0;
-    for (std::size_t i : antipode) cap_mass += p.m[i];
     // particles are reordered during the run: find the cap by id
     std::vector<char> in_cap(p.size(), 0);
     for (std::size_t i : antipode) in_cap[i] = 1;  // ids 0 .. N-1 were the initial slots
     for (std::size_t i = 0; i < p.size(); ++i) {
         const auto id = static_cast<std::size_t>(p.id[i]);
-        if (id < n_target && in_cap[id]) cap_momentum += p.m[i] * p.v[i][0];
+        if (id < n_target && in_cap[id]) cap_mass += p.m[i], cap_momentum += p.m[i] * p.v[i][0];
         if (id < n_target && p.damage[i] >= 1.0) damaged += p.m[i];
         if (id < n_target && p.distention[i] < alpha_e) crushed += p.m[i];  // beyond the elastic branch
     }

@@ -130,12 +130,14 @@ CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
     const auto matrix_pressure = [&](double alpha, double rho, double u) {
         return eos.matrix().pressure(alpha * rho, u) / alpha;
     };
-    if (!(q.P_e > 0.0)) {  // no elastic branch: one compaction wave from the state at rest
+    // one compaction wave from the state at rest; the "precursor" state is the compacted one
+    const auto single_wave = [&] {
         w.waves = 1;
         compaction_wave(eos, u_p, w.rho0, 0.0, 0.0, 0.0, w);
         w.U_e = w.U_1, w.rho_e = w.rho_1, w.u_e = w.u_1, w.v_e = u_p, w.alpha_e = w.alpha_1;
         return w;
-    }
+    };
+    if (!(q.P_e > 0.0)) return single_wave();  // no elastic branch
     const auto precursor = [&](double rho_e) {
         const double u_e = 0.5 * q.P_e * (1.0 / w.rho0 - 1.0 / rho_e);
         return matrix_pressure(w.alpha_e, rho_e, u_e) - q.P_e;
@@ -151,11 +153,7 @@ CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
     w.v_e = q.P_e / (w.rho0 * w.U_e);
     if (!(u_p > w.v_e)) throw InputError("compaction: the piston speed must exceed the precursor's particle speed " + show(w.v_e) + " m/s");
     compaction_wave(eos, u_p, w.rho_e, w.u_e, q.P_e, w.v_e, w);
-    if (!(w.U_1 < w.U_e)) {  // overdriven: one wave from the state at rest
-        w.waves = 1;
-        compaction_wave(eos, u_p, w.rho0, 0.0, 0.0, 0.0, w);
-        w.U_e = w.U_1, w.rho_e = w.rho_1, w.u_e = w.u_1, w.v_e = u_p, w.alpha_e = w.alpha_1;
-    }
+    if (!(w.U_1 < w.U_e)) return single_wave();  // overdriven
     return w;
 }
 
