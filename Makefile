@@ -18,7 +18,9 @@
 MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
 
 CXX      ?= g++
-STD      := -std=c++20
+# -fopenmp-simd: the `#pragma omp simd` loops of the gravity tree vectorise (no OpenMP
+# runtime, no threads); -fno-math-errno: sqrt needs no errno, so it vectorises.
+STD      := -std=c++20 -fopenmp-simd -fno-math-errno
 WARN     := -Wall -Wextra -Wpedantic
 INCLUDE  := -Isrc -isystem /usr/include/eigen3
 OPT      := -O3 -march=native -DNDEBUG
@@ -121,7 +123,10 @@ test-debug: debug
 	./build-debug/tests --bin=build-debug
 
 # --- benchmark and stress (minutes; not part of the tests) --------------------
-bench: all
+build/bench_search: tests/bench_search.cpp $(HEADERS) build/.deps-ok
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $< -o $@ $(LIBS)
+
+bench: all build/bench_search
 	bash tests/bench.sh
 
 stress: all

@@ -80,6 +80,7 @@ Parameters cliff_parameters() {
     par.add_real("floor_length", 0.0, "1", "floor length / L0 (0: 1.5 x the expected runout + 1)",
                  between(0.0, 100.0));
     par.add_real("t_tau", 6.0, "1", "end time in units of tau = sqrt(H0/g)", between(0.01, 100.0));
+    par.mark_run_control("t_tau");  // a restart may run on to another end
     par.add_real("perturb", 0.1, "dx", "random displacement of the granular particles (+-perturb dx)",
                  between(0.0, 0.3));
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));

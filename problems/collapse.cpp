@@ -10,7 +10,8 @@
 //           rho(r) = M / (2 pi R^2 r) for r < R, u = 0.05 G M / R, gamma = 5/3, at rest.
 //           The particles are a cubic lattice cut to a sphere and stretched radially,
 //           r -> R (r/R)^(3/2), which turns the uniform density into rho ~ 1/r with equal
-//           masses. Kernel-consistent softening (eps_ij = (h_i + h_j)/2). Time unit
+//           masses. Kernel-consistent softening (eps_ij = (h_i + h_j)/2) with its h-terms
+//           (gravity.hpp G7; h_terms=false leaves them out). Time unit
 //           sqrt(R^3/(G M)).
 // Reference: energy conservation, |E(t) - E(0)| / |W(0)|; and the energies of the
 //           analytic initial state, W(0) = -(2/3) G M^2 / R, E_int(0) = 0.05 G M^2/R.
@@ -36,6 +37,7 @@ Parameters collapse_parameters() {
     par.add_choice("softening", "kernel", {"kernel", "plummer"},
                    "kernel-consistent (eps_ij = (h_i + h_j)/2) or Plummer with a fixed eps");
     par.add_real("epsilon", 0.05, "R", "Plummer softening length", between(1e-4, 1.0));
+    par.add_bool("h_terms", true, "kernel softening: the h-terms that make adaptive softening conservative");
     add_run_parameters(par, {.t_end = 3.0, .dt_out = 0.5, .out = "output/collapse", .h_factor = 1.2});
     return par;
 }
@@ -83,6 +85,7 @@ int collapse(const Parameters& par) {
     opt.self_gravity.epsilon = par.real("epsilon") * R;
     opt.self_gravity.theta = par.real("theta");
     opt.self_gravity.quadrupole = par.flag("quadrupole");
+    opt.self_gravity.h_terms = par.flag("h_terms");
     double W_min = 0.0, E_kin_max = 0.0, drift_max = 0.0;
     double E0 = std::nan(""), W0 = 0.0;
     const auto watch = [&](double t, const Particles<S>& q) {
@@ -101,7 +104,8 @@ int collapse(const Parameters& par) {
                  {{"W0", c0.potential}, {"W0_exact", W_exact}, {"W0_err", (c0.potential - W_exact) / W_exact},
                   {"E_int0", c0.internal}, {"W_min", W_min}, {"E_kin_max", E_kin_max},
                   {"energy_drift", (stats.final.total() - c0.total()) / std::abs(c0.potential)},
-                  {"energy_drift_max", drift_max}},
+                  {"energy_drift_max", drift_max},
+                  {"gravity_share", stats.gravity_cpu_seconds / stats.step_cpu_seconds}},
                  {{"dim", "3"}, {"gravity", par.text("gravity")}});
     return 0;
 }

@@ -50,6 +50,7 @@ Parameters compaction_parameters() {
     par.add_real("alpha_0", 1.275, "1", "initial distention rho_s0 / rho0", between(1.0, 100.0));
     add_crush_curve_parameters(par, {.P_e = 8e7, .P_s = 7e8, .c_solid = 5350.0, .c_elastic = 4110.0});
     par.add_real("run_to", 0.6, "L/U_e", "end time in units of the precursor's transit time", between(0.1, 0.9));
+    par.mark_run_control("run_to");  // a restart may run on to another end
     par.add_choice("pores", "on", {"on", "off"},
                    "off: the same plates and steps as solid matrix (no porosity, no comparison): what pores cost");
     add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/compaction"});

@@ -45,6 +45,7 @@ Parameters gravity_parameters() {
     par.add_int("direct_max", 100000, "-", "largest N for direct summation (0: none)", between(0, 100000));
     par.add_text("thetas", "0.3,0.5,0.7,1.0", "opening angles of the tree, comma separated (at most 10, each in [0.1, 1.5])");
     par.add_int("leaf_size", 8, "-", "tree: particles per leaf at most", between(1, 64));
+    par.add_int("group_size", 64, "-", "tree: particles per group walk at most (0: walk per particle)", between(0, 4096));
     par.add_text("out", "output/gravity", "output directory");
     return par;
 }
@@ -160,6 +161,7 @@ int gravity(const Parameters& par) {
     o.G = 1.0;
     o.softening = Softening::kernel;
     o.leaf_size = static_cast<int>(par.integer("leaf_size"));
+    o.group_size = static_cast<int>(par.integer("group_size"));
     std::vector<Vec<3>> a_direct, a;
     std::vector<double> phi_direct, phi;
     const bool do_direct = N <= par.integer("direct_max");

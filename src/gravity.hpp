@@ -14,9 +14,19 @@
 //     potential phi(q) eps = 2/3 q^2 - 3/10 q^4 + 1/10 q^5 - 7/5                q < 1
 //                          = 4/3 q^2 - q^3 + 3/10 q^4 - 1/30 q^5 - 8/5 + 1/(15 q)   1 <= q < 2
 //                          = -1/q                                                 q >= 2   (G3)
-//     a_i = -G m_j f r_ij/|r_ij|,  phi_i = G m_j phi. (The extra terms of an adaptive
-//     softening length are left out: with h varying, energy is conserved only to the
-//     accuracy with which h is constant over a step.)
+//     a_i = -G m_j f r_ij/|r_ij|,  phi_i = G m_j phi.
+//   The softening derivative, for the h-terms below: with phi = Phi(q)/eps and f = dphi/dr,
+//     dphi/deps = -(phi + r f)/eps   (zero beyond 2 eps)                                   (G5)
+// Adaptive softening, the h-terms (Price & Monaghan 2007, sec. 2.3): with eps_ij tied to
+//   the smoothing lengths and h_i to rho_i (h ~ rho^(-1/D), dh/drho = -h/(D rho), eq. H8),
+//   W = (1/2) sum_i m_i phi_i changes with h at fixed positions, by sum_i m_i zeta_i dh_i/dt,
+//     zeta_i = (1/m_i) dW/dh_i = (G/2) sum_j m_j dphi/deps (r_ij, eps_ij)                 (G6)
+//   (eps_ij = (h_i + h_j)/2: dphi_ij/dh_i = (1/2) dphi/deps). With drho_i/dt from the
+//   continuity equation (H1), the pair force
+//     dv_i/dt += -sum_j m_j (gamma_i + gamma_j) grad_i W_ij,  gamma_i = zeta_i dh_i/drho_i    (G7)
+//   returns that energy to the kinetic energy exactly, pair by pair, equal and opposite:
+//   E_kin + E_int + W is then conserved as with a fixed softening (hydro.hpp adds G7 in its
+//   pair loop; gamma = 0 where h sits at a bound). Plummer softening has no h-terms.
 // Tree (Barnes & Hut 1986): cells split into 2^D children down to at most `leaf_size`
 //   particles. A cell of side l and centre of mass at distance d is used as a whole if
 //   l/theta + delta < d, delta the offset of the centre of mass from the cell's centre
@@ -29,8 +39,15 @@
 //     a   = -G [M r/r^3 - Q r/r^5 + (5/2) (r^T Q r) r/r^7]                                  (G4)
 //   (Plummer: the monopole is softened as (G1).) theta -> 0 opens every cell: the tree sum
 //   is then direct summation, in another order.
+// Group walk (Barnes 1990): the tree is walked once per group of at most `group_size`
+//   particles (a cell), with d in the test above the distance from the centre of mass to
+//   the nearest point of the group's bounding box, so that a cell taken whole is far
+//   enough for every particle of the group; the group shares the interaction list, which
+//   is evaluated in loops the compiler vectorises. A particle of an opened leaf beyond
+//   2 max(h) of the group's box is a point mass there (Newtonian). group_size = 0: the
+//   walk per particle.
 // Parameters: G [m^3 kg^-1 s^-2], softening (plummer | kernel), eps [m] (Plummer), theta,
-//   quadrupole (bool), leaf_size.
+//   quadrupole (bool), leaf_size, group_size, h_terms (bool).
 #pragma once
 
 #include <algorithm>
@@ -53,65 +70,85 @@ struct GravityOptions {
     double theta = 0.5;            // opening angle of the tree [1]
     bool quadrupole = true;        // tree: monopole + quadrupole, or monopole only
     int leaf_size = 8;             // tree: particles per leaf at most
+    int group_size = 64;           // tree: particles per group walk at most (0: walk per particle)
+    bool h_terms = true;           // kernel softening: the h-terms (G7)
 };
 
-// (G2) and (G3) of the kernel softening: f such that a = -G m f r_hat, and phi per G m.
-inline void kernel_softened(double r, double eps, double& force, double& potential) {
-    const double q = r / eps;
-    if (q >= 2.0) {
-        force = 1.0 / (r * r);
-        potential = -1.0 / r;
-    } else if (q >= 1.0) {
-        const double q2 = q * q, q3 = q2 * q, q4 = q3 * q;
-        force = (8.0 / 3.0 * q - 3.0 * q2 + 1.2 * q3 - q4 / 6.0 - 1.0 / (15.0 * q2)) / (eps * eps);
-        potential = (4.0 / 3.0 * q2 - q3 + 0.3 * q4 - q4 * q / 30.0 - 1.6 + 1.0 / (15.0 * q)) / eps;
-    } else {
-        const double q2 = q * q, q3 = q2 * q, q4 = q3 * q;
-        force = (4.0 / 3.0 * q - 1.2 * q3 + 0.5 * q4) / (eps * eps);
-        potential = (2.0 / 3.0 * q2 - 0.3 * q4 + 0.1 * q4 * q - 1.4) / eps;
-    }
+// A pair's softened law per G m_j: a_i = -G m_j force_over_r r_ij, phi_i = G m_j potential,
+// and the derivative of the potential with respect to the softening length (G5).
+struct SoftenedPair {
+    double force_over_r, potential, dphi_deps;
+};
+
+// (G2), (G3) and (G5) of the kernel softening, without branches -- each piece is computed
+// and one is selected -- so that the group walk's loop over its particle list vectorises.
+// In force/r the 1/q^2 of (G2) becomes 1/(15 r^3). r = 0 selects the inner piece, which
+// is finite there (the others' infinities are not selected).
+inline SoftenedPair kernel_softened_pair(double r, double eps) {
+    const double inv_eps = 1.0 / eps, inv_eps3 = inv_eps * inv_eps * inv_eps, inv_r = 1.0 / r;
+    const double inv_r3 = inv_r * inv_r * inv_r;
+    const double q = r * inv_eps, q2 = q * q, q3 = q2 * q, q4 = q3 * q, q5 = q4 * q;
+    const double f_inner = (4.0 / 3.0 - 1.2 * q2 + 0.5 * q3) * inv_eps3;
+    const double f_outer = (8.0 / 3.0 - 3.0 * q + 1.2 * q2 - q3 / 6.0) * inv_eps3 - inv_r3 / 15.0;
+    const double p_inner = (2.0 / 3.0 * q2 - 0.3 * q4 + 0.1 * q5 - 1.4) * inv_eps;
+    const double p_outer = (4.0 / 3.0 * q2 - q3 + 0.3 * q4 - q5 / 30.0 - 1.6) * inv_eps + inv_r / 15.0;
+    SoftenedPair s;
+    s.force_over_r = q < 1.0 ? f_inner : (q < 2.0 ? f_outer : inv_r3);
+    s.potential = q < 1.0 ? p_inner : (q < 2.0 ? p_outer : -inv_r);
+    s.dphi_deps = q < 2.0 ? -(s.potential + r * r * s.force_over_r) * inv_eps : 0.0;  // (G5)
+    return s;
 }
 
-// The pair law in use: a_i = -G m_j (force/r) r_ij, phi_i = G m_j potential.
-inline void softened_pair(double r, double eps_pair, const GravityOptions& o, double& force_over_r,
-                          double& potential) {
+// (G2) and (G3) as written: f such that a = -G m f r_hat, and phi per G m.
+inline void kernel_softened(double r, double eps, double& force, double& potential) {
+    const SoftenedPair s = kernel_softened_pair(r, eps);
+    force = s.force_over_r * r;
+    potential = s.potential;
+}
+
+// The pair law in use, (G1) or (G2)-(G3) at eps_pair.
+inline SoftenedPair softened_pair(double r, double eps_pair, const GravityOptions& o) {
     if (o.softening == Softening::plummer) {
         const double s2 = r * r + o.epsilon * o.epsilon, s = std::sqrt(s2);
-        force_over_r = 1.0 / (s2 * s);
-        potential = -1.0 / s;
-    } else {
-        double force;
-        kernel_softened(r, eps_pair, force, potential);
-        force_over_r = r > 0.0 ? force / r : 0.0;
+        return {1.0 / (s2 * s), -1.0 / s, 0.0};
     }
+    return kernel_softened_pair(r, eps_pair);
 }
 
-// Direct summation over all pairs, each once: a[i] and phi[i] are overwritten.
+// Direct summation over all pairs, each once: a[i] and phi[i] are overwritten, and zeta[i]
+// (if given) = (1/m_i) dW/dh_i = (G/2) sum_j m_j dphi/deps (r_ij, eps_ij)          (G6)
 template <int D>
 void direct_gravity(const std::vector<Vec<D>>& x, const std::vector<double>& m,
                     const std::vector<double>& h, const GravityOptions& o, std::vector<Vec<D>>& a,
-                    std::vector<double>& phi) {
+                    std::vector<double>& phi, std::vector<double>* zeta = nullptr) {
     const std::size_t n = x.size();
     a.assign(n, Vec<D>::Zero());
     phi.assign(n, 0.0);
+    std::vector<double> dphi(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         Vec<D> a_i = Vec<D>::Zero();
-        double phi_i = 0.0;
+        double phi_i = 0.0, dphi_i = 0.0;
         for (std::size_t j = i + 1; j < n; ++j) {
             const Vec<D> r = x[i] - x[j];
-            double f, pot;
-            softened_pair(r.norm(), 0.5 * (h[i] + h[j]), o, f, pot);
-            a_i -= (o.G * m[j] * f) * r;
-            a[j] += (o.G * m[i] * f) * r;
-            phi_i += o.G * m[j] * pot;
-            phi[j] += o.G * m[i] * pot;
+            const SoftenedPair s = softened_pair(r.norm(), 0.5 * (h[i] + h[j]), o);
+            a_i -= (o.G * m[j] * s.force_over_r) * r;
+            a[j] += (o.G * m[i] * s.force_over_r) * r;
+            phi_i += o.G * m[j] * s.potential;
+            phi[j] += o.G * m[i] * s.potential;
+            dphi_i += m[j] * s.dphi_deps;
+            dphi[j] += m[i] * s.dphi_deps;
         }
         a[i] += a_i;
         phi[i] += phi_i;
+        dphi[i] += dphi_i;
+    }
+    if (zeta) {
+        zeta->resize(n);
+        for (std::size_t i = 0; i < n; ++i) (*zeta)[i] = 0.5 * o.G * dphi[i];
     }
 }
 
-// The Barnes-Hut tree: built once per evaluation, then walked for every particle.
+// The Barnes-Hut tree: built once per evaluation, then walked per group of particles.
 template <int D>
 class GravityTree {
 public:
@@ -134,10 +171,35 @@ public:
         build_cell(0, 0, static_cast<int>(x.size()), 0.5 * (lo + hi), side);
     }
 
-    // Acceleration and potential of particle i (excluded from its own sum).
-    void evaluate(int i, const GravityOptions& o, Vec<D>& a, double& phi) const {
+    // Every particle, walked in groups (Barnes 1990): the tree is walked once for each
+    // group -- a cell of at most group_size particles, or a leaf -- and the group shares
+    // the interaction list that walk makes. The opening test is the per-particle one with
+    // d the distance from the centre of mass to the nearest point of the group's bounding
+    // box, so that a cell accepted for the group is far enough for each of its particles.
+    // a, phi and dphi (sum_j m_j dphi/deps, for (G6)) are overwritten; they must hold one
+    // entry per particle.
+    void evaluate_groups(const GravityOptions& o, std::vector<Vec<D>>& a, std::vector<double>& phi,
+                         std::vector<double>& dphi) const {
+        if (cells_.empty()) return;
+        std::vector<int> groups(1, 0);
+        while (!groups.empty()) {
+            const Cell& c = cells_[groups.back()];
+            groups.pop_back();
+            if (c.first_child < 0 || c.end - c.begin <= o.group_size) {
+                evaluate_group(c, o, a, phi, dphi);
+                continue;
+            }
+            for (int k = 0; k < children_per_cell; ++k) {
+                if (c.child_mask >> k & 1) groups.push_back(c.first_child + k);
+            }
+        }
+    }
+
+    // The walk per particle (group_size = 0), as before the group walk: the reference
+    // that `make bench` times it against. Particle i is excluded from its own sum.
+    void evaluate(int i, const GravityOptions& o, Vec<D>& a, double& phi, double& dphi) const {
         a.setZero();
-        phi = 0.0;
+        phi = dphi = 0.0;
         if (cells_.empty()) return;
         const std::vector<Vec<D>>& x = *x_;
         const std::vector<double>& m = *m_;
@@ -149,32 +211,21 @@ public:
             const Cell& c = cells_[stack.back()];
             stack.pop_back();
             const Vec<D> r = x_i - c.centre_of_mass;
-            const double d = r.norm();
-            const double reach = o.softening == Softening::kernel ? 2.0 * std::max(h[i], c.h_max)
-                                                                   : 2.0 * o.epsilon;
-            // Barnes-Hut, with the offset of the centre of mass from the cell centre added
-            // (Barnes 1994): a lopsided cell is opened earlier
-            // and the softening guard: the farthest particle of the cell lies within
-            // half_diagonal + offset of its centre of mass
-            const bool far = c.side + o.theta * c.offset < o.theta * d &&
-                             d - c.half_diagonal - c.offset > reach;
-            if (far) {
-                add_multipole(c, r, d, o, a, phi);
+            const double d2 = r.squaredNorm();
+            if (accepted(c, d2, h[i], o)) {
+                add_multipole(c, r, std::sqrt(d2), o, a, phi);
             } else if (c.first_child < 0) {  // a leaf: its particles directly
                 for (int k = c.begin; k < c.end; ++k) {
                     const int j = order_[k];
                     if (j == i) continue;
                     const Vec<D> rij = x_i - x[j];
-                    double f, pot;
-                    softened_pair(rij.norm(), 0.5 * (h[i] + h[j]), o, f, pot);
-                    a -= (o.G * m[j] * f) * rij;
-                    phi += o.G * m[j] * pot;
+                    const SoftenedPair s = softened_pair(rij.norm(), 0.5 * (h[i] + h[j]), o);
+                    a -= (o.G * m[j] * s.force_over_r) * rij;
+                    phi += o.G * m[j] * s.potential;
+                    dphi += m[j] * s.dphi_deps;
                 }
             } else {
-                for (int k = 0; k < children_per_cell; ++k) {
-                    const int child = c.first_child + k;
-                    if (cells_[child].mass > 0.0) stack.push_back(child);
-                }
+                push_children(c);
             }
         }
     }
@@ -184,15 +235,235 @@ public:
     const std::vector<int>& order() const { return order_; }
 
 private:
-    struct Cell {
-        Vec<D> centre = Vec<D>::Zero(), centre_of_mass = Vec<D>::Zero();
-        Mat<D> Q = Mat<D>::Zero();  // quadrupole about the centre of mass
-        double side = 0.0, mass = 0.0, h_max = 0.0;
+    struct Cell {  // what the walk reads first, together in memory
+        Vec<D> centre_of_mass = Vec<D>::Zero();
+        double mass = 0.0, side = 0.0, h_max = 0.0;
         double half_diagonal = 0.0, offset = 0.0;  // sqrt(D) side/2, |centre of mass - centre|
-        int begin = 0, end = 0, first_child = -1;
+        int first_child = -1, child_mask = 0;      // bit k: child k holds mass
+        int begin = 0, end = 0;
+        Mat<D> Q = Mat<D>::Zero();  // quadrupole about the centre of mass
+        Vec<D> centre = Vec<D>::Zero();
     };
 
-    // (G4): the cell as a whole, r = x_i - centre of mass.
+    // The opening test: a cell at distance d (from its centre of mass) is taken whole if
+    // it looks small enough, with the offset of the centre of mass from the cell centre
+    // added (Barnes 1994: a lopsided cell is opened earlier), and if its farthest particle
+    // -- within half_diagonal + offset of the centre of mass -- is outside the softening
+    // range of a particle of smoothing length h.
+    // Both tests are made on d^2, without a square root.
+    static bool accepted(const Cell& c, double d2, double h, const GravityOptions& o) {
+        const double reach = o.softening == Softening::kernel ? 2.0 * std::max(h, c.h_max) : 2.0 * o.epsilon;
+        const double size = c.side + o.theta * c.offset, extent = c.half_diagonal + c.offset + reach;
+        return size * size < o.theta * o.theta * d2 && extent * extent < d2;
+    }
+
+    void push_children(const Cell& c) const {
+        for (int k = 0; k < children_per_cell; ++k) {
+            if (c.child_mask >> k & 1) stack_.push_back(c.first_child + k);
+        }
+    }
+
+    // A group's interaction list in columns -- column c of entry k at data[c n + k] -- so
+    // that the loops over it vectorise: the cells taken whole (centre of mass x, y, z,
+    // mass, quadrupole xx, xy, xz, yy, yz, zz) and the particles summed pair by pair
+    // (x, y, z, mass, h). A 2-D tree fills z with zeros: its points lie in a plane with the
+    // 3-D 1/r law, and r^T Q r with r_z = 0 needs only the plane's block of Q.
+    struct Columns {
+        std::vector<double> data;
+        std::size_t n = 0;
+    };
+    static constexpr int far_columns = 10, near_columns = 5;
+
+    // The list of group g: the tree walked once with the opening test at the nearest
+    // point of the group's bounding box, and the group's largest h; then put in columns.
+    void interaction_list(const Cell& g, const GravityOptions& o) const {
+        const std::vector<Vec<D>>& x = *x_;
+        Vec<D> lo = x[order_[g.begin]], hi = lo;
+        for (int k = g.begin; k < g.end; ++k) lo = lo.cwiseMin(x[order_[k]]), hi = hi.cwiseMax(x[order_[k]]);
+        const Vec<D> centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+        far_cells_.clear();
+        far_particles_.clear();
+        near_particles_.clear();
+        group_slot_.resize(g.end - g.begin);
+        stack_.assign(1, 0);
+        while (!stack_.empty()) {
+            const Cell& c = cells_[stack_.back()];
+            stack_.pop_back();
+            const double d2 = ((c.centre_of_mass - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
+            if (accepted(c, d2, g.h_max, o)) {
+                far_cells_.push_back(&c);
+            } else if (c.first_child < 0) {
+                const bool own = c.begin >= g.begin && c.end <= g.end;  // a leaf of the group
+                for (int k = c.begin; k < c.end; ++k) {
+                    const int j = order_[k];
+                    if (own) {
+                        group_slot_[k - g.begin] = static_cast<int>(near_particles_.size());
+                        near_particles_.push_back(j);
+                    } else if (point_mass(j, centre, half, g.h_max, o)) {
+                        far_particles_.push_back(j);
+                    } else {
+                        near_particles_.push_back(j);
+                    }
+                }
+            } else {
+                push_children(c);
+            }
+        }
+        fill_columns();
+    }
+
+    // A particle of another leaf is summed as a point mass -- a cell of one particle, in
+    // the far list -- if the pair law is the point-mass one for every particle of the
+    // group: beyond 2 max(h) of the group's box with kernel softening (Newtonian there),
+    // always with Plummer softening (the far list softens its monopole the same way).
+    bool point_mass(int j, const Vec<D>& centre, const Vec<D>& half, double h_max, const GravityOptions& o) const {
+        if (o.softening == Softening::plummer) return true;
+        const double d2 = (((*x_)[j] - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
+        const double reach = 2.0 * std::max(h_max, (*h_)[j]);
+        return d2 > reach * reach;
+    }
+
+    void fill_columns() const {
+        const std::size_t n_cells = far_cells_.size();
+        const std::size_t nf = far_.n = n_cells + far_particles_.size(), nn = near_.n = near_particles_.size();
+        far_.data.assign(far_columns * nf, 0.0);
+        near_.data.assign(near_columns * nn, 0.0);
+        double* f = far_.data.data();
+        constexpr int q_column[3][3] = {{4, 5, 6}, {5, 7, 8}, {6, 8, 9}};
+        for (std::size_t k = 0; k < n_cells; ++k) {
+            const Cell& c = *far_cells_[k];
+            for (int d = 0; d < D; ++d) f[d * nf + k] = c.centre_of_mass[d];
+            f[3 * nf + k] = c.mass;
+            for (int a = 0; a < D; ++a)
+                for (int b = a; b < D; ++b) f[q_column[a][b] * nf + k] = c.Q(a, b);
+        }
+        for (std::size_t k = n_cells; k < nf; ++k) {  // point masses: Q = 0
+            const int j = far_particles_[k - n_cells];
+            for (int d = 0; d < D; ++d) f[d * nf + k] = (*x_)[j][d];
+            f[3 * nf + k] = (*m_)[j];
+        }
+        double* q = near_.data.data();
+        for (std::size_t k = 0; k < nn; ++k) {
+            const int j = near_particles_[k];
+            for (int d = 0; d < D; ++d) q[d * nn + k] = (*x_)[j][d];
+            q[3 * nn + k] = (*m_)[j];
+            q[4 * nn + k] = (*h_)[j];
+        }
+    }
+
+    // Each particle of the group against the shared list; particle i is given zero mass
+    // in the list while it is summed (its own leaf is always opened).
+    void evaluate_group(const Cell& g, const GravityOptions& o, std::vector<Vec<D>>& a,
+                        std::vector<double>& phi, std::vector<double>& dphi) const {
+        interaction_list(g, o);
+        const bool plummer = o.softening == Softening::plummer;
+        for (int k = g.begin; k < g.end; ++k) {
+            const int i = order_[k];
+            double& m_self = near_.data[3 * near_.n + group_slot_[k - g.begin]];
+            const double m_i = m_self;
+            m_self = 0.0;
+            std::array<double, D> a_i{};
+            double phi_i = 0.0, dphi_i = 0.0;
+            const std::size_t cells = far_cells_.size();
+            if (o.quadrupole) {  // the cells with their quadrupoles, the point masses without
+                if (plummer) far_sum<true, true>(i, o, 0, cells, a_i, phi_i);
+                else far_sum<true, false>(i, o, 0, cells, a_i, phi_i);
+            } else {
+                if (plummer) far_sum<false, true>(i, o, 0, cells, a_i, phi_i);
+                else far_sum<false, false>(i, o, 0, cells, a_i, phi_i);
+            }
+            if (plummer) far_sum<false, true>(i, o, cells, far_.n, a_i, phi_i);
+            else far_sum<false, false>(i, o, cells, far_.n, a_i, phi_i);
+            if (plummer) near_sum<true>(i, o, a_i, phi_i, dphi_i);
+            else near_sum<false>(i, o, a_i, phi_i, dphi_i);
+            m_self = m_i;
+            for (int d = 0; d < D; ++d) a[i][d] = o.G * a_i[d];
+            phi[i] = o.G * phi_i;
+            dphi[i] = dphi_i;
+        }
+    }
+
+    // The group's particle i as a point in 3-D (z = 0 in a 2-D tree).
+    std::array<double, 3> position3(int i) const {
+        std::array<double, 3> p{};
+        for (int d = 0; d < D; ++d) p[d] = (*x_)[i][d];
+        return p;
+    }
+
+    // (G4) over entries [begin, end) of the far list, per G. Plummer softens the monopole
+    // as (G1).
+    template <bool Quadrupole, bool Plummer>
+    void far_sum(int i, const GravityOptions& o, std::size_t begin, std::size_t end, std::array<double, D>& a,
+                 double& phi) const {
+        const auto [X, Y, Z] = position3(i);
+        const double eps2 = o.epsilon * o.epsilon;
+        const std::size_t n = far_.n;
+        const double* f = far_.data.data();
+        const double *cx = f, *cy = f + n, *cz = f + 2 * n, *cm = f + 3 * n;
+        const double *qxx = f + 4 * n, *qxy = f + 5 * n, *qxz = f + 6 * n, *qyy = f + 7 * n, *qyz = f + 8 * n,
+                     *qzz = f + 9 * n;
+        double ax = 0.0, ay = 0.0, az = 0.0, pot = 0.0;
+#pragma omp simd reduction(+ : ax, ay, az, pot)
+        for (std::size_t k = begin; k < end; ++k) {
+            const double rx = X - cx[k], ry = Y - cy[k], rz = Z - cz[k], r2 = rx * rx + ry * ry + rz * rz;
+            const double inv_s = 1.0 / std::sqrt(Plummer ? r2 + eps2 : r2);
+            double radial = -cm[k] * inv_s * inv_s * inv_s;
+            pot += -cm[k] * inv_s;
+            if constexpr (Quadrupole) {
+                const double inv = Plummer ? 1.0 / std::sqrt(r2) : inv_s, inv2 = inv * inv;
+                const double inv5 = inv2 * inv2 * inv;
+                const double Qx = qxx[k] * rx + qxy[k] * ry + qxz[k] * rz;
+                const double Qy = qxy[k] * rx + qyy[k] * ry + qyz[k] * rz;
+                const double Qz = qxz[k] * rx + qyz[k] * ry + qzz[k] * rz;
+                const double rQr = rx * Qx + ry * Qy + rz * Qz;
+                radial -= 2.5 * rQr * inv5 * inv2;
+                ax += inv5 * Qx;
+                ay += inv5 * Qy;
+                az += inv5 * Qz;
+                pot += -0.5 * rQr * inv5;
+            }
+            ax += radial * rx;
+            ay += radial * ry;
+            az += radial * rz;
+        }
+        const double acc[3] = {ax, ay, az};
+        for (int d = 0; d < D; ++d) a[d] += acc[d];
+        phi += pot;
+    }
+
+    // The pair law over the list's particles, per G.
+    template <bool Plummer>
+    void near_sum(int i, const GravityOptions& o, std::array<double, D>& a, double& phi, double& dphi) const {
+        const auto [X, Y, Z] = position3(i);
+        const double h_i = (*h_)[i], eps2 = o.epsilon * o.epsilon;
+        const std::size_t n = near_.n;
+        const double* q = near_.data.data();
+        const double *px = q, *py = q + n, *pz = q + 2 * n, *pm = q + 3 * n, *ph = q + 4 * n;
+        double ax = 0.0, ay = 0.0, az = 0.0, pot = 0.0, dpot = 0.0;
+#pragma omp simd reduction(+ : ax, ay, az, pot, dpot)
+        for (std::size_t k = 0; k < n; ++k) {
+            const double rx = X - px[k], ry = Y - py[k], rz = Z - pz[k], r2 = rx * rx + ry * ry + rz * rz;
+            SoftenedPair s;
+            if constexpr (Plummer) {
+                const double inv_s = 1.0 / std::sqrt(r2 + eps2);
+                s = {inv_s * inv_s * inv_s, -inv_s, 0.0};
+            } else {
+                s = kernel_softened_pair(std::sqrt(r2), 0.5 * (h_i + ph[k]));
+            }
+            const double radial = -pm[k] * s.force_over_r;
+            ax += radial * rx;
+            ay += radial * ry;
+            az += radial * rz;
+            pot += pm[k] * s.potential;
+            dpot += pm[k] * s.dphi_deps;
+        }
+        const double acc[3] = {ax, ay, az};
+        for (int d = 0; d < D; ++d) a[d] += acc[d];
+        phi += pot;
+        dphi += dpot;
+    }
+
+    // (G4): the cell as a whole, r = x_i - centre of mass (the walk per particle).
     static void add_multipole(const Cell& c, const Vec<D>& r, double d, const GravityOptions& o, Vec<D>& a,
                               double& phi) {
         if (o.softening == Softening::plummer) {
@@ -293,6 +564,7 @@ private:
             c.mass += child.mass;
             c.centre_of_mass += child.mass * child.centre_of_mass;
             c.h_max = std::max(c.h_max, child.h_max);
+            if (child.mass > 0.0) c.child_mask |= 1 << k;
         }
         if (c.mass > 0.0) c.centre_of_mass /= c.mass;
         set_geometry(c);
@@ -312,17 +584,37 @@ private:
     std::vector<Cell> cells_;
     std::vector<int> order_, scratch_, sorted_;  // scratch_, sorted_: the build's counting sort
     mutable std::vector<int> stack_;
+    // the group walk's interaction list: cells and particles, then in columns
+    mutable std::vector<const Cell*> far_cells_;
+    mutable std::vector<int> far_particles_, near_particles_, group_slot_;
+    mutable Columns far_, near_;
 };
 
-// The tree for every particle: a[i] and phi[i] are overwritten.
+// The tree for every particle: a[i] and phi[i] are overwritten, and zeta[i] (G6) if given.
 template <int D>
 void tree_gravity(const std::vector<Vec<D>>& x, const std::vector<double>& m, const std::vector<double>& h,
                   const GravityOptions& o, std::vector<Vec<D>>& a, std::vector<double>& phi,
-                  GravityTree<D>& tree) {
+                  GravityTree<D>& tree, std::vector<double>* zeta = nullptr) {
     tree.build(x, m, h, o.leaf_size);
     a.resize(x.size());
     phi.resize(x.size());
-    for (int i : tree.order()) tree.evaluate(i, o, a[i], phi[i]);
+    std::vector<double> dphi(x.size());
+    if (o.group_size > 0) {
+        tree.evaluate_groups(o, a, phi, dphi);
+    } else {
+        for (int i : tree.order()) tree.evaluate(i, o, a[i], phi[i], dphi[i]);
+    }
+    if (zeta) {
+        zeta->resize(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i) (*zeta)[i] = 0.5 * o.G * dphi[i];
+    }
+}
+
+// (G7): gamma_i = zeta_i dh_i/drho_i = -zeta_i h_i/(D rho_i), 0 where h sits at one of
+// its bounds [h_min, h_max] (there h does not follow rho).
+inline double softening_h_term(double zeta, double h, double rho, int dim, double h_min, double h_max) {
+    if (h <= h_min || h >= h_max) return 0.0;
+    return -zeta * h / (dim * rho);
 }
 
 }  // namespace shatter

@@ -32,6 +32,10 @@
 //                contact discontinuity otherwise keeps, which with the continuity equation
 //                (density never smoothed) biases the whole Sod star state by ~3%.
 //   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (H8)
+// Self-gravity scenes with kernel softening: the softening's h-terms (gravity.hpp G7),
+//   dv_i/dt += -sum_j m_j (gamma_i + gamma_j) grad_i W_ij, added in the same pair loop
+//   (the gradients of H1, so that they return to the kinetic energy exactly what the
+//   change of h with rho takes from W).
 // Strength scenes (Scene::strength, strength.hpp) use the full stress sigma = -P I + S:
 //   momentum   dv_i/dt += sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij          (H9)
 //   gradient   (grad v)_i = -(1/rho_i) sum_j m_j (v_i - v_j) (x) grad_i W_ij            (H10)
@@ -355,6 +359,7 @@ inline double conductivity_flux(double alpha_u, double P_i, double P_j, double u
 template <int D>
 struct ParticleTerms {
     std::vector<double> pressure_over_rho2, volume, norm_sum;
+    const double* gravity_h = nullptr;  // self-gravity scenes: gamma of gravity.hpp (G7), or none
     std::vector<Mat<D>> S_over_rho2, grad_v_sum, R, L;  // strength scenes only
 };
 
@@ -464,6 +469,13 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
             p.dv_dt[j] -= m_i * pair.force;
             du_i += m[j] * pair.du_i;
             p.du_dt[j] += m_i * pair.du_j;
+            if constexpr (Scene::gravity != GravityModel::none) {
+                if (w.gravity_h) {  // gravity.hpp (G7): along the gradients of (H1)
+                    const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);
+                    dv_i += m[j] * f_h;
+                    p.dv_dt[j] -= m_i * f_h;
+                }
+            }
 
             if constexpr (Scene::strength) {
                 const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (H9)
@@ -530,9 +542,10 @@ void solid_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const Stre
 template <class Scene, class Kernel>
 void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box,
                          const typename Scene::Eos& eos, const HydroOptions& opt,
-                         const StrengthParameters& strength = {}) {
+                         const StrengthParameters& strength = {}, const std::vector<double>& gravity_h = {}) {
     ParticleTerms<Scene::dim> w;
     particle_terms(p, eos, opt, strength, w);                               // 1
+    if (!gravity_h.empty()) w.gravity_h = gravity_h.data();
     const bool corrected = Scene::strength && opt.gradient == GradientForm::corrected;
     if (corrected) w.L = gradient_corrections<Scene, Kernel>(p, pairs, box);  // 2
     if (opt.viscosity.balsara) update_balsara<Scene, Kernel>(p, pairs, box);   // 3

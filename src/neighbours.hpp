@@ -16,10 +16,15 @@
 // Cells. Cubic cells of side about 1.5 x the median h (fewer, longer runs of cells beat a
 // tighter search volume: 1.0x costs ~20% more) (an axis is split into whole cells, so
 // a periodic axis has cells of exactly L/n). Particle i visits the cells that overlap
-// [x_i - 2h_i, x_i + 2h_i] on every axis; particles are counting-sorted by cell, so a
-// run of cells along x is one contiguous block of memory. Work is O(N) for bounded
-// h_max/h_median; the grid is capped at a few cells per particle, so particles flung
-// far away cost memory O(N), not O(volume).
+// [x_i - 2h_i, x_i + 2h_i] on every axis; particles are sorted by cell (z, then y, then
+// x), so a run of cells along x is one contiguous block of memory.
+// Dense or sparse. While the bounding box holds at most ~4 cells per particle, the cells
+// are a dense grid over it (a counting sort, two array look-ups per run). Beyond that --
+// a fragment flung far away -- only the occupied cells are stored, as a sorted list of
+// their integer coordinates, and a run along x is found by a binary search in it. Either
+// way the cell size stays set by h however far particles fly, memory is O(N), and the
+// pairs come out in the same order (both sort by cell, z then y then x, then index).
+// Work is O(N) dense, O(N log N) sparse, for bounded h_max/h_median.
 // Periodic axes use the minimum image, which needs 4 h_max < L on that axis; a larger
 // h is an error (the box is too small for the resolution).
 #pragma once
@@ -27,6 +32,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -114,7 +120,7 @@ private:
         std::nth_element(hs.begin(), hs.begin() + (9 * n) / 10, hs.end());
         h_cut_ = hs[(9 * n) / 10];
         std::nth_element(hs.begin(), hs.begin() + n / 2, hs.end());
-        double side = 1.5 * hs[n / 2];  // measured: 1.4-2x the median h is fastest
+        const double side = 1.5 * hs[n / 2];  // measured: 1.4-2x the median h is fastest
         const double h_max = *std::max_element(h.begin(), h.end());
         if (!(side > 0.0) || !std::isfinite(h_max)) {
             throw std::runtime_error("neighbour search: smoothing lengths must be positive and finite");
@@ -140,43 +146,78 @@ private:
                 extent[d] = std::max(b - a, 1e-300);
             }
         }
-        // At most ~4 cells per particle: enlarge the side where the particles are sparse.
-        const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
-        for (;;) {
-            double count = 1.0;
-            for (int d = 0; d < D; ++d) count *= std::max(1.0, std::floor(extent[d] / side));
-            if (count <= max_cells) break;
-            side *= 1.25;
-        }
-        total_cells_ = 1;
+        double dense_cells = 1.0;
         for (int d = 0; d < D; ++d) {
+            box_periodic_[d] = box.periodic[d];
             ncell_[d] = static_cast<int>(std::max(1.0, std::floor(extent[d] / side)));
             cell_side_[d] = box.periodic[d] ? extent[d] / ncell_[d] : side;
-            if (!box.periodic[d]) ncell_[d] = static_cast<int>(std::floor(extent[d] / side)) + 1;
             origin_[d] = lo[d];
+            dense_cells *= box.periodic[d] ? ncell_[d] : std::floor(extent[d] / side) + 1.0;
+        }
+        // Dense while the bounding box holds at most ~4 cells per particle, else sparse.
+        sparse_ = dense_cells > 4.0 * static_cast<double>(n) + 64.0;
+        if (sparse_) {  // cell coordinates about the median particle, so that they pack
+            bound_ = (1LL << (key_bits - 1)) - 1;
+            std::vector<double> along(n);
+            for (int d = 0; d < D; ++d) {
+                if (box.periodic[d]) continue;
+                for (std::size_t i = 0; i < n; ++i) along[i] = x[i][d];
+                std::nth_element(along.begin(), along.begin() + n / 2, along.end());
+                origin_[d] = along[n / 2];
+            }
+            return;
+        }
+        bound_ = static_cast<long long>(coordinate_bound);
+        total_cells_ = 1;
+        for (int d = 0; d < D; ++d) {
+            if (!box.periodic[d]) ncell_[d] = static_cast<int>(std::floor(extent[d] / side)) + 1;
             stride_[d] = total_cells_;
             total_cells_ *= ncell_[d];
         }
     }
 
-    int cell_coordinate(double xd, int d) const {
-        const int c = static_cast<int>(std::floor((xd - origin_[d]) / cell_side_[d]));
-        return std::clamp(c, 0, ncell_[d] - 1);
+    // The integer cell coordinate along axis d: in [0, ncell) on a periodic axis. On an open
+    // one: dense, from 0 at the lowest particle; sparse, from the median particle, within
+    // +-bound_ (2^20 cells in 3-D): the cells beyond merge into the outermost ones, which
+    // costs the few particles that far out candidates, never a pair.
+    long long cell_coordinate(double xd, int d) const {
+        const double c = std::floor((xd - origin_[d]) / cell_side_[d]);
+        if (box_periodic_[d]) return std::clamp(static_cast<long long>(c), 0LL, static_cast<long long>(ncell_[d] - 1));
+        return static_cast<long long>(std::clamp(c, -static_cast<double>(bound_), static_cast<double>(bound_)));
     }
 
+    // The cell key, most significant axis first, so that keys sort as z, then y, then x
+    // (the order of the dense grid's linear index); packed into 64 bits for the sparse list.
+    using CellKey = std::array<long long, D>;
+    static constexpr double coordinate_bound = 1e15;
+    static constexpr int key_bits = D == 1 ? 62 : 63 / D;
+
+    std::uint64_t packed(const CellKey& key) const {
+        std::uint64_t k = 0;
+        for (int a = 0; a < D; ++a) k = (k << key_bits) | static_cast<std::uint64_t>(key[a] + bound_ + 1);
+        return k;
+    }
+
+    CellKey key_of(const Vec<D>& x) const {
+        CellKey key;
+        for (int d = 0; d < D; ++d) key[D - 1 - d] = cell_coordinate(x[d], d);
+        return key;
+    }
+
+    long long dense_index(const CellKey& key) const {
+        long long c = 0;
+        for (int d = 0; d < D; ++d) c += stride_[d] * key[D - 1 - d];
+        return c;
+    }
+
+    // Particles sorted by (cell, index): a counting sort over the dense grid, or a sort by
+    // key and the list of the occupied cells with where each begins.
     void sort_into_cells(const std::vector<Vec<D>>& x, const std::vector<double>& h) {
         const int n = static_cast<int>(x.size());
-        cell_of_.resize(n);
-        cell_start_.assign(total_cells_ + 1, 0);
-        for (int i = 0; i < n; ++i) {
-            int c = 0;
-            for (int d = 0; d < D; ++d) c += stride_[d] * cell_coordinate(x[i][d], d);
-            cell_of_[i] = c;
-            ++cell_start_[c + 1];
-        }
-        for (int c = 0; c < total_cells_; ++c) cell_start_[c + 1] += cell_start_[c];
-        std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-        for (int i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = i;
+        keys_.resize(n);
+        for (int i = 0; i < n; ++i) keys_[i] = key_of(x[i]);
+        if (sparse_) sort_sparse(n);
+        else sort_dense(n);
         sorted_x_.resize(n);
         sorted_h_.resize(n);
         for (int s = 0; s < n; ++s) {
@@ -185,30 +226,106 @@ private:
         }
     }
 
+    void sort_dense(int n) {
+        cell_begin_.assign(total_cells_ + 1, 0);
+        for (int i = 0; i < n; ++i) ++cell_begin_[dense_index(keys_[i]) + 1];
+        for (int c = 0; c < total_cells_; ++c) cell_begin_[c + 1] += cell_begin_[c];
+        std::vector<int> fill(cell_begin_.begin(), cell_begin_.end() - 1);
+        for (int i = 0; i < n; ++i) order_[fill[dense_index(keys_[i])]++] = i;
+        for (int d = 0; d < D; ++d) lowest_[d] = 0, highest_[d] = ncell_[d] - 1;
+    }
+
+    void sort_sparse(int n) {
+        std::vector<std::pair<std::uint64_t, int>> sorted(n);
+        for (int i = 0; i < n; ++i) sorted[i] = {packed(keys_[i]), i};
+        std::sort(sorted.begin(), sorted.end());
+        cells_.clear();
+        cell_begin_.clear();
+        for (int s = 0; s < n; ++s) {
+            order_[s] = sorted[s].second;
+            if (s == 0 || sorted[s].first != cells_.back()) {
+                cells_.push_back(sorted[s].first);
+                cell_begin_.push_back(s);
+            }
+        }
+        cell_begin_.push_back(n);
+        for (int d = 0; d < D; ++d) lowest_[d] = highest_[d] = keys_[0][D - 1 - d];
+        for (const CellKey& key : keys_) {  // the occupied range along each axis
+            for (int d = 0; d < D; ++d) {
+                lowest_[d] = std::min(lowest_[d], key[D - 1 - d]);
+                highest_[d] = std::max(highest_[d], key[D - 1 - d]);
+            }
+        }
+    }
+
+    // The particles of the cells from (a, row) to (b, row) along x -- key holds a and the
+    // row -- as one block [begin, end) of the sorted particles (empty if none is occupied):
+    // two look-ups in the dense grid, a binary search in the sparse list.
+    std::pair<int, int> run_block(CellKey key, long long b) const {
+        if (!sparse_) {
+            const long long first = dense_index(key);
+            return {cell_begin_[first], cell_begin_[first + (b - key[D - 1]) + 1]};
+        }
+        const std::uint64_t first_key = packed(key);
+        key[D - 1] = b;
+        const std::uint64_t last_key = packed(key);
+        // consecutive particles (in cell order) ask for nearly the same cells of a row: the
+        // search starts from where this row's last one ended (a direct-mapped memo by row)
+        const std::uint64_t row = first_key >> key_bits;
+        Finger& memo = fingers_[(row * 0x9E3779B97F4A7C15ULL) >> 58];  // Fibonacci hashing, 64 slots
+        const std::size_t start = memo.row == row ? memo.at : cells_.size() / 2;
+        const std::size_t first = search_from(start, first_key);
+        memo = {row, first};
+        std::size_t last = first;
+        while (last < cells_.size() && cells_[last] <= last_key) ++last;
+        return {cell_begin_[first], cell_begin_[last]};
+    }
+
+    // The first occupied cell not below q, by galloping from position `finger`: O(log of
+    // the distance), one or two steps when the answer is near.
+    std::size_t search_from(std::size_t finger, std::uint64_t q) const {
+        const std::size_t n = cells_.size();
+        const auto at = [&](std::size_t lo, std::size_t hi) {
+            return static_cast<std::size_t>(std::lower_bound(cells_.begin() + lo, cells_.begin() + hi, q) - cells_.begin());
+        };
+        if (finger < n && cells_[finger] < q) {  // the answer lies after the finger
+            std::size_t lo = finger + 1, step = 1, hi = std::min(finger + step, n);
+            while (hi < n && cells_[hi] < q) lo = hi + 1, step *= 2, hi = std::min(finger + step, n);
+            return at(lo, hi);
+        }
+        if (finger == 0 || cells_[finger - 1] < q) return finger;  // the answer is the finger
+        std::size_t hi = finger - 1, step = 1, lo = hi >= step ? hi - step : 0;  // before it
+        while (lo > 0 && cells_[lo] >= q) hi = lo, step *= 2, lo = hi >= step ? hi - step : 0;
+        return at(lo, hi + 1);
+    }
+
     // Cells along axis d overlapping [xd - reach, xd + reach]: the wrapped cell coordinate
     // and the image shift to add to a neighbour's coordinate (0, or +-L on a periodic axis),
     // each cell at most once.
     struct Cell {
-        int index;
+        long long index;
         double shift;
     };
     void cells_along(int d, double xd, double reach, bool periodic, double length,
                      std::vector<Cell>& out) const {
         out.clear();
-        int a = static_cast<int>(std::floor((xd - reach - origin_[d]) / cell_side_[d]));
-        int b = static_cast<int>(std::floor((xd + reach - origin_[d]) / cell_side_[d]));
+        const auto coordinate = [&](double y) {
+            const double bound = static_cast<double>(bound_);
+            return static_cast<long long>(std::clamp(std::floor((y - origin_[d]) / cell_side_[d]), -bound, bound));
+        };
+        long long a = coordinate(xd - reach), b = coordinate(xd + reach);
         if (periodic) {
-            if (b - a + 1 >= ncell_[d]) {  // the whole axis: take the nearest image per cell
-                const int centre = cell_coordinate(xd, d);
-                a = centre - ncell_[d] / 2;
-                b = a + ncell_[d] - 1;
+            const long long n = ncell_[d];
+            if (b - a + 1 >= n) {  // the whole axis: take the nearest image per cell
+                a = cell_coordinate(xd, d) - n / 2;
+                b = a + n - 1;
             }
-            for (int c = a; c <= b; ++c) {
-                const int wraps = c >= 0 ? c / ncell_[d] : -((-c + ncell_[d] - 1) / ncell_[d]);
-                out.push_back({c - wraps * ncell_[d], wraps * length});
+            for (long long c = a; c <= b; ++c) {
+                const long long wraps = c >= 0 ? c / n : -((-c + n - 1) / n);
+                out.push_back({c - wraps * n, static_cast<double>(wraps) * length});
             }
         } else {
-            for (int c = std::max(a, 0); c <= std::min(b, ncell_[d] - 1); ++c) out.push_back({c, 0.0});
+            for (long long c = std::max(a, lowest_[d]); c <= std::min(b, highest_[d]); ++c) out.push_back({c, 0.0});
         }
     }
 
@@ -223,12 +340,15 @@ private:
         }
         // Odometer over the axes 1..D-1; along axis 0, consecutive cells with the same
         // image shift are one contiguous block of particles.
+        for (int d = 0; d < D; ++d) {
+            if (along_[d].empty()) return;  // the sphere misses every occupied cell
+        }
         std::array<std::size_t, D> k{};
         Vec<D> shift;
+        CellKey row;
         for (;;) {
-            int base = 0;
             for (int d = 1; d < D; ++d) {
-                base += stride_[d] * along_[d][k[d]].index;
+                row[D - 1 - d] = along_[d][k[d]].index;
                 shift[d] = along_[d][k[d]].shift;
             }
             const auto& run = along_[0];
@@ -240,8 +360,8 @@ private:
                     ++e;
                 }
                 shift[0] = run[r].shift;
-                int begin = cell_start_[base + run[r].index];
-                const int end = cell_start_[base + run[e].index + 1];
+                row[D - 1] = run[r].index;
+                auto [begin, end] = run_block(row, run[e].index);
                 if constexpr (small) begin = std::max(begin, s + 1);  // later in cell order only
                 if (begin < end) scan<small>(begin, end, s, xi - shift, hi);
                 r = e + 1;
@@ -281,11 +401,22 @@ private:
         pair_count_ = count;
     }
 
-    std::array<int, D> ncell_{}, stride_{};
+    std::array<int, D> ncell_{}, stride_{};  // cells along each axis (periodic; dense: all)
+    std::array<bool, D> box_periodic_{};
+    bool sparse_ = false;
+    long long total_cells_ = 0;  // dense grid
+    std::array<long long, D> lowest_{}, highest_{};  // occupied cell coordinates along each axis
     Vec<D> origin_, cell_side_;
-    int total_cells_ = 0;
     double h_cut_ = 0.0;
-    std::vector<int> cell_of_, cell_start_, order_;
+    long long bound_ = 0;              // the largest cell coordinate on an open axis
+    std::vector<CellKey> keys_;        // every particle's cell
+    std::vector<std::uint64_t> cells_;  // sparse: the occupied cells, packed and sorted
+    struct Finger {
+        std::uint64_t row = ~0ULL;
+        std::size_t at = 0;
+    };
+    mutable std::array<Finger, 64> fingers_{};
+    std::vector<int> cell_begin_, order_;
     std::vector<Vec<D>> sorted_x_;
     std::vector<double> sorted_h_;
     std::array<std::vector<Cell>, D> along_;

@@ -26,6 +26,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -177,6 +178,21 @@ public:
         return s.str();
     }
     void write(const std::string& path) const { write_file_atomically(path, to_text()); }
+
+    // A key that steers the run -- when it ends, what it prints and writes -- without
+    // entering its arithmetic: a restart (restart.hpp) may change it.
+    void mark_run_control(const std::string& key) {
+        find(key);
+        control_.insert(key);
+    }
+    bool run_control(const std::string& key) const { return control_.count(key) > 0; }
+    std::string run_control_list() const {
+        std::string list;
+        for (const auto& key : order_) {
+            if (control_.count(key)) list += (list.empty() ? "" : ", ") + key;
+        }
+        return list;
+    }
 
     void print_help() const {
         std::printf("%s parameters (key=value on the command line, each key once, or params=FILE; "
@@ -350,6 +366,7 @@ private:
     std::string problem_;
     std::map<std::string, Entry> entries_;
     std::vector<std::string> order_;
+    std::set<std::string> control_;
 };
 
 }  // namespace shatter

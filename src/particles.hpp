@@ -237,12 +237,9 @@ public:
     // Calls f(spec, field) for every array, rates included (the view of reordering, the
     // memory count and the guard, which treat a rate as one more field).
     template <class F>
-    void for_each_array(F&& f) {
-        for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
-            f(s, q);
-            (f(derived_field(s.rate_name, "per s", s.sizing, s.on && s.evolved), rate), ...);
-        });
-    }
+    void for_each_array(F&& f) { arrays_of(*this, f); }
+    template <class F>
+    void for_each_array(F&& f) const { arrays_of(*this, f); }
 
     // Sizes every field the scene and the options (configure()) use; `fixed` is the
     // problem's. Fields left off stay empty.
@@ -287,6 +284,13 @@ public:
     }
 
 private:
+    template <class Self, class F>
+    static void arrays_of(Self& p, F& f) {
+        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
+            f(s, q);
+            (f(derived_field(s.rate_name, "per s", s.sizing, s.on && s.evolved), rate), ...);
+        });
+    }
     static FieldSpec evolved_field(const char* name, const char* unit, const char* rate_name,
                                    Sizing sizing = Sizing::scene, bool on = true) {
         FieldSpec s = state_field(name, unit, sizing, on);

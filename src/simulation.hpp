@@ -26,6 +26,9 @@
 //                                max_steps steps away (exit 2, nothing written); stop a run
 //                                that reaches max_steps (exit 3)
 //   vtk                          also write every snapshot as snap_NNNN.vtk (ParaView)
+//   restart                      continue from a snapshot, bit for bit (restart.hpp):
+//                                restart=output/NAME/snap_NNNN.dat reads snap_NNNN.state,
+//                                which every snapshot is written with
 //   quiet, progress_every [s]    no progress line; otherwise one every progress_every
 //                                seconds of wall time (5): t / t_end, step, dt and its
 //                                limiter, updates/s, ETA
@@ -36,8 +39,8 @@
 // Every check on the input (the parameters, the initial state, the particle count against
 // the memory, the number of steps and snapshots) comes before the first file is written.
 // Output files: params.txt (resolved parameters with units), snap_NNNN.dat (t = 0, every
-// dt_out, t_end; with vtk=true also snap_NNNN.vtk), conserved.dat (time series), all
-// written whole or not at all. On a
+// dt_out, t_end; with vtk=true also snap_NNNN.vtk) and snap_NNNN.state (the whole state,
+// for a restart), conserved.dat (time series), all written whole or not at all. On a
 // non-finite value the run stops (NonFiniteError), conserved.dat is written up to the last
 // good step and the snapshots already on disk are kept.
 #pragma once
@@ -69,6 +72,7 @@
 #include "parameters.hpp"
 #include "particles.hpp"
 #include "porosity.hpp"
+#include "restart.hpp"
 #include "scene.hpp"
 
 namespace shatter {
@@ -97,6 +101,7 @@ struct RunOptions {
     bool quiet = false;      // no progress line (quiet=true)
     bool vtk = false;        // each snapshot also as a VTK file for ParaView (vtk=true)
     double progress_every_s = 5.0;  // wall seconds between progress lines
+    std::string restart;     // a snapshot to continue from (restart.hpp), or none
 };
 
 // Defaults a problem chooses for the common parameters. Every member has a default, so a
@@ -152,6 +157,11 @@ inline void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_bool("quiet", false, "no progress line (t / t_end, step, dt, updates/s, ETA every few seconds)");
     par.add_real("progress_every", 5.0, "s", "wall time between progress lines", between(1e-3, 1e6));
     par.add_bool("vtk", false, "also write each snapshot as snap_NNNN.vtk (VTK legacy polydata, for ParaView)");
+    par.add_text("restart", "none", "continue from this snapshot (output/NAME/snap_NNNN.dat, its .state beside it), or none");
+    for (const char* key : {"t_end", "dt_out", "out", "restart", "quiet", "progress_every", "vtk", "max_steps",
+                            "max_snapshots", "max_cpu_s", "conserved_every"}) {
+        par.mark_run_control(key);
+    }
 }
 
 // Artificial stress (strength.hpp eqs. S7-S9) for a solid problem: its default epsilon.
@@ -252,6 +262,7 @@ inline RunOptions read_run_options(const Parameters& par, const std::string& pro
     o.quiet = par.flag("quiet");
     o.progress_every_s = par.real("progress_every");
     o.vtk = par.flag("vtk");
+    o.restart = par.text("restart") == "none" ? "" : par.text("restart");
     return o;
 }
 
@@ -260,6 +271,7 @@ struct RunStats {
     long steps = 0;
     double cpu_seconds = 0.0;       // whole evolution, output included
     double step_cpu_seconds = 0.0;  // steps only (neighbours, rates, integration)
+    double gravity_cpu_seconds = 0.0;  // of which self-gravity (self-gravity scenes)
     double updates_per_second = 0.0;
     double bytes_per_particle = 0.0;
     double pairs_per_particle = 0.0;  // mean over the run's rate evaluations
@@ -436,8 +448,9 @@ struct RateEvaluation {
     const RunOptions& opt;
     NeighbourSearch<D> search;
     std::vector<Vec<D>> self_acceleration;  // self-gravity scenes only
+    std::vector<double> zeta, h_terms;      // self-gravity with kernel softening: (G6), (G7)
     GravityTree<D> tree;
-    double cpu = 0.0, pair_sum = 0.0;
+    double cpu = 0.0, gravity_cpu = 0.0, pair_sum = 0.0;
     long evaluations = 0;
 
     void operator()(Particles<Scene>& p) {
@@ -445,48 +458,80 @@ struct RateEvaluation {
         search.build(p.x, p.h, box);
         pair_sum += static_cast<double>(search.pairs().size());
         ++evaluations;
-        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.hydro, opt.strength);
+        // self-gravity first: its h-terms (G7) join the hydrodynamic pair loop
+        if constexpr (Scene::gravity != GravityModel::none) {
+            const double g0 = cpu_seconds_now();
+            self_gravity(p);
+            gravity_cpu += cpu_seconds_now() - g0;
+        }
+        compute_hydro_rates<Scene, Kernel>(p, search.pairs(), box, eos, opt.hydro, opt.strength, h_terms);
         if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos);
         if constexpr (Scene::porosity) {
             distention_rates(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, eos, i); });
         }
         if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.gravity);
         if constexpr (Scene::gravity != GravityModel::none) {
-            if constexpr (Scene::gravity == GravityModel::direct) {
-                direct_gravity<D>(p.x, p.m, p.h, opt.self_gravity, self_acceleration, p.phi);
-            } else {
-                tree_gravity<D>(p.x, p.m, p.h, opt.self_gravity, self_acceleration, p.phi, tree);
-            }
             for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += self_acceleration[i];
         }
         hold_fixed_particles(p);
         cpu += cpu_seconds_now() - t0;
     }
+
+    // a, phi and, with kernel softening and h-terms on, gamma (G6-G7) of every particle.
+    void self_gravity(Particles<Scene>& p) {
+        const GravityOptions& g = opt.self_gravity;
+        const bool with_h_terms = g.softening == Softening::kernel && g.h_terms;
+        std::vector<double>* z = with_h_terms ? &zeta : nullptr;
+        if constexpr (Scene::gravity == GravityModel::direct) {
+            direct_gravity<D>(p.x, p.m, p.h, g, self_acceleration, p.phi, z);
+        } else {
+            tree_gravity<D>(p.x, p.m, p.h, g, self_acceleration, p.phi, tree, z);
+        }
+        h_terms.clear();
+        if (!with_h_terms) return;
+        h_terms.resize(p.size());
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            h_terms[i] = softening_h_term(zeta[i], p.h[i], p.rho[i], D, p.options.h_min, p.options.h_max);
+        }
+    }
 };
 
 // Stage: what a run writes: params.txt once, the snapshots, conserved.dat (rewritten
 // whole with every snapshot and at the end, or at a failure up to the last good step).
+// A restarted run continues the snapshot numbers and conserved.dat of the state.
 template <class Scene>
 class RunOutput {
 public:
-    RunOutput(const RunOptions& opt, const Parameters& par)
-        : opt_(opt), gravity_(Scene::external_gravity ? opt.gravity : 0.0),
+    RunOutput(const RunOptions& opt, const Parameters& par, const RunState* resumed = nullptr)
+        : opt_(opt), par_(par), gravity_(Scene::external_gravity ? opt.gravity : 0.0),
           conserved_text_("# shatter conserved quantities of " + opt.problem + "\n" +
                           column_legend(conserved_columns())) {
         prepare_output_directory(opt.out);
         par.write(opt.out + "/params.txt");
+        if (resumed) {
+            conserved_text_ = resumed->conserved_text;
+            number_ = resumed->snapshot_number;
+            initial_ = resumed->initial;
+        }
     }
     Conserved record(const Particles<Scene>& p, double t) {
         const Conserved c = conserved_quantities(p, t, gravity_);
         conserved_text_ += conserved_row(c);
         return c;
     }
+    // A new run's first row, which the energy drift refers to (a restart brings its own).
+    Conserved record_initial(const Particles<Scene>& p) { return initial_ = record(p, 0.0); }
     void write_conserved() const { write_file_atomically(opt_.out + "/conserved.dat", conserved_text_); }
-    void snapshot(const Particles<Scene>& p, double t) {
+    // The snapshot (text, VTK) and the state beside it; `state` brings the run's clock.
+    void snapshot(const Particles<Scene>& p, double t, RunState state) {
         char name[64];
         std::snprintf(name, sizeof name, "/snap_%04d", number_++);
         write_snapshot(opt_.out + name + ".dat", p, t, opt_.problem);
         if (opt_.vtk) write_vtk_snapshot(opt_.out + name + ".vtk", p, t, opt_.problem);
+        state.snapshot_number = number_;
+        state.initial = initial_;
+        state.conserved_text = conserved_text_;
+        write_state(opt_.out + name + ".state", p, state, par_, opt_.problem);
         write_conserved();
     }
     int snapshots() const { return number_; }
@@ -494,9 +539,11 @@ public:
 
 private:
     const RunOptions& opt_;
+    const Parameters& par_;
     double gravity_;
     std::string conserved_text_;
     int number_ = 0;
+    Conserved initial_;
 };
 
 // The state of the particle that set a time step, for the messages below.
@@ -581,14 +628,15 @@ inline void check_run_limits(const RunOptions& opt, long step, double t, double 
 class ProgressLine {
 public:
     using Clock = std::chrono::steady_clock;
-    explicit ProgressLine(double every) : every_(every), start_(Clock::now()), last_(start_) {}
+    ProgressLine(double every, double t_start, long step_start)
+        : every_(every), t_start_(t_start), start_(Clock::now()), last_(start_), last_step_(step_start) {}
     void update(const RunOptions& opt, double t, long step, const TimeStep& ts, std::size_t n) {
         const Clock::time_point now = Clock::now();
         const double since = std::chrono::duration<double>(now - last_).count();
         if (opt.quiet || since < every_) return;
         const double elapsed = std::chrono::duration<double>(now - start_).count();
         const double rate = static_cast<double>(n) * static_cast<double>(step - last_step_) / since;
-        const double eta = t > 0.0 ? elapsed * (opt.t_end - t) / t : 0.0;
+        const double eta = t > t_start_ ? elapsed * (opt.t_end - t) / (t - t_start_) : 0.0;
         std::printf("%s: progress t/t_end = %.4f  step %ld  dt = %.3g s (%s)  %.3g updates/s  ETA %.0f s\n",
                     opt.problem.c_str(), t / opt.t_end, step, ts.dt, ts.limited_by, rate, eta);
         last_ = now;
@@ -596,9 +644,9 @@ public:
     }
 
 private:
-    double every_;
+    double every_, t_start_;
     Clock::time_point start_, last_;
-    long last_step_ = 0;
+    long last_step_;
 };
 
 template <class Scene, class Kernel>
@@ -611,20 +659,40 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     RunStats stats;
     stats.N = p.size();
     stats.bytes_per_particle = p.bytes_per_particle();
-    double t = 0.0, step_cpu = 0.0;
-    long step = 0;
-    integrator.finish_stage(p);  // the initial state obeys the same floor, yield and h bounds
-    // A warm-up evaluation gathers c_i of eq. H6 (hydro.hpp) for the first real one.
-    if (opt.hydro.gradient == GradientForm::normalised) rates(p);
-    rates(p);
-    const double dt_first = check_first_rates(p, opt);
+    double step_cpu = 0.0;
+    // A restart takes the whole state from the snapshot's state file (restart.hpp), with
+    // the rates of the step that ended there; a new run finishes its initial state (the
+    // same floor, yield and h bounds) and evaluates the first rates, after a warm-up
+    // evaluation that gathers c_i of eq. H6 (hydro.hpp) for the first real one.
+    const bool restarting = !opt.restart.empty();
+    RunState resumed;
+    if (restarting) {
+        resumed = read_state(opt.restart, p, par, opt.problem);
+        if (!(opt.t_end > resumed.t)) {
+            throw InputError("restart: the snapshot is at t = " + show(resumed.t) + " s; t_end = " + show(opt.t_end) +
+                             " s must be later");
+        }
+    } else {
+        integrator.finish_stage(p);
+        if (opt.hydro.gradient == GradientForm::normalised) rates(p);
+        rates(p);
+        resumed.dt_first = check_first_rates(p, opt);
+    }
+    double t = resumed.t;
+    long step = resumed.step;
+    const double dt_first = resumed.dt_first;
+    std::vector<int> pending_order = resumed.order;  // the reordering the next step begins with
     // Every check on the input is above this line: only now is anything written.
-    RunOutput<Scene> output(opt, par);
-    stats.initial = output.record(p, t);
-    output.snapshot(p, t);
-    double next_out = std::min(opt.dt_out, opt.t_end);
+    RunOutput<Scene> output(opt, par, restarting ? &resumed : nullptr);
+    if (restarting) {
+        stats.initial = resumed.initial;
+    } else {
+        stats.initial = output.record_initial(p);
+        output.snapshot(p, t, {t, 0.0, dt_first, step, 0, {}, {}, rates.search.cell_order()});
+    }
+    double next_out = std::min(resumed.scheduled + opt.dt_out, opt.t_end);
     const double t_tiny = 1e-12 * opt.t_end;
-    ProgressLine progress(opt.progress_every_s);
+    ProgressLine progress(opt.progress_every_s, t, step);
 
     try {
         while (t < opt.t_end - t_tiny) {
@@ -638,7 +706,9 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 
             // One step: kick, drift, predict; rates at the new state; kick.
             const double t0 = cpu_seconds_now();
-            p.reorder(rates.search.cell_order());  // cache locality: neighbours close in memory
+            // cache locality: neighbours close in memory (after a restart: the stored order)
+            p.reorder(pending_order.empty() ? rates.search.cell_order() : pending_order);
+            pending_order.clear();
             integrator.kick_drift_predict(p, ts.dt, box);
             step_cpu += cpu_seconds_now() - t0;
             rates(p);
@@ -654,7 +724,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             const bool snapshot_due = t >= next_out - t_tiny;
             if (step % opt.conserved_every == 0 || snapshot_due) output.record(p, t);
             if (snapshot_due) {
-                output.snapshot(p, t);
+                output.snapshot(p, t, {t, next_out, dt_first, step, 0, {}, {}, rates.search.cell_order()});
                 if (opt.verbose) {
                     std::printf("%s: t = %.6g  step %ld  dt = %.3g (%s)  snapshot %d\n",
                                 opt.problem.c_str(), t, step, ts.dt, ts.limited_by, output.snapshots() - 1);
@@ -670,7 +740,9 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     stats.steps = step;
     stats.cpu_seconds = cpu_seconds_now() - cpu_start;
     stats.step_cpu_seconds = step_cpu;
-    stats.updates_per_second = step_cpu > 0.0 ? static_cast<double>(p.size()) * step / step_cpu : 0.0;
+    stats.gravity_cpu_seconds = rates.gravity_cpu;
+    const double steps_here = static_cast<double>(step - resumed.step);  // this run's, after a restart
+    stats.updates_per_second = step_cpu > 0.0 ? static_cast<double>(p.size()) * steps_here / step_cpu : 0.0;
     stats.final = conserved_quantities(p, t, output.gravity());
     stats.pairs_per_particle = rates.pair_sum / (rates.evaluations * static_cast<double>(p.size()));
     return stats;

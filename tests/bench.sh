@@ -12,8 +12,10 @@
 # study per growth law, the basalt sphere at three resolutions and without damage;
 # output/bench/fracture.txt, plots/bench_{tension,nakamura}.png); porosity (compaction
 # errors against CPU, the gypsum impacts at two resolutions; output/bench/porosity.txt,
-# plots/bench_gypsum.png). Takes ~80 minutes.
-# `bash tests/bench.sh shocks`, `... fracture` and `... porosity` run only that section.
+# plots/bench_gypsum.png); long 3-D runs (the group walk against the walk per particle at
+# N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
+# h-terms and its share of gravity; output/bench/long.txt). Takes ~85 minutes.
+# `bash tests/bench.sh shocks`, `... fracture`, `... porosity` and `... long` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -104,6 +106,29 @@ porosity() {
     done
     gnuplot -e "dir='$out'" plots/bench_gypsum.gp
 }
+# Long 3-D runs (issue 13): the group walk against the walk per particle in one run (error
+# and CPU at theta 0.5, N = 1e4 / 1e5 / 1e6; at 1e6 without direct summation), the
+# neighbour search with far ejecta against the compact cloud, and the collapse: its
+# energy drift with and without the h-terms, and the share of a step spent in gravity.
+long_runs() {
+    local f=$out/long.txt
+    echo "# gravity walk (uniform sphere, theta = 0.5, quadrupole): N walk err cpu_s (err: against direct; nan at 1e6)" | tee $f
+    for N in 10000 100000 1000000; do
+        for g in 0 64; do
+            local direct=100000; [ $N -gt 100000 ] && direct=0
+            ./build/gravity N=$N thetas=0.5 group_size=$g direct_max=$direct out=$out/walk > /dev/null
+            awk -v N=$N -v g=$g '!/^#/{print N, (g == 0 ? "per-particle" : "group-64"), $4, $5}' $out/walk/tree.dat | tee -a $f
+        done
+    done
+    awk '$2=="per-particle"{t[$1]=$4} $2=="group-64"{printf "# group walk speed-up at N = %d: %.2fx\n", $1, t[$1]/$4}' $f | tee -a $f
+    ./build/bench_search 10000 100000 1000000 | tee -a $f
+    echo "# collapse (n = 16, tree): h_terms energy_drift_max gravity_share cpu_s" | tee -a $f
+    for ht in true false; do
+        line=$(./build/collapse h_terms=$ht quiet=true out=$out/collapse-$ht | grep '^result:')
+        echo "collapse h_terms=$ht $(echo "$line" | get energy_drift_max) $(echo "$line" | get gravity_share) $(echo "$line" | get cpu_s)" | tee -a $f
+    done
+}
+if [ "${1:-}" = long ]; then long_runs; exit 0; fi
 if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
 if [ "${1:-}" = fracture ]; then fracture; exit 0; fi
 if [ "${1:-}" = porosity ]; then porosity; exit 0; fi
@@ -215,4 +240,6 @@ fracture
 cat $out/fracture.txt >> $out/table.txt
 porosity
 cat $out/porosity.txt >> $out/table.txt
+long_runs
+cat $out/long.txt >> $out/table.txt
 echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png plots/bench_gypsum.png"

@@ -158,10 +158,9 @@ TEST(Gravity, PlummerSofteningAndTwoDimensionalTree) {
     o.G = 1.0;
     o.softening = Softening::plummer;
     o.epsilon = 0.1;
-    double f, pot;
-    softened_pair(0.3, 0.0, o, f, pot);
-    EXPECT_NEAR(f, 1.0 / std::pow(0.09 + 0.01, 1.5), 1e-12);
-    EXPECT_NEAR(pot, -1.0 / std::sqrt(0.1), 1e-12);
+    const SoftenedPair s = softened_pair(0.3, 0.0, o);
+    EXPECT_NEAR(s.force_over_r, 1.0 / std::pow(0.09 + 0.01, 1.5), 1e-12);
+    EXPECT_NEAR(s.potential, -1.0 / std::sqrt(0.1), 1e-12);
     // a quadtree on points in a plane agrees with direct summation at theta -> 0
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 5);
@@ -185,4 +184,83 @@ TEST(Gravity, PlummerSofteningAndTwoDimensionalTree) {
     for (std::size_t i = 0; i < x.size(); ++i) sum += (a[i] - a_direct[i]).squaredNorm() / a_direct[i].squaredNorm();
     std::printf("quadtree theta=0.5: rms relative force error %.3e\n", std::sqrt(sum / x.size()));
     EXPECT_LT(std::sqrt(sum / x.size()), 1e-2);
+}
+
+// The group walk (a shared interaction list per group of up to group_size particles, the
+// opening test at the group's nearest point) against the walk per particle at the same
+// theta: as accurate or more (its test is stricter for every particle), the same sum as
+// direct summation when every cell is opened, with Plummer softening and monopoles too.
+TEST(Gravity, GroupWalkIsAtLeastAsAccurateAsTheWalkPerParticle) {
+    const Cloud c = uniform_sphere(4000, 1.0, 1.0, 0.06);
+    GravityOptions o;
+    o.G = 1.0;
+    std::vector<Vec<3>> a_direct, a;
+    std::vector<double> phi_direct, phi;
+    GravityTree<3> tree;
+    for (Softening softening : {Softening::kernel, Softening::plummer}) {
+        o.softening = softening;
+        o.epsilon = 0.05;
+        direct_gravity<3>(c.x, c.m, c.h, o, a_direct, phi_direct);
+        for (bool quadrupole : {true, false}) {
+            o.quadrupole = quadrupole;
+            for (double theta : {0.5, 0.8}) {
+                o.theta = theta;
+                o.group_size = 0;
+                tree_gravity<3>(c.x, c.m, c.h, o, a, phi, tree);
+                const double per_particle = rms_relative_error(a, a_direct);
+                o.group_size = 64;
+                tree_gravity<3>(c.x, c.m, c.h, o, a, phi, tree);
+                const double group = rms_relative_error(a, a_direct);
+                std::printf("%s %s theta=%.1f: rms force error per particle %.3e, group walk %.3e\n",
+                            softening == Softening::kernel ? "kernel" : "plummer",
+                            quadrupole ? "quadrupole" : "monopole", theta, per_particle, group);
+                EXPECT_LT(group, per_particle);
+                EXPECT_GT(group, 0.2 * per_particle);  // still an approximation, not direct summation
+            }
+        }
+        o.quadrupole = true;
+        o.theta = 1e-6;
+        tree_gravity<3>(c.x, c.m, c.h, o, a, phi, tree);
+        EXPECT_LT(rms_relative_error(a, a_direct), 1e-13);
+        for (std::size_t i = 0; i < phi.size(); ++i) EXPECT_NEAR(phi[i], phi_direct[i], 1e-12 * std::abs(phi_direct[i]));
+    }
+}
+
+// (G5)-(G6): zeta_i = (1/m_i) dW/dh_i, against a central difference of W = (1/2) sum m phi
+// in h_i, by direct summation and the tree (whose softened pairs are all summed directly).
+TEST(Gravity, ZetaIsTheDerivativeOfWWithRespectToH) {
+    Cloud c = uniform_sphere(600, 1.0, 1.0, 0.0);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 8);
+    for (double& h : c.h) h = 0.1 + 0.1 * gsl_rng_uniform(rng);  // unequal: eps_ij = (h_i + h_j)/2
+    gsl_rng_free(rng);
+    GravityOptions o;
+    o.G = 1.0;
+    std::vector<Vec<3>> a;
+    std::vector<double> phi, zeta, zeta_tree;
+    const auto W = [&](const Cloud& cloud) {
+        direct_gravity<3>(cloud.x, cloud.m, cloud.h, o, a, phi);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < phi.size(); ++i) sum += 0.5 * cloud.m[i] * phi[i];
+        return sum;
+    };
+    direct_gravity<3>(c.x, c.m, c.h, o, a, phi, &zeta);
+    GravityTree<3> tree;
+    tree_gravity<3>(c.x, c.m, c.h, o, a, phi, tree, &zeta_tree);
+    double largest = 0.0;
+    for (int i : {0, 17, 123, 599}) {
+        const double dh = 1e-5;
+        Cloud plus = c, minus = c;
+        plus.h[i] += dh;
+        minus.h[i] -= dh;
+        const double dW_dh = (W(plus) - W(minus)) / (2.0 * dh);
+        EXPECT_NEAR(c.m[i] * zeta[i], dW_dh, 1e-6 * std::abs(dW_dh)) << "particle " << i;
+        EXPECT_NEAR(zeta_tree[i], zeta[i], 1e-12 * std::abs(zeta[i])) << "particle " << i;
+        largest = std::max(largest, std::abs(dW_dh));
+    }
+    EXPECT_GT(largest, 0.0);
+    o.softening = Softening::plummer;  // a fixed softening has no h-terms
+    o.epsilon = 0.1;
+    direct_gravity<3>(c.x, c.m, c.h, o, a, phi, &zeta);
+    for (double z : zeta) EXPECT_EQ(z, 0.0);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <new>
 #include <string>
 
@@ -145,4 +146,27 @@ TEST(Hostile, ARunThatCannotEndSaysWhyAndStops) {
     EXPECT_NE(r.output.find("past max_cpu_s = 0.2"), std::string::npos) << r.output;
     EXPECT_TRUE(fs::exists(dir + "/snap_0000.dat"));
     EXPECT_FALSE(fs::exists(dir + "/result.txt"));
+}
+
+// 9. A restart reads only a state of the same problem, scene and parameters: a missing or
+// damaged state file, another problem's, a changed physics parameter or particle count
+// are refused (exit 2, nothing written); what steers the run (t_end) may change.
+TEST(Hostile, ARestartRefusesAStateItCannotContinue) {
+    const std::string dir = fresh_dir("restart-source");
+    ASSERT_EQ(run_problem("sod", "N=200 t_end=0.05 dt_out=0.025 quiet=true out=" + dir).exit_code, 0);
+    const std::string snap = dir + "/snap_0001.dat";
+    expect_rejected("sod", "N=200 restart=" + dir + "/snap_0009.dat", "cannot read");
+    expect_rejected("sod", "N=200 gamma=1.6 restart=" + snap, "gamma = 1.6 here, but gamma = 1.3999999999999999");
+    expect_rejected("sod", "N=400 restart=" + snap, "N = 400 here, but N = 200");
+    expect_rejected("sedov", "restart=" + snap, "it is a state of 'sod', not of 'sedov'");
+    expect_rejected("sod", "N=200 t_end=0.02 restart=" + snap, "t_end = 0.02 s must be later");
+    {  // cut short
+        std::ifstream in(dir + "/snap_0001.state", std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::ofstream(dir + "/cut.state", std::ios::binary) << bytes.substr(0, bytes.size() - 100);
+        std::ofstream(dir + "/junk.state", std::ios::binary) << "this is not the state of any run, only some text";
+    }
+    expect_rejected("sod", "N=200 restart=" + dir + "/cut.state", "it ends early");
+    expect_rejected("sod", "N=200 restart=" + dir + "/junk.state", "it does not begin as one");
+    EXPECT_EQ(run_problem("sod", "N=200 t_end=0.1 quiet=true restart=" + snap + " out=" + fresh_dir("restart-on")).exit_code, 0);
 }

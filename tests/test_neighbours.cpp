@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "neighbours.hpp"
@@ -60,4 +61,58 @@ TEST(Neighbours, PeriodicBoxTooSmallIsAnError) {
     std::vector<Vec<1>> x = {Vec<1>(0.1), Vec<1>(0.5)};
     NeighbourSearch<1> search;
     EXPECT_THROW(search.build(x, {0.3, 0.3}, box), std::runtime_error);
+}
+
+// Far ejecta: a cloud of 1e4 particles in a unit sphere, with 1% of them -- two fragments
+// of 50 neighbouring particles each -- carried to 100 and 1e4 cloud radii. The cells stay
+// set by h (the grid turns sparse) and the pairs are exactly the brute-force ones, the
+// fragments' own pairs included; also with a periodic axis beside the open ones, in 2-D.
+template <int D>
+void far_fragments_match_brute_force(int n, bool first_axis_periodic) {
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 21);
+    Box<D> box;
+    box.lo = Vec<D>::Constant(-1.0);
+    box.hi = Vec<D>::Constant(1.0);
+    box.periodic[0] = first_axis_periodic;
+    std::vector<Vec<D>> x;
+    while (static_cast<int>(x.size()) < n) {
+        Vec<D> p;
+        for (int d = 0; d < D; ++d) p[d] = 2.0 * gsl_rng_uniform(rng) - 1.0;
+        if (p.norm() < 1.0) x.push_back(p);
+    }
+    const double spacing = std::pow(1.0 / n, 1.0 / D);
+    std::vector<double> h(n);
+    for (double& hi : h) hi = spacing * (1.0 + 0.6 * gsl_rng_uniform(rng));
+    gsl_rng_free(rng);
+    // the fragments: the 50 particles nearest to two points, moved along the open axes
+    for (double distance : {100.0, 1e4}) {
+        const Vec<D> centre = Vec<D>::Constant(distance == 100.0 ? 0.5 : -0.5) / std::sqrt(double(D));
+        std::vector<int> nearest(n);
+        for (int i = 0; i < n; ++i) nearest[i] = i;
+        std::partial_sort(nearest.begin(), nearest.begin() + 50, nearest.end(),
+                          [&](int a, int b) { return (x[a] - centre).norm() < (x[b] - centre).norm(); });
+        Vec<D> shift = Vec<D>::Constant(distance / std::sqrt(double(D - first_axis_periodic)));
+        if (first_axis_periodic) shift[0] = 0.0;
+        for (int k = 0; k < 50; ++k) x[nearest[k]] += shift;
+    }
+    NeighbourSearch<D> search;
+    search.build(x, h, box);
+    std::set<std::pair<int, int>> found, expected;
+    for (const Pair& p : search.pairs()) EXPECT_TRUE(found.insert(std::minmax(p.i, p.j)).second) << "pair found twice";
+    std::size_t far_pairs = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (box.separation(x[i], x[j]).norm() < h[i] + h[j]) {
+                expected.insert({i, j});
+                far_pairs += x[i].norm() > 50.0;
+            }
+    EXPECT_EQ(found, expected) << "D=" << D;
+    EXPECT_GT(far_pairs, 100u);  // the fragments keep their own pairs
+    EXPECT_GT(expected.size(), static_cast<std::size_t>(2 * n));
+}
+
+TEST(Neighbours, FarFragmentsMatchBruteForce) {
+    far_fragments_match_brute_force<3>(10000, false);
+    far_fragments_match_brute_force<2>(4000, true);
 }

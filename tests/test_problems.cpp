@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "test_support.hpp"
@@ -281,6 +283,23 @@ TEST(Problems, CollapseConservesEnergyToTheIntegratorsAccuracy) {
     EXPECT_GT(coarse.value("energy_drift_max") / fine.value("energy_drift_max"), 3.0);
 }
 
+// The same collapse with kernel softening, whose eps follows h: with its h-terms (gravity.hpp
+// G7) the energy drift falls with the step as with a fixed softening; without them it
+// stays at the level of the missing terms.
+TEST(Problems, CollapseWithKernelSofteningConservesEnergyWithItsHTerms) {
+    const std::string args = "n=10 gravity=direct softening=kernel t_end=1.2 dt_out=1.2 out=";
+    const auto coarse = run_ok("collapse", args + fresh_dir("collapse-kc") + " courant=0.3 accel_factor=0.3");
+    const auto fine = run_ok("collapse", args + fresh_dir("collapse-kf") + " courant=0.15 accel_factor=0.15");
+    const auto without = run_ok("collapse", args + fresh_dir("collapse-kn") + " courant=0.3 accel_factor=0.3 h_terms=false");
+    const double c = coarse.value("energy_drift_max"), f = fine.value("energy_drift_max");
+    const double off = without.value("energy_drift_max");
+    std::printf("kernel-softened collapse energy drift (of |W0|): %.3e (C = 0.3), %.3e (C = 0.15), %.3e without h-terms\n",
+                c, f, off);
+    EXPECT_LT(c, 2e-3);
+    EXPECT_GT(c / f, 2.5);
+    EXPECT_GT(off / c, 20.0);
+}
+
 // The static sphere: the tree at theta = 0.5 with quadrupoles against direct summation.
 TEST(Problems, GravityTreeErrorAtThetaHalf) {
     const auto r = run_ok("gravity", "N=3000 thetas=0.5 out=" + fresh_dir("gravity"));
@@ -301,6 +320,42 @@ TEST(Problems, ProgressLineAndQuiet) {
     const auto quiet = run_ok("sod", "N=400 progress_every=0.001 quiet=true out=" + fresh_dir("sod-quiet"));
     EXPECT_EQ(quiet.output.find("progress"), std::string::npos);
     EXPECT_EQ(quiet.value("L1_rho"), loud.value("L1_rho"));  // output only: the same run
+}
+
+// restart=snap_NNNN.dat continues a run from the state written beside the snapshot: a run
+// to t2 and a run to t1 restarted to t2 end in the same snapshot and conserved.dat, byte
+// for byte -- a gas (sod, 1-D) and a fracturing solid (nakamura: 3-D, strength, damage,
+// flaws dealt from a seed, two materials). The times are binary fractions, so that the
+// snapshot times of both runs are the same sums of dt_out.
+namespace {
+std::string file_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+void expect_restart_bitwise(const std::string& problem, const std::string& args, double dt_out) {
+    char t1[64], t2[64], dt[64];
+    std::snprintf(t1, sizeof t1, "%.17g", 2 * dt_out);
+    std::snprintf(t2, sizeof t2, "%.17g", 4 * dt_out);
+    std::snprintf(dt, sizeof dt, "%.17g", dt_out);
+    const std::string common = args + " dt_out=" + dt + " quiet=true";
+    const std::string whole = fresh_dir(problem + "-whole"), first = fresh_dir(problem + "-first"),
+                      rest = fresh_dir(problem + "-rest");
+    run_ok(problem, common + " t_end=" + t2 + " out=" + whole);
+    run_ok(problem, common + " t_end=" + t1 + " out=" + first);
+    const auto r = run_ok(problem, common + " t_end=" + t2 + " out=" + rest + " restart=" + first + "/snap_0002.dat");
+    for (const char* name : {"/snap_0004.dat", "/conserved.dat"}) {
+        const std::string a = file_text(whole + name), b = file_text(rest + name);
+        EXPECT_FALSE(a.empty()) << problem << name;
+        EXPECT_TRUE(a == b) << problem << name << " differs after the restart";
+    }
+    EXPECT_FALSE(std::filesystem::exists(rest + "/snap_0001.dat"));  // it began where the first run ended
+    EXPECT_EQ(r.result.at("steps"), run_ok(problem, common + " t_end=" + t2 + " out=" + whole).result.at("steps"));
+}
+}  // namespace
+
+TEST(Problems, RestartContinuesBitForBit) {
+    expect_restart_bitwise("sod", "", 0.0625);
+    expect_restart_bitwise("nakamura", "resolution=6", 1.9073486328125e-06);  // 2^-19 s
 }
 
 // vtk=true: each snapshot also as a VTK legacy polydata file (ParaView). It follows the
