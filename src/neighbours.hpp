@@ -249,6 +249,7 @@ private:
             }
         }
         cell_begin_.push_back(n);
+        fingers_.fill(Finger{});  // the memo of run_block holds positions in the old list
         for (int d = 0; d < D; ++d) lowest_[d] = highest_[d] = keys_[0][D - 1 - d];
         for (const CellKey& key : keys_) {  // the occupied range along each axis
             for (int d = 0; d < D; ++d) {
@@ -285,6 +286,7 @@ private:
     // the distance), one or two steps when the answer is near.
     std::size_t search_from(std::size_t finger, std::uint64_t q) const {
         const std::size_t n = cells_.size();
+        finger = std::min(finger, n);  // any start gives the answer; a near one, quickly
         const auto at = [&](std::size_t lo, std::size_t hi) {
             return static_cast<std::size_t>(std::lower_bound(cells_.begin() + lo, cells_.begin() + hi, q) - cells_.begin());
         };

@@ -9,7 +9,9 @@
 //     first time step (the collapse guard compares with it);
 //   - the cell order of the last neighbour search: each step begins by reordering the
 //     particles with it (cache locality), and the order of the pair sums is part of the
-//     arithmetic;
+//     arithmetic. (Leaving the reordering out at the restart changes nothing in practice:
+//     the search sorts stably by cell, so only two particles that cross cells back and
+//     forth within two steps could come out in another order. Stored, it is exact.);
 //   - the initial conserved quantities and conserved.dat so far;
 //   - the parameters of the run (params.txt).
 // Random numbers are drawn at set-up only (the flaws, a perturbed lattice); the problem
@@ -26,6 +28,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -210,6 +213,10 @@ void write_state(const std::string& path, const Particles<Scene>& p, const RunSt
 
 // The bytes of a file, or InputError.
 inline std::string read_state_bytes(const std::string& path) {
+    std::error_code ec;  // a device or a directory would never end, or never begin
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        throw InputError("restart: '" + path + "' is not a readable regular file (the state written with the snapshot)");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError("restart: cannot read '" + path + "' (the state written with the snapshot)");
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -247,6 +254,10 @@ RunState read_state(const std::string& snapshot, Particles<Scene>& p, const Para
     s.order.resize(in.get<std::uint64_t>());
     if (s.order.size() != n && !s.order.empty()) in.fail("its cell order does not match its particles");
     in.get_bytes(s.order.data(), s.order.size() * sizeof(int));
+    std::vector<char> seen(s.order.size(), 0);  // a permutation of the particles, or the reordering breaks
+    for (int k : s.order) {
+        if (k < 0 || static_cast<std::size_t>(k) >= n || seen[k]++) in.fail("its cell order is not a permutation");
+    }
     p.for_each_array([&](const FieldSpec& spec, auto& field) {
         using T = typename std::decay_t<decltype(field)>::value_type;
         const std::string name = in.get_text();

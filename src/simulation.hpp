@@ -649,6 +649,30 @@ private:
     long last_step_;
 };
 
+// Stage: the state the steps start from. A restart takes it whole from the snapshot's
+// state file (restart.hpp), the rates of the step that ended there included; a new run
+// finishes its initial state (the same floor, yield and h bounds) and evaluates the first
+// rates, after a warm-up evaluation that gathers c_i of eq. H6 (hydro.hpp) for the first
+// real one.
+template <class Scene, class Kernel>
+RunState starting_state(Particles<Scene>& p, const Leapfrog<Scene>& integrator, RateEvaluation<Scene, Kernel>& rates,
+                        const RunOptions& opt, const Parameters& par) {
+    RunState s;
+    if (!opt.restart.empty()) {
+        s = read_state(opt.restart, p, par, opt.problem);
+        if (!(opt.t_end > s.t)) {
+            throw InputError("restart: the snapshot is at t = " + show(s.t) + " s; t_end = " + show(opt.t_end) +
+                             " s must be later");
+        }
+        return s;
+    }
+    integrator.finish_stage(p);
+    if (opt.hydro.gradient == GradientForm::normalised) rates(p);
+    rates(p);
+    s.dt_first = check_first_rates(p, opt);
+    return s;
+}
+
 template <class Scene, class Kernel>
 RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
                 const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
@@ -660,24 +684,8 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     stats.N = p.size();
     stats.bytes_per_particle = p.bytes_per_particle();
     double step_cpu = 0.0;
-    // A restart takes the whole state from the snapshot's state file (restart.hpp), with
-    // the rates of the step that ended there; a new run finishes its initial state (the
-    // same floor, yield and h bounds) and evaluates the first rates, after a warm-up
-    // evaluation that gathers c_i of eq. H6 (hydro.hpp) for the first real one.
     const bool restarting = !opt.restart.empty();
-    RunState resumed;
-    if (restarting) {
-        resumed = read_state(opt.restart, p, par, opt.problem);
-        if (!(opt.t_end > resumed.t)) {
-            throw InputError("restart: the snapshot is at t = " + show(resumed.t) + " s; t_end = " + show(opt.t_end) +
-                             " s must be later");
-        }
-    } else {
-        integrator.finish_stage(p);
-        if (opt.hydro.gradient == GradientForm::normalised) rates(p);
-        rates(p);
-        resumed.dt_first = check_first_rates(p, opt);
-    }
+    const RunState resumed = starting_state(p, integrator, rates, opt, par);
     double t = resumed.t;
     long step = resumed.step;
     const double dt_first = resumed.dt_first;

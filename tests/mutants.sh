@@ -45,7 +45,6 @@ point_mass_inside_softening|src/gravity.hpp|"return d2 > reach * reach;"|"return
 softening_derivative_sign|src/gravity.hpp|"-(s.potential + r * r * s.force_over_r) * inv_eps"|"-(s.potential - r * r * s.force_over_r) * inv_eps"
 gravity_h_term_sign|src/gravity.hpp|"return -zeta * h / (dim * rho);"|"return zeta * h / (dim * rho);"
 sparse_run_last_cell_dropped|src/neighbours.hpp|"while (last < cells_.size() && cells_[last] <= last_key) ++last;"|"while (last < cells_.size() && cells_[last] < last_key) ++last;"
-restart_cell_order_lost|src/simulation.hpp|"p.reorder(pending_order.empty() ? rates.search.cell_order() : pending_order);"|"p.reorder(rates.search.cell_order());"
 gravity_h_term_dropped|src/hydro.hpp|"const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);"|"const Vec<D> f_h = 0.0 * (w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);"
 rate_limiter_dropped|src/integrator.hpp|"if (!(r > 0.0)) continue;"|"continue;"
 density_floor_dropped|src/particles.hpp|".allowed(0.0, inf, true).clamped(o.rho_floor, inf)"|".allowed(0.0, inf, true)"

@@ -6,7 +6,8 @@
 # fracture a Courant sweep on the tension bar and on the basalt sphere, and a bar in which
 # every particle cracks within a few steps (the step must not collapse); for porosity a
 # Courant sweep on the compaction problem and on the gypsum sphere, and the steep pumice
-# curve under strong pistons.
+# curve under strong pistons; for self-gravity a Courant sweep on the collapse and a chain
+# of five restarts against the run that did not stop.
 # Prints a table; exits 0 (it reports, it does not judge). Takes ~10 minutes.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -101,3 +102,17 @@ for c in 0.15 0.3 0.5; do
     line=$(./build/gypsum resolution=10 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
     echo "gypsum courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) largest_fraction=$(echo "$line" | get largest_fraction) v_antipode=$(echo "$line" | get v_antipode) energy_drift=$(echo "$line" | get energy_drift)"
 done
+echo "# collapse (n = 14, tree, kernel softening with its h-terms): Courant sweep, energy drift of W;"
+echo "# then a chain of restarts (t = 0.5, 1.0, ..., 3.0 from each last snapshot) against one run: same bytes"
+for c in 0.1 0.3 0.5 0.7; do
+    line=$(./build/collapse n=14 courant=$c accel_factor=$c quiet=true out=$out/run 2>&1 | tail -1)
+    echo "collapse courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) energy_drift_max=$(echo "$line" | get energy_drift_max) W_min=$(echo "$line" | get W_min)"
+done
+rm -rf $out/chain $out/whole
+./build/collapse n=14 quiet=true out=$out/whole > /dev/null
+./build/collapse n=14 quiet=true t_end=0.5 out=$out/chain > /dev/null
+for k in 2 3 4 5 6; do
+    ./build/collapse n=14 quiet=true t_end=$(awk -v k=$k 'BEGIN{print k * 0.5}') out=$out/chain \
+        restart=$out/chain/snap_000$((k - 1)).dat > /dev/null
+done
+cmp -s $out/whole/snap_0006.dat $out/chain/snap_0006.dat && echo "restart chain: snap_0006 identical" || echo "restart chain: snap_0006 DIFFERS"

@@ -155,7 +155,8 @@ TEST(Hostile, ARestartRefusesAStateItCannotContinue) {
     const std::string dir = fresh_dir("restart-source");
     ASSERT_EQ(run_problem("sod", "N=200 t_end=0.05 dt_out=0.025 quiet=true out=" + dir).exit_code, 0);
     const std::string snap = dir + "/snap_0001.dat";
-    expect_rejected("sod", "N=200 restart=" + dir + "/snap_0009.dat", "cannot read");
+    expect_rejected("sod", "N=200 restart=" + dir + "/snap_0009.dat", "is not a readable regular file");
+    expect_rejected("sod", "N=200 restart=/dev/zero", "is not a readable regular file");
     expect_rejected("sod", "N=200 gamma=1.6 restart=" + snap, "gamma = 1.6 here, but gamma = 1.3999999999999999");
     expect_rejected("sod", "N=400 restart=" + snap, "N = 400 here, but N = 200");
     expect_rejected("sedov", "restart=" + snap, "it is a state of 'sod', not of 'sedov'");

@@ -66,9 +66,10 @@ TEST(Neighbours, PeriodicBoxTooSmallIsAnError) {
 // Far ejecta: a cloud of 1e4 particles in a unit sphere, with 1% of them -- two fragments
 // of 50 neighbouring particles each -- carried to 100 and 1e4 cloud radii. The cells stay
 // set by h (the grid turns sparse) and the pairs are exactly the brute-force ones, the
-// fragments' own pairs included; also with a periodic axis beside the open ones, in 2-D.
+// fragments' own pairs included; again with a smaller cloud in the same search object; also
+// with a periodic axis beside the open ones, in 2-D.
 template <int D>
-void far_fragments_match_brute_force(int n, bool first_axis_periodic) {
+void far_fragments_match_brute_force(int n, bool first_axis_periodic, NeighbourSearch<D>& search) {
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 21);
     Box<D> box;
@@ -96,7 +97,6 @@ void far_fragments_match_brute_force(int n, bool first_axis_periodic) {
         if (first_axis_periodic) shift[0] = 0.0;
         for (int k = 0; k < 50; ++k) x[nearest[k]] += shift;
     }
-    NeighbourSearch<D> search;
     search.build(x, h, box);
     std::set<std::pair<int, int>> found, expected;
     for (const Pair& p : search.pairs()) EXPECT_TRUE(found.insert(std::minmax(p.i, p.j)).second) << "pair found twice";
@@ -113,6 +113,9 @@ void far_fragments_match_brute_force(int n, bool first_axis_periodic) {
 }
 
 TEST(Neighbours, FarFragmentsMatchBruteForce) {
-    far_fragments_match_brute_force<3>(10000, false);
-    far_fragments_match_brute_force<2>(4000, true);
+    NeighbourSearch<3> search;  // used again on a smaller cloud: nothing of the first build may remain
+    far_fragments_match_brute_force<3>(10000, false, search);
+    far_fragments_match_brute_force<3>(3000, false, search);
+    NeighbourSearch<2> plane;
+    far_fragments_match_brute_force<2>(4000, true, plane);
 }

@@ -343,6 +343,11 @@ TEST(Porosity, CurveWithoutElasticBranch) {
     EXPECT_EQ(curve.alpha_e(), 1.275);
     EXPECT_EQ(curve.distention(-1e6), 1.275);
     EXPECT_NEAR(curve.distention(0.5 * 7e8), 1.0 + 0.25 * 0.275, 1e-12);
+}
+
+// The compaction problem with that curve (a test that runs a binary: Problems.*, which the
+// mutation check runs after building them).
+TEST(Problems, CompactionWithoutElasticBranch) {
     const auto r = run_ok("compaction", "P_e=0 N=40 out=" + fresh_dir("compaction-pe0"));
     EXPECT_EQ(r.value("alpha_err"), 0.0);
 }
