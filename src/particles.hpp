@@ -76,7 +76,7 @@ struct FieldSpec {
     const char* unit;
     Sizing sizing = Sizing::scene;
     bool on = true;           // sized in this scene / with these options
-    bool state = false;       // part of the state (a restart needs it; the rest is recomputed)
+    bool state = false;       // part of the state (the rest is recomputed; a restart stores every array)
     bool snapshot = false;    // a snapshot column (vectors and tensors: one per component)
     // Allowed values at t = 0 (scalar state fields; checked before anything is written):
     double lo = -std::numeric_limits<double>::infinity();
