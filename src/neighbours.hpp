@@ -20,11 +20,13 @@
 // x), so a run of cells along x is one contiguous block of memory.
 // Dense or sparse. While the bounding box holds at most ~4 cells per particle, the cells
 // are a dense grid over it (a counting sort, two array look-ups per run). Beyond that --
-// a fragment flung far away -- only the occupied cells are stored, as a sorted list of
-// their integer coordinates, and a run along x is found by a binary search in it. Either
+// a fragment flung far away -- only the occupied cells are stored, as a list of their
+// integer coordinates packed into 64 bits and radix-sorted, and a run along x is found by
+// a search in it that starts where the same row's last one ended. Either
 // way the cell size stays set by h however far particles fly, memory is O(N), and the
 // pairs come out in the same order (both sort by cell, z then y then x, then index).
-// Work is O(N) dense, O(N log N) sparse, for bounded h_max/h_median.
+// Work is O(N) either way for bounded h_max/h_median (sparse: a search per row of cells,
+// short when it starts near; measured 1.3-1.5x the dense grid's time, README table).
 // Periodic axes use the minimum image, which needs 4 h_max < L on that axis; a larger
 // h is an error (the box is too small for the resolution).
 #pragma once
@@ -35,6 +37,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vectors.hpp"
@@ -156,11 +159,11 @@ private:
         }
         // Dense while the bounding box holds at most ~4 cells per particle, else sparse.
         sparse_ = dense_cells > 4.0 * static_cast<double>(n) + 64.0;
-        if (sparse_) {  // cell coordinates about the median particle, so that they pack
-            bound_ = (1LL << (key_bits - 1)) - 1;
+        if (sparse_) {  // coordinates from the lowest particle if they fit the bound, else
+            bound_ = (1LL << (key_bits - 1)) - 1;  // about the median particle
             std::vector<double> along(n);
             for (int d = 0; d < D; ++d) {
-                if (box.periodic[d]) continue;
+                if (box.periodic[d] || extent[d] / side < static_cast<double>(bound_)) continue;
                 for (std::size_t i = 0; i < n; ++i) along[i] = x[i][d];
                 std::nth_element(along.begin(), along.begin() + n / 2, along.end());
                 origin_[d] = along[n / 2];
@@ -177,9 +180,10 @@ private:
     }
 
     // The integer cell coordinate along axis d: in [0, ncell) on a periodic axis. On an open
-    // one: dense, from 0 at the lowest particle; sparse, from the median particle, within
-    // +-bound_ (2^20 cells in 3-D): the cells beyond merge into the outermost ones, which
-    // costs the few particles that far out candidates, never a pair.
+    // one, from 0 at the lowest particle; but where a sparse axis spans more than bound_
+    // cells (2^20 in 3-D), from the median particle, within +-bound_: the cells beyond
+    // merge into the outermost ones, which costs the few particles that far out
+    // candidates, never a pair.
     long long cell_coordinate(double xd, int d) const {
         const double c = std::floor((xd - origin_[d]) / cell_side_[d]);
         if (box_periodic_[d]) return std::clamp(static_cast<long long>(c), 0LL, static_cast<long long>(ncell_[d] - 1));
@@ -235,10 +239,28 @@ private:
         for (int d = 0; d < D; ++d) lowest_[d] = 0, highest_[d] = ncell_[d] - 1;
     }
 
+    // A stable LSD radix sort of (packed key, index) pairs, 16 bits a pass, a pass skipped
+    // where every key has the same digit: O(N). The pairs come in index order, so equal
+    // keys keep it, as the dense grid's counting sort does.
+    static void radix_sort(std::vector<std::pair<std::uint64_t, int>>& a,
+                           std::vector<std::pair<std::uint64_t, int>>& scratch) {
+        scratch.resize(a.size());
+        std::vector<std::size_t> count(1 << 16);
+        for (int shift = 0; shift < 64; shift += 16) {
+            std::fill(count.begin(), count.end(), 0);
+            for (const auto& e : a) ++count[(e.first >> shift) & 0xFFFF];
+            if (count[(a.front().first >> shift) & 0xFFFF] == a.size()) continue;  // one digit for all
+            std::size_t start = 0;
+            for (std::size_t& c : count) start += std::exchange(c, start);
+            for (const auto& e : a) scratch[count[(e.first >> shift) & 0xFFFF]++] = e;
+            a.swap(scratch);
+        }
+    }
+
     void sort_sparse(int n) {
         std::vector<std::pair<std::uint64_t, int>> sorted(n);
         for (int i = 0; i < n; ++i) sorted[i] = {packed(keys_[i]), i};
-        std::sort(sorted.begin(), sorted.end());
+        radix_sort(sorted, sort_scratch_);
         cells_.clear();
         cell_begin_.clear();
         for (int s = 0; s < n; ++s) {
@@ -413,6 +435,7 @@ private:
     long long bound_ = 0;              // the largest cell coordinate on an open axis
     std::vector<CellKey> keys_;        // every particle's cell
     std::vector<std::uint64_t> cells_;  // sparse: the occupied cells, packed and sorted
+    std::vector<std::pair<std::uint64_t, int>> sort_scratch_;
     struct Finger {
         std::uint64_t row = ~0ULL;
         std::size_t at = 0;

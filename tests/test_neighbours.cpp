@@ -64,7 +64,8 @@ TEST(Neighbours, PeriodicBoxTooSmallIsAnError) {
 }
 
 // Far ejecta: a cloud of 1e4 particles in a unit sphere, with 1% of them -- two fragments
-// of 50 neighbouring particles each -- carried to 100 and 1e4 cloud radii. The cells stay
+// of 50 neighbouring particles each -- carried to 100 and 1e4 cloud radii, and a third to
+// 1e8 (beyond the 2^20 cells a sparse axis can count: there cells merge). The cells stay
 // set by h (the grid turns sparse) and the pairs are exactly the brute-force ones, the
 // fragments' own pairs included; again with a smaller cloud in the same search object; also
 // with a periodic axis beside the open ones, in 2-D.
@@ -87,8 +88,8 @@ void far_fragments_match_brute_force(int n, bool first_axis_periodic, NeighbourS
     for (double& hi : h) hi = spacing * (1.0 + 0.6 * gsl_rng_uniform(rng));
     gsl_rng_free(rng);
     // the fragments: the 50 particles nearest to two points, moved along the open axes
-    for (double distance : {100.0, 1e4}) {
-        const Vec<D> centre = Vec<D>::Constant(distance == 100.0 ? 0.5 : -0.5) / std::sqrt(double(D));
+    for (double distance : {100.0, 1e4, 1e8}) {
+        const Vec<D> centre = Vec<D>::Constant(distance == 100.0 ? 0.5 : distance == 1e4 ? -0.5 : 0.0) / std::sqrt(double(D));
         std::vector<int> nearest(n);
         for (int i = 0; i < n; ++i) nearest[i] = i;
         std::partial_sort(nearest.begin(), nearest.begin() + 50, nearest.end(),
