@@ -148,40 +148,32 @@ void add_snapshot_columns(std::vector<std::string>& names, const FieldSpec& s, c
     }
 }
 
-template <class T>
-void put_snapshot_values(std::string& row, const T& value) {
-    char buffer[64];
-    const auto put = [&](double x) {
-        std::snprintf(buffer, sizeof buffer, " %.10e", x);
-        row += buffer;
-    };
-    if constexpr (std::is_integral_v<T>) {
-        if (!row.empty()) row += ' ';
-        row += std::to_string(value);
-    } else if constexpr (std::is_arithmetic_v<T>) {
-        put(static_cast<double>(value));
+// The numbers of one field's value, in the order of its snapshot columns: f(x) for each.
+template <class T, class F>
+void for_each_snapshot_number(const T& value, F&& f) {
+    if constexpr (std::is_arithmetic_v<T>) {
+        f(static_cast<double>(value));
     } else if constexpr (std::is_same_v<T, Tensor3>) {
         for (double x : {value(0, 0), value(1, 1), value(2, 2), value(0, 1), value(0, 2), value(1, 2),
                          std::sqrt(second_invariant(value))}) {
-            put(x);
+            f(x);
         }
     } else {
-        for (int d = 0; d < value.size(); ++d) put(value[d]);
+        for (int d = 0; d < value.size(); ++d) f(value[d]);
     }
 }
 
-// The numbers of one field's value, in the order of its snapshot columns.
 template <class T>
-void append_snapshot_values(std::vector<double>& out, const T& value) {
-    if constexpr (std::is_arithmetic_v<T>) {
-        out.push_back(static_cast<double>(value));
-    } else if constexpr (std::is_same_v<T, Tensor3>) {
-        for (double x : {value(0, 0), value(1, 1), value(2, 2), value(0, 1), value(0, 2), value(1, 2),
-                         std::sqrt(second_invariant(value))}) {
-            out.push_back(x);
-        }
+void put_snapshot_values(std::string& row, const T& value) {
+    if constexpr (std::is_integral_v<T>) {
+        if (!row.empty()) row += ' ';
+        row += std::to_string(value);
     } else {
-        for (int d = 0; d < value.size(); ++d) out.push_back(value[d]);
+        char buffer[64];
+        for_each_snapshot_number(value, [&](double x) {
+            std::snprintf(buffer, sizeof buffer, " %.10e", x);
+            row += buffer;
+        });
     }
 }
 
@@ -229,11 +221,9 @@ void write_vtk_snapshot(const std::string& path, const Particles<Scene>& p, doub
         add_snapshot_columns<D>(field_names, s, field);
         const std::size_t first = columns.size();
         columns.resize(first + field_names.size(), std::vector<double>(n));
-        std::vector<double> values;
         for (std::size_t i = 0; i < n; ++i) {
-            values.clear();
-            append_snapshot_values(values, field[i]);
-            for (std::size_t c = 0; c < values.size(); ++c) columns[first + c][i] = values[c];
+            std::size_t c = first;
+            for_each_snapshot_number(field[i], [&](double x) { columns[c++][i] = x; });
         }
         for (const std::string& name : field_names) names.push_back(name.substr(0, name.find(' ')));
     });

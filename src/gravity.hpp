@@ -289,7 +289,7 @@ private:
         while (!stack_.empty()) {
             const Cell& c = cells_[stack_.back()];
             stack_.pop_back();
-            const double d2 = ((c.centre_of_mass - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
+            const double d2 = box_distance2(c.centre_of_mass, centre, half);
             if (accepted(c, d2, g.h_max, o)) {
                 far_cells_.push_back(&c);
             } else if (c.first_child < 0) {
@@ -312,13 +312,18 @@ private:
         fill_columns();
     }
 
+    // The squared distance from p to the nearest point of the box centre +- half.
+    static double box_distance2(const Vec<D>& p, const Vec<D>& centre, const Vec<D>& half) {
+        return ((p - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
+    }
+
     // A particle of another leaf is summed as a point mass -- a cell of one particle, in
     // the far list -- if the pair law is the point-mass one for every particle of the
     // group: beyond 2 max(h) of the group's box with kernel softening (Newtonian there),
     // always with Plummer softening (the far list softens its monopole the same way).
     bool point_mass(int j, const Vec<D>& centre, const Vec<D>& half, double h_max, const GravityOptions& o) const {
         if (o.softening == Softening::plummer) return true;
-        const double d2 = (((*x_)[j] - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
+        const double d2 = box_distance2((*x_)[j], centre, half);
         const double reach = 2.0 * std::max(h_max, (*h_)[j]);
         return d2 > reach * reach;
     }

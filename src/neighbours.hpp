@@ -185,9 +185,13 @@ private:
     // merge into the outermost ones, which costs the few particles that far out
     // candidates, never a pair.
     long long cell_coordinate(double xd, int d) const {
-        const double c = std::floor((xd - origin_[d]) / cell_side_[d]);
-        if (box_periodic_[d]) return std::clamp(static_cast<long long>(c), 0LL, static_cast<long long>(ncell_[d] - 1));
-        return static_cast<long long>(std::clamp(c, -static_cast<double>(bound_), static_cast<double>(bound_)));
+        const long long c = unwrapped_coordinate(xd, d);
+        return box_periodic_[d] ? std::clamp(c, 0LL, static_cast<long long>(ncell_[d] - 1)) : c;
+    }
+    // The same before a periodic axis is folded into [0, ncell) (what the search's reach needs).
+    long long unwrapped_coordinate(double xd, int d) const {
+        const double bound = static_cast<double>(bound_);
+        return static_cast<long long>(std::clamp(std::floor((xd - origin_[d]) / cell_side_[d]), -bound, bound));
     }
 
     // The cell key, most significant axis first, so that keys sort as z, then y, then x
@@ -214,8 +218,8 @@ private:
         return c;
     }
 
-    // Particles sorted by (cell, index): a counting sort over the dense grid, or a sort by
-    // key and the list of the occupied cells with where each begins.
+    // Particles sorted by (cell, index): a counting sort over the dense grid, or a radix
+    // sort by packed key and the list of the occupied cells with where each begins.
     void sort_into_cells(const std::vector<Vec<D>>& x, const std::vector<double>& h) {
         const int n = static_cast<int>(x.size());
         keys_.resize(n);
@@ -258,7 +262,8 @@ private:
     }
 
     void sort_sparse(int n) {
-        std::vector<std::pair<std::uint64_t, int>> sorted(n);
+        std::vector<std::pair<std::uint64_t, int>>& sorted = sort_pairs_;
+        sorted.resize(n);
         for (int i = 0; i < n; ++i) sorted[i] = {packed(keys_[i]), i};
         radix_sort(sorted, sort_scratch_);
         cells_.clear();
@@ -283,7 +288,7 @@ private:
 
     // The particles of the cells from (a, row) to (b, row) along x -- key holds a and the
     // row -- as one block [begin, end) of the sorted particles (empty if none is occupied):
-    // two look-ups in the dense grid, a binary search in the sparse list.
+    // two look-ups in the dense grid, a search in the sparse list.
     std::pair<int, int> run_block(CellKey key, long long b) const {
         if (!sparse_) {
             const long long first = dense_index(key);
@@ -333,11 +338,7 @@ private:
     void cells_along(int d, double xd, double reach, bool periodic, double length,
                      std::vector<Cell>& out) const {
         out.clear();
-        const auto coordinate = [&](double y) {
-            const double bound = static_cast<double>(bound_);
-            return static_cast<long long>(std::clamp(std::floor((y - origin_[d]) / cell_side_[d]), -bound, bound));
-        };
-        long long a = coordinate(xd - reach), b = coordinate(xd + reach);
+        long long a = unwrapped_coordinate(xd - reach, d), b = unwrapped_coordinate(xd + reach, d);
         if (periodic) {
             const long long n = ncell_[d];
             if (b - a + 1 >= n) {  // the whole axis: take the nearest image per cell
@@ -435,7 +436,7 @@ private:
     long long bound_ = 0;              // the largest cell coordinate on an open axis
     std::vector<CellKey> keys_;        // every particle's cell
     std::vector<std::uint64_t> cells_;  // sparse: the occupied cells, packed and sorted
-    std::vector<std::pair<std::uint64_t, int>> sort_scratch_;
+    std::vector<std::pair<std::uint64_t, int>> sort_pairs_, sort_scratch_;  // sparse: the radix sort's
     struct Finger {
         std::uint64_t row = ~0ULL;
         std::size_t at = 0;

@@ -690,13 +690,21 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     long step = resumed.step;
     const double dt_first = resumed.dt_first;
     std::vector<int> pending_order = resumed.order;  // the reordering the next step begins with
+    // What a snapshot's state holds of the run now (RunOutput adds the rest), the snapshot
+    // due at `scheduled`.
+    const auto clock_at = [&](double scheduled) {
+        RunState s;
+        s.t = t, s.scheduled = scheduled, s.dt_first = dt_first, s.step = step;
+        s.order = rates.search.cell_order();
+        return s;
+    };
     // Every check on the input is above this line: only now is anything written.
     RunOutput<Scene> output(opt, par, restarting ? &resumed : nullptr);
     if (restarting) {
         stats.initial = resumed.initial;
     } else {
         stats.initial = output.record_initial(p);
-        output.snapshot(p, t, {t, 0.0, dt_first, step, 0, {}, {}, rates.search.cell_order()});
+        output.snapshot(p, t, clock_at(0.0));
     }
     double next_out = std::min(resumed.scheduled + opt.dt_out, opt.t_end);
     const double t_tiny = 1e-12 * opt.t_end;
@@ -732,7 +740,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
             const bool snapshot_due = t >= next_out - t_tiny;
             if (step % opt.conserved_every == 0 || snapshot_due) output.record(p, t);
             if (snapshot_due) {
-                output.snapshot(p, t, {t, next_out, dt_first, step, 0, {}, {}, rates.search.cell_order()});
+                output.snapshot(p, t, clock_at(next_out));
                 if (opt.verbose) {
                     std::printf("%s: t = %.6g  step %ld  dt = %.3g (%s)  snapshot %d\n",
                                 opt.problem.c_str(), t, step, ts.dt, ts.limited_by, output.snapshots() - 1);

@@ -40,7 +40,7 @@ mu_of_I_limit|src/friction.hpp|"return f.mu_s + (f.mu_2 - f.mu_s) / (f.I0 / I + 
 damage_blend_sign|src/friction.hpp|"return std::min((1.0 - damage) * Y_i + damage * Y_d, Y_i);"|"return std::min((damage - 1.0) * Y_i + damage * Y_d, Y_i);"
 softening_kernel_force|src/gravity.hpp|"(q < 2.0 ? f_outer : inv_r3)"|"(q < 2.0 ? f_outer : 1.01 * inv_r3)"
 tree_group_monopole_only|src/gravity.hpp|"if constexpr (Quadrupole) {"|"if constexpr (false) {"
-group_walk_centre_distance|src/gravity.hpp|"const double d2 = ((c.centre_of_mass - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();"|"const double d2 = (c.centre_of_mass - centre).squaredNorm();"
+group_walk_centre_distance|src/gravity.hpp|"const double d2 = box_distance2(c.centre_of_mass, centre, half);"|"const double d2 = (c.centre_of_mass - centre).squaredNorm();"
 point_mass_inside_softening|src/gravity.hpp|"return d2 > reach * reach;"|"return d2 > 0.25 * reach * reach;"
 softening_derivative_sign|src/gravity.hpp|"-(s.potential + r * r * s.force_over_r) * inv_eps"|"-(s.potential - r * r * s.force_over_r) * inv_eps"
 gravity_h_term_sign|src/gravity.hpp|"return -zeta * h / (dim * rho);"|"return zeta * h / (dim * rho);"
