@@ -1,6 +1,7 @@
 # shatter -- build, run, test, benchmark.
 #
 #   make                 build every problem, optimised (-O3 -march=native -DNDEBUG)
+#   make disruption      the asteroid disruption (case 4; CASES='1 2 3 4' for all four)
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
 #   make test            unit, property and problem tests (about two minutes)
@@ -8,6 +9,7 @@
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
 #   make bench           work-precision tables and plots, particle-updates per second
+#   make qstar           Q*_RD against R_C1 for the four disruption targets (long)
 #   make stress          Courant sweep, perturbed lattices, the non-finite guard
 #   make mutants         the mutation check: deliberate physics errors the tests must catch
 #   make deps            install missing Debian packages (as root), or print the command
@@ -34,7 +36,7 @@ HEADERS  := $(wildcard src/*.hpp)
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
 
-.PHONY: all deps test debug test-debug bench stress fuzz mutants clean $(PROBLEMS)
+.PHONY: all deps test debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
 .DELETE_ON_ERROR:
 
 all: $(addprefix build/,$(PROBLEMS))
@@ -68,7 +70,7 @@ build-debug/%: problems/%.cpp $(HEADERS) build/.deps-ok
 
 # make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png
 # (a problem without a plot script yet just runs)
-$(filter-out rings cliff,$(PROBLEMS)): %: build/%
+$(filter-out rings cliff disruption,$(PROBLEMS)): %: build/%
 	./build/$* out=output/$* $(ARGS)
 	@if [ -f plots/$*.gp ]; then gnuplot -e "dir='output/$*'" plots/$*.gp && echo "plot: plots/$*.png"; \
 	else echo "no plots/$*.gp: output in output/$*"; fi
@@ -89,6 +91,20 @@ cliff: build/cliff
 	done
 	gnuplot -e "dir='output/cliff'; cases='$(CLIFF_A)'" plots/cliff.gp
 	@echo "plot: plots/cliff.png"
+
+# make disruption: the asteroid disruption, case 4 (CASES='1 2 3 4' for the four targets),
+# each into output/disruption/caseN; the result lines gathered in output/disruption/summary.dat
+CASES ?= 4
+disruption: build/disruption
+	@mkdir -p output/disruption && : > output/disruption/summary.dat
+	@for c in $(CASES); do \
+	  ./build/disruption case=$$c out=output/disruption/case$$c $(ARGS) || exit 1; \
+	  cat output/disruption/case$$c/result.txt >> output/disruption/summary.dat; \
+	done
+	@if [ -f output/disruption/case$(lastword $(CASES))/remnant.dat ]; then \
+	  gnuplot -e "dir='output/disruption'; cases='$(CASES)'" plots/disruption.gp && echo "plot: plots/disruption.png"; \
+	else echo "no remnant.dat (impact=off): no plot"; fi
+	@echo "result lines: output/disruption/summary.dat"
 
 # --- tests --------------------------------------------------------------------
 build/tests: $(TEST_SOURCES) tests/main.cpp $(wildcard tests/*.hpp) $(HEADERS) build/.deps-ok
@@ -128,6 +144,10 @@ build/bench_search: tests/bench_search.cpp $(HEADERS) build/.deps-ok
 
 bench: all build/bench_search
 	bash tests/bench.sh
+
+# the Q*_RD curves of the four disruption targets (tests/qstar.sh; about an hour, restartable)
+qstar: build/disruption
+	bash tests/qstar.sh
 
 stress: all
 	bash tests/stress.sh

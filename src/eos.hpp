@@ -38,6 +38,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "errors.hpp"
 #include "materials.hpp"
@@ -182,6 +183,28 @@ private:
 
     TillotsonMaterial m_;
     double cs_min_;
+};
+
+// A fluid that cannot pull: the EOS of `Inner` with its tension cut, P -> max(P, 0) (the
+// sound speed kept). Fully damaged rock without friction is such a fluid (Benz & Asphaug
+// 1994 sec. 3.3: a damaged particle carries (1 - D) P in tension, 0 at D = 1); the
+// hydrodynamic target of the disruption (problems/disruption.cpp) is made of it, so that a
+// scene without strength still has rubble, not a liquid that holds together in tension.
+template <class Inner>
+class NoTension {
+public:
+    static constexpr const char* name = "no_tension";
+    explicit NoTension(Inner inner) : inner_(std::move(inner)) {}
+    const Inner& inner() const { return inner_; }
+    double pressure(double rho, double u) const { return std::max(inner_.pressure(rho, u), 0.0); }
+    double sound_speed(double rho, double u) const { return inner_.sound_speed(rho, u); }
+    void evaluate(double rho, double u, double& P, double& cs) const {
+        inner_.evaluate(rho, u, P, cs);
+        P = std::max(P, 0.0);
+    }
+
+private:
+    Inner inner_;
 };
 
 }  // namespace shatter

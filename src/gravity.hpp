@@ -239,7 +239,8 @@ private:
         Vec<D> centre_of_mass = Vec<D>::Zero();
         double mass = 0.0, side = 0.0, h_max = 0.0;
         double half_diagonal = 0.0, offset = 0.0;  // sqrt(D) side/2, |centre of mass - centre|
-        int first_child = -1, child_mask = 0;      // bit k: child k holds mass
+        int first_child = -1, child_mask = 0;      // bit k: child k holds particles (massless
+                                                   // ones too: test particles, remnant.hpp)
         int begin = 0, end = 0;
         Mat<D> Q = Mat<D>::Zero();  // quadrupole about the centre of mass
         Vec<D> centre = Vec<D>::Zero();
@@ -547,7 +548,7 @@ private:
             c.centre_of_mass += m[j] * x[j];
             c.h_max = std::max(c.h_max, h[j]);
         }
-        if (c.mass > 0.0) c.centre_of_mass /= c.mass;
+        c.centre_of_mass = c.mass > 0.0 ? Vec<D>(c.centre_of_mass / c.mass) : c.centre;  // massless: its centre
         set_geometry(c);
         c.Q.setZero();
         for (int k = c.begin; k < c.end; ++k) {
@@ -569,9 +570,9 @@ private:
             c.mass += child.mass;
             c.centre_of_mass += child.mass * child.centre_of_mass;
             c.h_max = std::max(c.h_max, child.h_max);
-            if (child.mass > 0.0) c.child_mask |= 1 << k;
+            if (child.end > child.begin) c.child_mask |= 1 << k;
         }
-        if (c.mass > 0.0) c.centre_of_mass /= c.mass;
+        c.centre_of_mass = c.mass > 0.0 ? Vec<D>(c.centre_of_mass / c.mass) : c.centre;
         set_geometry(c);
         c.Q.setZero();
         for (int k = 0; k < children_per_cell; ++k) {

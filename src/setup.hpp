@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "kernels.hpp"
@@ -145,6 +146,23 @@ void deposit_energy(Particles<Scene>& p, double E, double h, const Vec<Scene::di
         weight_sum += weight[i];
     }
     for (std::size_t i = 0; i < p.size(); ++i) p.u[i] += E * weight[i] / (weight_sum * p.m[i]);
+}
+
+// The pressure at radius r inside a uniform self-gravitating sphere of radius R and
+// density rho in hydrostatic equilibrium, dP/dr = -rho g(r), g = (4 pi/3) G rho r:
+//   P(r) = (2 pi/3) G rho^2 (R^2 - r^2)   (0 outside)                                 (L1)
+inline double lithostatic_pressure(double r, double R, double rho, double G) {
+    return r >= R ? 0.0 : 2.0 * std::numbers::pi / 3.0 * G * rho * rho * (R * R - r * r);
+}
+
+// Where an oblique impact starts: the projectile (radius r_p) moves along +x towards a
+// target of radius R at the origin, at the impact angle theta from the normal of the
+// surface at the first contact (theta = 0: head-on; the convention of Benz & Asphaug 1999
+// and the seed), so its path passes b = (R + r_p) sin(theta) from the target's centre;
+// its centre starts `gap` short of contact along the path.
+inline Vec<3> oblique_impact_start(double R, double r_p, double theta, double gap) {
+    const double b = (R + r_p) * std::sin(theta);
+    return Vec<3>(-(R + r_p) * std::cos(theta) - gap, b, 0.0);
 }
 
 }  // namespace shatter

@@ -272,6 +272,7 @@ struct RunStats {
     double cpu_seconds = 0.0;       // whole evolution, output included
     double step_cpu_seconds = 0.0;  // steps only (neighbours, rates, integration)
     double gravity_cpu_seconds = 0.0;  // of which self-gravity (self-gravity scenes)
+    double neighbour_cpu_seconds = 0.0;  // of which the neighbour search
     double updates_per_second = 0.0;
     double bytes_per_particle = 0.0;
     double pairs_per_particle = 0.0;  // mean over the run's rate evaluations
@@ -450,12 +451,13 @@ struct RateEvaluation {
     std::vector<Vec<D>> self_acceleration;  // self-gravity scenes only
     std::vector<double> zeta, h_terms;      // self-gravity with kernel softening: (G6), (G7)
     GravityTree<D> tree;
-    double cpu = 0.0, gravity_cpu = 0.0, pair_sum = 0.0;
+    double cpu = 0.0, gravity_cpu = 0.0, neighbour_cpu = 0.0, pair_sum = 0.0;
     long evaluations = 0;
 
     void operator()(Particles<Scene>& p) {
         const double t0 = cpu_seconds_now();
         search.build(p.x, p.h, box);
+        neighbour_cpu += cpu_seconds_now() - t0;
         pair_sum += static_cast<double>(search.pairs().size());
         ++evaluations;
         // self-gravity first: its h-terms (G7) join the hydrodynamic pair loop
@@ -757,6 +759,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     stats.cpu_seconds = cpu_seconds_now() - cpu_start;
     stats.step_cpu_seconds = step_cpu;
     stats.gravity_cpu_seconds = rates.gravity_cpu;
+    stats.neighbour_cpu_seconds = rates.neighbour_cpu;
     const double steps_here = static_cast<double>(step - resumed.step);  // this run's, after a restart
     stats.updates_per_second = step_cpu > 0.0 ? static_cast<double>(p.size()) * steps_here / step_cpu : 0.0;
     stats.final = conserved_quantities(p, t, output.gravity());

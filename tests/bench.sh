@@ -14,8 +14,10 @@
 # errors against CPU, the gypsum impacts at two resolutions; output/bench/porosity.txt,
 # plots/bench_gypsum.png); long 3-D runs (the group walk against the walk per particle at
 # N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
-# h-terms and its share of gravity; output/bench/long.txt). Takes ~85 minutes.
-# `bash tests/bench.sh shocks`, `... fracture`, `... porosity` and `... long` run only that section.
+# h-terms and its share of gravity; output/bench/long.txt); the asteroid disruption (four
+# cases at three resolutions, the sensitivity to c_e; output/bench/disruption.txt). Takes
+# ~2 hours. `bash tests/bench.sh shocks`, `... fracture`, `... porosity`, `... long` and
+# `... disruption` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -128,6 +130,34 @@ long_runs() {
         echo "collapse h_terms=$ht $(echo "$line" | get energy_drift_max) $(echo "$line" | get gravity_share) $(echo "$line" | get cpu_s)" | tee -a $f
     done
 }
+# The asteroid disruption (problems/disruption.cpp): the resolution study of the four cases
+# (the honest error bar of M_lr/M_tot), its cost and shares; the sensitivity of the
+# hydrodynamic and the porous target to the elastic wave speed c_e the seed does not give.
+# Alone: bash tests/bench.sh disruption (about 50 minutes; two runs at a time).
+disruption() {
+    local f=$out/disruption.txt
+    echo "# disruption: case resolution N | M_lr/M_tot (seed) | largest at t_end/2 | momentum energy drift | cpu_s steps | gravity neighbour hydro shares" | tee $f
+    drow() {  # case resolution args...
+        local c=$1 r=$2; shift 2
+        local dir=$out/disruption-c$c-r$r${1:+-${1//[=.]/}}
+        ./build/disruption case=$c resolution=$r quiet=true out=$dir "$@" > $dir.log 2>&1
+        local line
+        line=$(grep '^result:' $dir.log)
+        echo "case=$c resolution=$r $* N=$(echo "$line" | get N) | M_lr=$(echo "$line" | get largest_remnant) ($(echo "$line" | get seed_value)) | half_time=$(echo "$line" | get largest_remnant_half_time) | momentum=$(echo "$line" | get momentum_drift) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) steps=$(echo "$line" | get steps) | gravity=$(echo "$line" | get gravity_share) neighbours=$(echo "$line" | get neighbour_share) hydro=$(echo "$line" | get hydro_share)"
+    }
+    for r in 8 12 16; do
+        for pair in "1 2" "3 4"; do
+            set -- $pair
+            drow $1 $r > $f.a & drow $2 $r > $f.b; wait; cat $f.a $f.b | tee -a $f
+        done
+    done
+    echo "# sensitivity to the elastic wave speed c_e (resolution 8; default 1500 m/s)" | tee -a $f
+    for ce in 750 3000; do
+        drow 1 8 c_e=$ce > $f.a & drow 3 8 c_e=$ce > $f.b; wait; cat $f.a $f.b | tee -a $f
+    done
+    rm -f $f.a $f.b
+}
+if [ "${1:-}" = disruption ]; then disruption; exit 0; fi
 if [ "${1:-}" = long ]; then long_runs; exit 0; fi
 if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
 if [ "${1:-}" = fracture ]; then fracture; exit 0; fi
@@ -242,4 +272,6 @@ porosity
 cat $out/porosity.txt >> $out/table.txt
 long_runs
 cat $out/long.txt >> $out/table.txt
+disruption
+cat $out/disruption.txt >> $out/table.txt
 echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png plots/bench_gypsum.png"

@@ -45,6 +45,7 @@ base_args() {
         nakamura) echo "resolution=6 t_end=5e-6 dt_out=5e-6" ;;
         compaction) echo "N=40" ;;
         gypsum) echo "resolution=6 t_end=4e-6 dt_out=4e-6" ;;
+        disruption) echo "resolution=4 t_end=2 dt_out=2" ;;
         *) echo "" ;;
     esac
 }

@@ -73,6 +73,13 @@ crushing_ratchets|src/porosity.hpp|"return alpha >= distention(P) * (1.0 - 1e-12
 pores_reopen|src/porosity.hpp|"return std::min(rate, 0.0);"|"return rate;"
 material_friction_ignored|src/strength.hpp|"if constexpr (requires { eos.friction(std::size_t{0}); }) return eos.friction(p.material[i]);"|"if constexpr (requires { eos.friction(std::size_t{0}); }) return eos.friction(0);"
 lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]) + 0.5) * dx;"|"x[k][d] = lo[d] + static_cast<double>(rest % n[d]) * dx;"
+remnant_binding_no_half|src/remnant.hpp|"return 0.5 * (v - V).squaredNorm() + phi;"|"return (v - V).squaredNorm() + phi;"
+remnant_lab_frame|src/remnant.hpp|"specific_binding_energy(v[j], r.velocity, phi[j])"|"specific_binding_energy(v[j], Vec<D>::Zero(), phi[j])"
+remnant_test_particles_skipped|src/gravity.hpp|"if (child.end > child.begin) c.child_mask |= 1 << k;"|"if (child.mass > 0.0) c.child_mask |= 1 << k;"
+reduced_mass_dropped|src/remnant.hpp|"return 0.5 * mu * v * v / M_tot;"|"return 0.5 * m_p * v * v / M_tot;"
+no_tension_kept|src/eos.hpp|"P = std::max(P, 0.0);"|"P = P + 0.0;"
+lithostatic_start_dropped|problems/disruption.cpp|"p.rho[i] = equilibrium_density<S>(eos, P, rho_bulk, alpha);"|"p.rho[i] = equilibrium_density<S>(eos, 0.0 * P, rho_bulk, alpha);"
+ball_mass_unstretched|problems/disruption.cpp|"p.m[i] = p.rho[i] * std::pow(spacing[ball_of[i]], 3);"|"p.m[i] = p.rho[i] * std::pow(balls[ball_of[i]].dx, 3);"
 EOF
 
 # the tests that run the problem binaries (they need `make all` first)

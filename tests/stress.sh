@@ -7,8 +7,9 @@
 # every particle cracks within a few steps (the step must not collapse); for porosity a
 # Courant sweep on the compaction problem and on the gypsum sphere, and the steep pumice
 # curve under strong pistons; for self-gravity a Courant sweep on the collapse and a chain
-# of five restarts against the run that did not stop.
-# Prints a table; exits 0 (it reports, it does not judge). Takes ~10 minutes.
+# of five restarts against the run that did not stop; the disruption: a Courant sweep of
+# cases 1 and 4, and the target alone for ten times the impact run.
+# Prints a table; exits 0 (it reports, it does not judge). Takes ~15 minutes.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=output/stress
@@ -102,6 +103,16 @@ for c in 0.15 0.3 0.5; do
     line=$(./build/gypsum resolution=10 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
     echo "gypsum courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) largest_fraction=$(echo "$line" | get largest_fraction) v_antipode=$(echo "$line" | get v_antipode) energy_drift=$(echo "$line" | get energy_drift)"
 done
+echo "# disruption (resolution 8, 800 s): Courant sweep of the fluid (case 1) and the porous cohesive target (case 4)"
+for k in 1 4; do
+    for c in 0.15 0.3 0.5; do
+        line=$(./build/disruption case=$k resolution=8 courant=$c accel_factor=$c quiet=true out=$out/run 2>&1 | tail -1)
+        echo "disruption case=$k courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) largest_remnant=$(echo "$line" | get largest_remnant) energy_drift=$(echo "$line" | get energy_drift) momentum_drift=$(echo "$line" | get momentum_drift)"
+    done
+done
+echo "# disruption: the target alone (case 3, resolution 8) for 8000 s, 10 times the impact run: radius and central density"
+line=$(./build/disruption case=3 impact=off resolution=8 t_end=8000 dt_out=1000 quiet=true out=$out/run 2>&1 | tail -1)
+echo "disruption impact=off t_end=8000 exit=${PIPESTATUS[0]} radius_change=$(echo "$line" | get radius_change) central_density_change=$(echo "$line" | get central_density_change) energy_drift=$(echo "$line" | get energy_drift)"
 echo "# collapse (n = 14, tree, kernel softening with its h-terms): Courant sweep, energy drift of W;"
 echo "# then a chain of restarts (t = 0.5, 1.0, ..., 3.0 from each last snapshot) against one run: same bytes"
 for c in 0.1 0.3 0.5 0.7; do

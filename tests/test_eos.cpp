@@ -135,3 +135,22 @@ TEST(Tillotson, MaterialTableMatchesReferenceFile) {
     EXPECT_EQ(checked, static_cast<int>(tillotson_materials().size()));
     EXPECT_THROW(tillotson_material("unobtainium"), InputError);
 }
+
+// NoTension (the hydrodynamic disruption target): the inner EOS where it pushes, zero where
+// it would pull (the cold expanded basalt at rho0/rho = 1.02 pulls with ~0.5 GPa), and the
+// inner sound speed in both.
+TEST(Tillotson, NoTensionCutsOnlyTheTension) {
+    const Tillotson basalt(tillotson_material("basalt"));
+    const NoTension<Tillotson> rubble(basalt);
+    for (double ratio : {1.05, 1.0, 0.98}) {
+        const double rho = ratio * 2700.0, u = 1e4;
+        double P, cs, P_in, cs_in;
+        rubble.evaluate(rho, u, P, cs);
+        basalt.evaluate(rho, u, P_in, cs_in);
+        EXPECT_DOUBLE_EQ(P, std::max(P_in, 0.0)) << ratio;  // (to round-off: FMA contraction may differ)
+        EXPECT_DOUBLE_EQ(cs, cs_in) << ratio;
+        if (ratio < 1.0) {
+            EXPECT_LT(P_in, -1e8);
+        }
+    }
+}

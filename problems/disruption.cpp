@@ -1,0 +1,346 @@
+// disruption.cpp -- a 100 km asteroid hit at 3 km/s and 45 degrees: the seed's own problem
+// (Jutzi 2015 sec. 3.2, its figure 3), with targets that differ in friction, pore crushing
+// and cohesion, measured by the largest remnant M_lr/M_tot (src/remnant.hpp).
+//
+// What it shows: in the gravity regime a target's strength is its friction and its pores:
+// a fluid (case 1) is blown apart, friction of the damaged rock (2) keeps most of it, and
+// crushing its pores (3, 4) takes up the impact's energy before it can throw mass out.
+// Run:      make disruption                    (case 4; see the README for its time)
+//           make disruption CASES='1 2 3 4'    (the four targets)
+//           make build/disruption && build/disruption case=2 resolution=16 t_end=1200
+// Cases:    (the seed's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
+//           bulk density 1300 kg/m^3 (1.3 g/cm^3), mu_d = 0.8, Y_M = 3.5 GPa (3.5e10 dyn/cm^2):
+//           1 hydro     no strength, no crushing: NoTension<Tillotson> (eos.hpp), a fluid of
+//                       rubble that cannot pull;
+//           2 friction  fully damaged (D = 1): Y = min(mu_d P, Y_i) (friction.hpp F2-F3), no crushing;
+//           3 crushing  as 2, porous: the pumice crush curve (Jutzi et al. 2009; porosity.hpp,
+//                       steep form), alpha_0 = rho_s0 / 1300;
+//           4 cohesion  intact (D = 0) porous rock: Collins mu_i = 1.5, Y_0 = 100 MPa (1e9
+//                       dyn/cm^2), Weibull flaws (damage.hpp).
+// Choices the seed does not state (lecture note 09 sec. 9.4):
+//           matrix: basalt_BA99 Tillotson (rho_s0 = 2700, so alpha_0 = 2.08 in cases 3-4), G =
+//           22.7 GPa, u_melt = 3.4 MJ/kg; cases 1-2 ("alpha_0 = 1 at the same density"): the
+//           basalt form at rho0 = 1300 kg/m^3; intact friction mu_i = 1.5 (Y_i caps Y_d) and
+//           Y_0 = 0 in cases 2-3; the crush curve's elastic speed c_e = 1500 m/s (half the
+//           matrix's 3145 m/s) and its pumice shape (P_e = 1 MPa, P_t = 68 MPa, P_s = 213 MPa,
+//           a_E = 4.64, a_t = 1.90, n1 = 12, n2 = 3); Weibull k = 4e35 m^-3, m = 9 (basalt,
+//           Benz & Asphaug 1999); the projectile of the target's material and spacing, with
+//           flaws of its own (case 4).
+// Set-up:   both bodies lattice balls of spacing dx = R_t / resolution, each in hydrostatic
+//           equilibrium under its own gravity: the lithostatic pressure (setup.hpp L1) at u = 0
+//           from the compression of the EOS (and, porous, the distention on the crush curve at
+//           that pressure), masses rho dx^3. The projectile (R_p = 27 km) moves at v along +x at
+//           45 degrees from the normal at contact (setup.hpp oblique_impact_start), one spacing
+//           short of it; on the target's lattice, or on one of spacing R_p/2 if that is finer
+//           (a small projectile of the Q*_RD campaign, tests/qstar.sh). Self-gravity by the tree (theta 0.5, quadrupoles, kernel softening
+//           with its h-terms). `impact=off`: the target alone, to check that it stays at rest.
+// Measured: the largest remnant M_lr/M_tot (remnant.hpp R1-R2, seeded by the largest
+//           friends-of-friends body of all particles, bond 1.5 dx) at every dt_out and at t_end,
+//           against the seed's 0.10, 0.67, 0.82, 0.82; Q, Q_R, R_C1 (remnant.hpp R3-R5) and the
+//           universal-law Q*_RD of this one outcome (R6); momentum and energy (with the
+//           gravitational energy) conservation; the shares of CPU time in gravity, neighbours and
+//           the rest (hydrodynamics, strength, integration). impact=off: the change of the
+//           target's radius (sqrt(5/3) of the rms radius) and central density (r < R_t/4).
+// Refused:  R_p >= R_t, v <= 0, an angle outside [0, 90) degrees, an unknown case.
+// Output:   output/disruption/{params.txt, snap_*.dat, conserved.dat, remnant.dat, fragments.dat},
+//           `result: ... largest_remnant= seed_value= largest_remnant_err= Q= Q_R= ...`.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "eos.hpp"
+#include "fragments.hpp"
+#include "porosity.hpp"
+#include "remnant.hpp"
+#include "setup.hpp"
+#include "simulation.hpp"
+
+using namespace shatter;
+
+// The seed's largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)).
+const double seed_largest_remnant[4] = {0.10, 0.67, 0.82, 0.82};
+const char* const case_names[4] = {"hydro", "friction", "crushing", "cohesion"};
+
+// --- 1. parameters --------------------------------------------------------------
+Parameters disruption_parameters() {
+    Parameters par("disruption");
+    par.add_choice("case", "4", {"1", "2", "3", "4", "hydro", "friction", "crushing", "cohesion"},
+                   "target: 1 hydro, 2 friction, 3 friction + crushing, 4 friction + crushing + cohesion");
+    par.add_choice("impact", "on", {"on", "off"}, "off: the target alone (its equilibrium)");
+    par.add_int("resolution", 16, "-", "particles per target radius (dx = R_t / resolution)", between(4, 60));
+    par.add_real("R_t", 1e5, "m", "target radius", between(1.0, 1e7));
+    par.add_real("R_p", 2.7e4, "m", "projectile radius (< R_t)", between(1e-3, 1e7));
+    par.add_real("v_impact", 3000.0, "m/s", "impact speed (> 0)", between(-1e5, 1e5));
+    par.add_real("angle", 45.0, "deg", "impact angle from the normal at contact, in [0, 90)", between(-360.0, 360.0));
+    par.add_real("rho_bulk", 1300.0, "kg/m^3", "bulk density of both bodies", between(100.0, 2700.0));
+    par.add_choice("matrix", "basalt_BA99", tillotson_material_names(), "Tillotson material of the matrix");
+    par.add_real("poisson", 0.25, "1", "Poisson ratio nu of the bodies' elastic response (gives G)", between(0.0, 0.49));
+    par.add_real("u_melt", 3.4e6, "J/kg", "melt energy", between(1e3, 1e9));
+    par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
+    par.add_real("mu_d", 0.8, "1", "friction of damaged rock", between(0.0, 10.0));
+    par.add_real("mu_i", 1.5, "1", "internal friction of intact rock (cases 2-3: the cap of Y_d)", between(0.0, 10.0));
+    par.add_real("cohesion", 1e8, "Pa", "case 4: Collins Y_0", between(0.0, 1e10));
+    add_crush_curve_parameters(par, {.form = CrushForm::steep, .P_e = 1e6, .P_s = 2.13e8, .c_solid = 3145.0,
+                                     .c_elastic = 1500.0, .P_t = 6.8e7, .alpha_E = 4.64, .alpha_t = 1.90,
+                                     .n1 = 12.0, .n2 = 3.0});
+    par.add_real("c_bulk", 0.0, "m/s",
+                 "cases 1-2: bulk sound speed sqrt(A/rho0) of the matrix form at rho_bulk (0: c_e, as the porous "
+                 "targets)", between(0.0, 1e4));
+    add_damage_parameters(par, 4e35, 9.0);  // basalt, Benz & Asphaug 1999
+    par.add_real("G_newton", 6.674e-11, "m^3/(kg s^2)", "gravitational constant", between(0.0, 1.0));
+    par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
+    par.add_real("bond", 1.5, "dx", "friends-of-friends bond of the remnant's seed and the fragments",
+                 between(1.0, 3.0));
+    add_run_parameters(par, {.t_end = 800.0, .dt_out = 100.0, .out = "output/disruption", .gradient = "normalised"});
+    return par;
+}
+
+// --- 2. scenes: 3-D, tree self-gravity, the physics of each case ------------------------
+struct HydroTarget : Scene<3, NoTension<Tillotson>> {
+    static constexpr GravityModel gravity = GravityModel::tree;
+};
+struct FrictionTarget : Scene<3, Tillotson> {
+    static constexpr bool strength = true;
+    static constexpr bool friction = true;
+    static constexpr GravityModel gravity = GravityModel::tree;
+};
+struct CrushingTarget : Scene<3, Porous<Tillotson>> {
+    static constexpr bool strength = true;
+    static constexpr bool friction = true;
+    static constexpr bool porosity = true;
+    static constexpr GravityModel gravity = GravityModel::tree;
+};
+struct CohesiveTarget : CrushingTarget {
+    static constexpr bool damage = true;
+};
+
+int case_number(const std::string& name) {
+    for (int k = 0; k < 4; ++k) {
+        if (name == case_names[k] || name == std::to_string(k + 1)) return k + 1;
+    }
+    throw InputError("disruption: unknown case '" + name + "'");
+}
+
+// The bulk sound speed of the bodies at rest: c_e of the crush curve (porous), c_bulk of the
+// non-porous targets (by default the same).
+double bulk_sound_speed(const Parameters& par) {
+    return par.real("c_bulk") > 0.0 ? par.real("c_bulk") : par.real("c_e");
+}
+
+// The shear modulus G of the matrix, from the bulk elastic response at rest: K = rho c^2 and
+// the Poisson ratio nu give the bulk G = 3 K (1 - 2 nu) / (2 (1 + nu)); a porous solid's
+// matrix has alpha_0 times it (porosity.hpp P6: the bulk modulus is G / alpha).
+double matrix_shear_modulus(const Parameters& par, double alpha_0) {
+    const double K = par.real("rho_bulk") * std::pow(bulk_sound_speed(par), 2), nu = par.real("poisson");
+    return alpha_0 * 3.0 * K * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu));
+}
+
+// The material of a case: the EOS, and (solid cases) its strength and friction.
+template <class S>
+typename S::Eos case_eos(const Parameters& par, double rho_bulk) {
+    TillotsonMaterial matrix = tillotson_material(par.text("matrix"));
+    if constexpr (S::porosity) {
+        const double alpha_0 = matrix.rho0 / rho_bulk;
+        if (!(alpha_0 > 1.0)) throw InputError("disruption: rho_bulk must be below the matrix density");
+        return Porous<Tillotson>(Tillotson(matrix), read_crush_curve(par, alpha_0, matrix.rho0));
+    } else {
+        // "alpha_0 = 1 at the same density": the matrix's form at rho0 = rho_bulk, its A and B
+        // scaled to the bulk sound speed sqrt(A/rho0) = c_bulk (0: c_e, the porous targets' speed)
+        const double c = bulk_sound_speed(par);
+        const double scale = rho_bulk * c * c / matrix.A;
+        matrix.rho0 = rho_bulk, matrix.A *= scale, matrix.B *= scale;
+        if constexpr (S::strength) return Tillotson(matrix);
+        else return NoTension<Tillotson>(Tillotson(matrix));
+    }
+}
+
+// The density (and distention) of a particle at rest at pressure P, u = 0: the EOS's
+// compression (porous: on the crush curve, alpha(P) and P_s(alpha rho) = alpha P).
+template <class S>
+double equilibrium_density(const typename S::Eos& eos, double P, double rho_bulk, double& alpha) {
+    alpha = 1.0;
+    if constexpr (S::porosity) alpha = eos.crush().distention(P);
+    const auto excess = [&](double rho) {
+        double P_rho, cs;
+        if constexpr (S::porosity) eos.evaluate(rho, 0.0, alpha, P_rho, cs);
+        else eos.evaluate(rho, 0.0, P_rho, cs);
+        return P_rho - P;
+    };
+    double rho_0 = rho_bulk;
+    if constexpr (S::porosity) rho_0 = rho_bulk * eos.initial_distention() / alpha;
+    if (!(P > 0.0)) return rho_0;
+    return brent_root(excess, rho_0, 2.0 * rho_0, 0.0, 1e-14, "lithostatic density");
+}
+
+// Lattice balls, each of radius R at its centre, moving at v, in hydrostatic equilibrium
+// under its own gravity (L1): the particles of every body, the first one's first. A ball
+// cut from a lattice of spacing dx holds N cells whose volume N dx^3 misses (4 pi/3) R^3 by
+// up to 25% at a few spacings per radius (a projectile of 27 km at dx = 12.5 km); each ball's
+// lattice is therefore stretched to the spacing dx_b = ((4 pi/3) R^3 / N)^(1/3), so that it
+// carries the ball's mass and Q is the one asked for.
+struct Ball {
+    double R, dx;  // radius, lattice spacing
+    Vec<3> centre, v;
+};
+template <class S>
+Particles<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typename S::Eos& eos, double rho_bulk,
+                                  double G) {
+    std::vector<Vec<3>> x;
+    std::vector<std::size_t> ball_of;
+    std::vector<double> spacing;
+    for (std::size_t b = 0; b < balls.size(); ++b) {
+        const std::vector<Vec<3>> points = lattice_ball<3>(balls[b].R, balls[b].dx);
+        const double dx_b = std::cbrt(4.0 / 3.0 * std::numbers::pi * std::pow(balls[b].R, 3) /
+                                      static_cast<double>(points.size()));
+        for (const Vec<3>& point : points) x.push_back(balls[b].centre + point * (dx_b / balls[b].dx));
+        ball_of.insert(ball_of.end(), points.size(), b);
+        spacing.push_back(dx_b);
+    }
+    Particles<S> p;
+    p.resize(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const Ball& ball = balls[ball_of[i]];
+        double alpha;
+        const double P = lithostatic_pressure((x[i] - ball.centre).norm(), ball.R, rho_bulk, G);
+        p.x[i] = x[i];
+        p.v[i] = ball.v;
+        p.rho[i] = equilibrium_density<S>(eos, P, rho_bulk, alpha);
+        p.m[i] = p.rho[i] * std::pow(spacing[ball_of[i]], 3);
+        if constexpr (S::porosity) p.distention[i] = alpha;
+        if constexpr (S::friction) p.damage[i] = S::damage ? 0.0 : 1.0;
+    }
+    return p;
+}
+
+// The target's radius (sqrt(5/3) of the rms radius about its centre of mass: R for a
+// uniform ball) and its central density (mean over r < R_t/4).
+template <class S>
+std::pair<double, double> radius_and_central_density(const Particles<S>& p, double R_t) {
+    Vec<3> centre = Vec<3>::Zero();
+    double M = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) centre += p.m[i] * p.x[i], M += p.m[i];
+    centre /= M;
+    double r2 = 0.0, rho_sum = 0.0, count = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double r = (p.x[i] - centre).norm();
+        r2 += p.m[i] * r * r;
+        if (r < 0.25 * R_t) rho_sum += p.rho[i], count += 1.0;
+    }
+    return {std::sqrt(5.0 / 3.0 * r2 / M), count > 0.0 ? rho_sum / count : 0.0};
+}
+
+template <class S>
+int disruption(const Parameters& par, int number) {
+    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
+    const double angle_deg = par.real("angle"), rho_bulk = par.real("rho_bulk");
+    if (!(R_p < R_t)) throw InputError("disruption: the projectile must be smaller than the target (R_p < R_t)");
+    if (!(v > 0.0)) throw InputError("disruption: the impact speed must be > 0 (v_impact = " + show(v) + ")");
+    if (!(angle_deg >= 0.0 && angle_deg < 90.0)) {
+        throw InputError("disruption: the impact angle must lie in [0, 90) degrees (angle = " + show(angle_deg) + ")");
+    }
+    const bool impact = par.text("impact") == "on";
+    const double dx = R_t / static_cast<double>(par.integer("resolution")), dx_p = std::min(dx, 0.5 * R_p);
+    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * (std::pow(R_t / dx + 1.0, 3) + std::pow(R_p / dx_p + 1.0, 3)),
+                            par.real("h_factor"), "resolution = " + show(par.integer("resolution")));
+    const typename S::Eos eos = case_eos<S>(par, rho_bulk);
+    RunOptions opt = read_run_options(par, "disruption");
+    const double G = par.real("G_newton");
+    opt.self_gravity = {.G = G, .softening = Softening::kernel, .theta = par.real("theta")};
+    double alpha_0 = 1.0;
+    if constexpr (S::porosity) alpha_0 = eos.initial_distention();
+    opt.strength.shear_modulus = matrix_shear_modulus(par, alpha_0);
+    opt.strength.Y0 = par.real("Y_M");
+    opt.strength.u_melt = par.real("u_melt");
+    opt.friction = {.cohesion = S::damage ? par.real("cohesion") : 0.0, .Y_M = par.real("Y_M"),
+                    .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+    if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("disruption: Y_M must exceed the cohesion");
+    opt.damage = read_damage_parameters(par);
+    opt.alpha_step = par.real("alpha_step");
+
+    // the target at rest at the origin; the projectile one spacing short of contact
+    // the projectile on the target's lattice, or on one of spacing R_p/2 if that is finer
+    const double theta = angle_deg * std::numbers::pi / 180.0;
+    std::vector<Ball> balls = {{R_t, dx, Vec<3>::Zero(), Vec<3>::Zero()}};
+    if (impact) balls.push_back({R_p, dx_p, oblique_impact_start(R_t, R_p, theta, dx), Vec<3>(v, 0.0, 0.0)});
+    Particles<S> p = balls_at_rest_inside<S>(balls, eos, rho_bulk, G);
+    const std::size_t n_target = lattice_ball<3>(R_t, dx).size();
+    double M_t = 0.0, M_tot = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : M_tot) += p.m[i];
+    const double m_p = M_tot;
+    M_tot += M_t;
+    const double Q = specific_impact_energy(m_p, M_t, v), Q_R = reduced_impact_energy(m_p, M_t, v);
+    std::printf("disruption: case %d (%s): target %zu particles (R_t = %.4g km, %.4g kg), projectile %zu particles "
+                "(R_p = %.4g km, %.4g kg) at %.4g m/s, %.4g deg; dx = %.4g km\n"
+                "disruption: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
+                number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
+                angle_deg, dx * 1e-3, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
+    if constexpr (S::damage) {
+        std::vector<int> body(p.size(), 0);
+        for (std::size_t i = n_target; i < p.size(); ++i) body[i] = 1;
+        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "disruption");
+    }
+
+    // --- 3. run, with the largest remnant at every snapshot time -------------------------------
+    const double bond = par.real("bond") * dx;
+    RemnantHistory<3> history("disruption", opt.dt_out, bond, M_tot, opt.self_gravity);
+    const auto [radius_0, rho_c0] = radius_and_central_density(p, R_t);
+    double radius_change = 0.0, centre_change = 0.0;  // largest over the snapshots (impact=off)
+    const auto observe = [&](double t, const Particles<S>& q) {
+        if (impact) return history.observe(t, q);
+        const auto [radius, rho_c] = radius_and_central_density(q, R_t);
+        radius_change = std::max(radius_change, std::abs(radius / radius_0 - 1.0));
+        centre_change = std::max(centre_change, std::abs(rho_c / rho_c0 - 1.0));
+    };
+    const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<S>(observe));
+
+    // --- 4. against the seed ----------------------------------------------------------------------
+    const double step = stats.step_cpu_seconds;
+    std::vector<std::pair<std::string, double>> results;
+    if (impact) {
+        const Remnant<3> remnant = history.measure(p);
+        const double largest = remnant.mass / M_tot;
+        history.write(opt.out + "/remnant.dat");
+        write_fragment_table(opt.out + "/fragments.dat", find_fragments(p, bond, Box<3>(), 2.0), M_tot,
+                             "disruption case " + std::to_string(number) + " bodies at t = " + show(opt.t_end) +
+                                 " s (friends-of-friends of all particles, bond " + show(par.real("bond")) +
+                                 " dx); masses over M_tot");
+        results = {{"largest_remnant", largest}, {"seed_value", seed_largest_remnant[number - 1]},
+                   {"largest_remnant_err", largest - seed_largest_remnant[number - 1]},
+                   {"remnant_iterations", static_cast<double>(remnant.iterations)},
+                   {"Q", Q}, {"Q_R", Q_R}, {"R_C1", combined_radius(M_tot)},
+                   {"Qstar_RD_universal", universal_law_threshold(Q_R, largest)}};
+        if (history.entries().size() >= 2) {
+            results.push_back({"largest_remnant_half_time", history.entries()[history.entries().size() / 2 - 1].largest});
+        }
+    } else {
+        // no remnant: an earlier impact's tables in this directory would be taken for this run's
+        for (const char* stale : {"/remnant.dat", "/fragments.dat"}) std::filesystem::remove(opt.out + stale);
+        results = {{"radius_change", radius_change}, {"central_density_change", centre_change}};
+    }
+    const Conserved &c0 = stats.initial, &c1 = stats.final;
+    const double p_scale = impact ? c0.momentum.norm() : M_tot * std::sqrt(G * M_tot / R_t);
+    results.push_back({"momentum_drift", (c1.momentum - c0.momentum).norm() / p_scale});
+    results.push_back({"energy_drift", (c1.total() - c0.total()) / (impact ? c0.kinetic : std::abs(c0.potential))});
+    results.push_back({"gravity_share", stats.gravity_cpu_seconds / step});
+    results.push_back({"neighbour_share", stats.neighbour_cpu_seconds / step});
+    results.push_back({"hydro_share", 1.0 - (stats.gravity_cpu_seconds + stats.neighbour_cpu_seconds) / step});
+    print_result(opt, stats, results,
+                 {{"case", std::to_string(number)}, {"impact", par.text("impact")},
+                  {"resolution", std::to_string(par.integer("resolution"))}});
+    return 0;
+}
+
+int main(int argc, char** argv) {
+    return guarded_main("disruption", [&] {
+        Parameters par = disruption_parameters();
+        if (!par.parse(argc, argv)) return;
+        const int number = case_number(par.text("case"));
+        if (number == 1) disruption<HydroTarget>(par, 1);
+        else if (number == 2) disruption<FrictionTarget>(par, 2);
+        else if (number == 3) disruption<CrushingTarget>(par, 3);
+        else disruption<CohesiveTarget>(par, 4);
+    });
+}

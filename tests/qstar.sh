@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# tests/qstar.sh -- `make qstar`: the disruption threshold Q*_RD against the combined radius
+# R_C1 for the four targets of problems/disruption.cpp (the seed's figure 4), at 3 km/s and
+# 45 degrees, target radii 1, 10 and 100 km (QSTAR_SIZES), resolution 8 (QSTAR_RES).
+#
+# Per case and size: a probe run at m_p/M_t = 0.02; its outcome gives a first Q*_RD by the
+# universal law (remnant.hpp R6); three runs at 0.6, 1 and 1.6 times that Q_R (the
+# projectile's radius from Q_R = gamma/(1 + gamma)^2 v^2/2, gamma = m_p/M_t); Q*_RD is the
+# Q_R where M_lr/M_tot crosses 0.5, interpolated linearly in log Q_R between the two runs
+# that bracket it (R6 from the nearest run where none does: flagged). The run time scales
+# with the size: t_end = 800 s R_t / 100 km (the same number of sound crossings; the
+# remnant is measured by energy, not by waiting for the re-accumulation).
+# Restartable: a run whose result.txt exists is not repeated (delete output/qstar to redo).
+# Writes output/qstar/qstar.dat (case R_t R_C1 Q*_RD bracketed), the ratios the seed reports
+# (friction over hydro, crushing over friction, cohesion over crushing) in
+# output/qstar/ratios.txt, and plots/qstar.png; the campaign's CPU seconds at the end.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=output/qstar
+mkdir -p "$out"
+cases=${QSTAR_CASES:-"1 2 3 4"}
+sizes=${QSTAR_SIZES:-"1e3 1e4 1e5"}
+res=${QSTAR_RES:-8}
+v=3000
+get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" "$2"; }
+
+# one run: case, R_t, gamma (= m_p/M_t); prints "Q_R M_lr" from its result.txt
+run_one() {
+    local c=$1 R_t=$2 gamma=$3
+    local dir=$out/case$c/R$R_t/g$gamma
+    if [ ! -f "$dir/result.txt" ]; then
+        local R_p t_end
+        R_p=$(awk -v R=$R_t -v g=$gamma 'BEGIN {printf "%.6g", R * g^(1/3)}')
+        t_end=$(awk -v R=$R_t 'BEGIN {printf "%.6g", 800 * R / 1e5}')
+        mkdir -p "$dir"
+        ./build/disruption case=$c R_t=$R_t R_p=$R_p resolution=$res t_end=$t_end \
+            dt_out=$(awk -v t=$t_end 'BEGIN {printf "%.6g", t / 4}') out=$dir quiet=true > "$dir.log" 2>&1
+    fi
+    echo "$(get Q_R $dir/result.txt) $(get largest_remnant $dir/result.txt) $(get cpu_s $dir/result.txt) $(get R_C1 $dir/result.txt)"
+}
+
+# gamma = m_p/M_t that gives Q_R at speed v (the small root of gamma/(1+gamma)^2 = 2 Q_R/v^2),
+# kept within [(1/(4 res))^3, 0.6]: a projectile of at least a quarter of the target's spacing
+# in radius (its own lattice then has 2 spacings per radius), and smaller than the target
+gamma_for() {
+    awk -v Q=$1 -v v=$v -v res=$res 'BEGIN {q = 2 * Q / (v * v); if (q > 0.2) q = 0.2;
+        g = ((1 - 2 * q) - sqrt(1 - 4 * q)) / (2 * q); if (g > 0.6) g = 0.6;
+        low = (1 / (4 * res))^3; if (g < low) g = low; printf "%.4g", g}'
+}
+
+campaign() {  # one case, every size: the rows of qstar.dat
+    local c=$1
+    for R_t in $sizes; do
+        local probe Q0 L0 estimate rows
+        probe=$(run_one $c $R_t 0.02)
+        Q0=${probe%% *}; L0=$(echo $probe | cut -d' ' -f2)
+        estimate=$(awk -v Q=$Q0 -v L=$L0 'BEGIN {if (L > 0.95) L = 0.95; if (L < 0.05) L = 0.05; print Q / (2 * (1 - L))}')
+        rows="$probe"
+        for f in 0.6 1 1.6; do
+            rows="$rows
+$(run_one $c $R_t $(gamma_for $(awk -v e=$estimate -v f=$f 'BEGIN {print e * f}')))"
+        done
+        echo "$rows" | sort -g | awk -v c=$c -v R=$R_t '
+            {Q[NR] = $1; L[NR] = $2; cpu += $3; R_C1[NR] = $4}
+            END {
+                for (k = 1; k < NR; ++k) if ((L[k] - 0.5) * (L[k + 1] - 0.5) <= 0 && L[k] != L[k + 1]) {
+                    w = (L[k] - 0.5) / (L[k] - L[k + 1]);
+                    printf "%d %g %.4g %.4g 1 %.0f\n", c, R, R_C1[k], exp(log(Q[k]) + w * (log(Q[k + 1]) - log(Q[k]))), cpu; exit }
+                best = 1; for (k = 2; k <= NR; ++k) if ((L[k] - 0.5)^2 < (L[best] - 0.5)^2) best = k;
+                l = L[best]; if (l > 0.95) l = 0.95; if (l < 0.05) l = 0.05;
+                printf "%d %g %.4g %.4g 0 %.0f\n", c, R, R_C1[best], Q[best] / (2 * (1 - l)), cpu }'
+    done
+}
+
+start=$(date +%s)
+# two cases at a time (one per core of the 2-core machine)
+set -- $cases
+lanes=("" "")
+k=0
+for c in "$@"; do lanes[$((k % 2))]="${lanes[$((k % 2))]} $c"; k=$((k + 1)); done
+for lane in "${lanes[@]}"; do
+    (for c in $lane; do campaign $c > "$out/case$c.dat"; done) &
+done
+wait
+{
+    echo "# Q*_RD against R_C1 (tests/qstar.sh): case R_t[m] R_C1[m] Q*_RD[J/kg] bracketed(1)/universal-law(0) cpu_s"
+    cat $(for c in $cases; do echo "$out/case$c.dat"; done)
+} > "$out/qstar.dat"
+cat "$out/qstar.dat"
+awk '!/^#/ {q[$1 " " $2] = $4; sizes[$2] = 1}
+     END {print "# ratios of Q*_RD per size (the seed: friction/hydro 5-10, crushing/friction 2-3, cohesion/crushing ~1 for R_t >= 1 km)";
+          for (R in sizes) printf "R_t=%s friction/hydro=%.3g crushing/friction=%.3g cohesion/crushing=%.3g\n", R,
+              q["2 " R] / q["1 " R], q["3 " R] / q["2 " R], q["4 " R] / q["3 " R]}' "$out/qstar.dat" | tee "$out/ratios.txt"
+total=$(cat $(for c in $cases; do echo "$out/case$c.dat"; done) | awk '{s += $6} END {print s}')
+echo "qstar: campaign CPU seconds (these runs) $total; wall $(( $(date +%s) - start )) s" | tee -a "$out/ratios.txt"
+gnuplot -e "dir='$out'" plots/qstar.gp && echo "plot: plots/qstar.png"

@@ -1,0 +1,172 @@
+// tests/test_remnant.cpp -- the largest remnant by the energy iteration (src/remnant.hpp) on
+// constructed cases whose answer is known, the impact energies, and the disruption problem
+// (problems/disruption.cpp): a target alone stays at rest, a tiny disruption conserves,
+// bad input is refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "remnant.hpp"
+#include "setup.hpp"
+#include "test_support.hpp"
+
+using namespace shatter;
+
+namespace {
+
+// Particles of a cold lattice ball (G = 1 units): radius R, mass M, at `centre`, moving at v.
+struct Cloud {
+    std::vector<Vec<3>> x, v;
+    std::vector<double> m, h;
+    void add_ball(double R, double M, double dx, const Vec<3>& centre, const Vec<3>& velocity) {
+        const auto points = lattice_ball<3>(R, dx, 0.0, centre);
+        for (const Vec<3>& point : points) {
+            x.push_back(point), v.push_back(velocity);
+            m.push_back(M / static_cast<double>(points.size())), h.push_back(1.2 * dx);
+        }
+    }
+    void add_particle(const Vec<3>& position, const Vec<3>& velocity, double mass, double h_j) {
+        x.push_back(position), v.push_back(velocity), m.push_back(mass), h.push_back(h_j);
+    }
+    double mass(const std::vector<char>& member) const {
+        double M = 0.0;
+        for (std::size_t j = 0; j < m.size(); ++j) M += member[j] ? m[j] : 0.0;
+        return M;
+    }
+};
+
+GravityOptions unit_gravity() {
+    GravityOptions o;
+    o.G = 1.0;
+    return o;
+}
+
+}  // namespace
+
+// A ball at rest and test particles at 3 radii, each given a speed relative to the ball of
+// 0.8 or 1.25 times the escape speed sqrt(2 G M / r) there: the slower are bound (in the
+// remnant), the faster not, and the ball is whole. The system moves as a whole at 5 escape
+// speeds, so a binding energy not taken in the remnant's frame fails.
+TEST(Remnant, ABallKeepsItsSlowParticlesAndLosesItsFastOnes) {
+    const double R = 1.0, M = 1.0, dx = 0.2;
+    const Vec<3> drift(5.0 * std::sqrt(2.0), 0.0, 0.0);  // 5 escape speeds at the surface
+    Cloud c;
+    c.add_ball(R, M, dx, Vec<3>::Zero(), drift);
+    const std::size_t n_ball = c.m.size();
+    std::vector<bool> slow;
+    for (double r : {2.0, 3.0, 4.0}) {
+        for (double factor : {0.8, 1.25}) {
+            const double v_esc = std::sqrt(2.0 * M / r);  // the test particles' mass is negligible
+            c.add_particle(Vec<3>(0.0, r, 0.0) * (factor > 1.0 ? 1.0 : -1.0), drift + Vec<3>(0.0, 0.0, factor * v_esc),
+                           1e-9, 0.2);
+            slow.push_back(factor < 1.0);
+        }
+    }
+    for (const auto& seed : {largest_body_seed<3>(c.x, c.m, 1.5 * dx), std::vector<char>(c.m.size(), 1)}) {
+        const Remnant<3> r = largest_remnant<3>(c.x, c.v, c.m, c.h, unit_gravity(), seed);
+        EXPECT_TRUE(r.converged);
+        for (std::size_t j = 0; j < n_ball; ++j) EXPECT_TRUE(r.member[j]) << "ball particle " << j;
+        for (std::size_t k = 0; k < slow.size(); ++k) {
+            EXPECT_EQ(r.member[n_ball + k] != 0, slow[k]) << "test particle " << k << (slow[k] ? " (slow)" : " (fast)");
+        }
+        EXPECT_NEAR(r.velocity[0], drift[0], 1e-9);
+    }
+}
+
+// Two cold balls (masses 1 and 0.5, radius 1) 6 radii apart, moving apart along their line
+// of centres at 1.5 times the escape speed of the pair, sqrt(2 G (M_1 + M_2) / d): the
+// remnant is the larger ball alone, from either seed. At 0.5 times the escape speed they are
+// bound: the remnant is both.
+TEST(Remnant, TwoBallsFlyingApartFasterThanEscapeAreTwoRemnants) {
+    const double R = 1.0, dx = 0.25, d = 6.0, M_1 = 1.0, M_2 = 0.5;
+    for (double factor : {1.5, 0.5}) {
+        const double v_rel = factor * std::sqrt(2.0 * (M_1 + M_2) / d);
+        Cloud c;  // each ball moves away from the other; the pair's centre of mass is at rest
+        c.add_ball(R, M_1, dx, Vec<3>::Zero(), Vec<3>(-v_rel * M_2 / (M_1 + M_2), 0.0, 0.0));
+        const std::size_t n_1 = c.m.size();
+        c.add_ball(R, M_2, dx, Vec<3>(d, 0.0, 0.0), Vec<3>(v_rel * M_1 / (M_1 + M_2), 0.0, 0.0));
+        std::vector<double> phi_all, remnant_mass = c.m;
+        std::vector<Vec<3>> a;
+        GravityTree<3> tree;
+        tree_gravity<3>(c.x, c.m, c.h, unit_gravity(), a, phi_all, tree);
+        for (const auto& seed : {largest_body_seed<3>(c.x, c.m, 1.5 * dx), potential_minimum_seed(phi_all)}) {
+            const Remnant<3> r = largest_remnant<3>(c.x, c.v, c.m, c.h, unit_gravity(), seed);
+            EXPECT_TRUE(r.converged);
+            const double expected = factor > 1.0 ? M_1 : M_1 + M_2;
+            EXPECT_NEAR(r.mass, expected, 1e-12) << "v_rel / v_esc = " << factor;
+            for (std::size_t j = 0; j < n_1; ++j) ASSERT_TRUE(r.member[j]);
+        }
+    }
+}
+
+// (R3)-(R6) on numbers worked by hand: m_p = 1, M_t = 3, v = 2: Q = 2/3, mu = 3/4,
+// Q_R = 0.5 * 0.75 * 4 / 4 = 0.375; M_tot = 4000 pi/3 kg at 1000 kg/m^3 is a ball of 1 m.
+TEST(Remnant, ImpactEnergiesAndTheUniversalLaw) {
+    EXPECT_DOUBLE_EQ(specific_impact_energy(1.0, 3.0, 2.0), 2.0 / 3.0);
+    EXPECT_DOUBLE_EQ(reduced_impact_energy(1.0, 3.0, 2.0), 0.375);
+    EXPECT_NEAR(combined_radius(4000.0 * std::numbers::pi / 3.0), 1.0, 1e-15);
+    EXPECT_DOUBLE_EQ(universal_law_threshold(1.0, 0.5), 1.0);   // M_lr = M_tot/2 at Q_R = Q*_RD
+    EXPECT_DOUBLE_EQ(universal_law_threshold(1.0, 0.75), 2.0);
+}
+
+// (L1) and the impact geometry: the centre pressure (2 pi/3) G rho^2 R^2, zero at the
+// surface; the projectile touches the target at the angle asked for.
+TEST(Remnant, LithostaticPressureAndObliqueStart) {
+    EXPECT_DOUBLE_EQ(lithostatic_pressure(0.0, 2.0, 3.0, 0.5), 2.0 * std::numbers::pi / 3.0 * 0.5 * 9.0 * 4.0);
+    EXPECT_EQ(lithostatic_pressure(2.0, 2.0, 3.0, 0.5), 0.0);
+    const double R = 10.0, r_p = 3.0, theta = 45.0 * std::numbers::pi / 180.0;
+    const Vec<3> start = oblique_impact_start(R, r_p, theta, 0.0);
+    EXPECT_NEAR(start.norm(), R + r_p, 1e-12);  // in contact
+    // the normal at contact is along -start; the path along +x: the angle between them
+    EXPECT_NEAR(std::acos(-start[0] / start.norm()), theta, 1e-12);
+    EXPECT_NEAR(oblique_impact_start(R, r_p, theta, 1.0)[0], start[0] - 1.0, 1e-12);
+}
+
+// The target alone (impact=off) under its own gravity, in the lithostatic state it starts in
+// (setup.hpp L1): it stays at rest over 400 s (10 sound crossings), radius and central density
+// far inside the 1%: the fluid (case 1) and the porous solid on its crush curve
+// (case 3). Bands a few times the measured (README table); without the lithostatic start the
+// fluid's centre is compressed by ~P_c/K ~ 1e-3.
+TEST(Problems, DisruptionTargetAloneStaysAtRest) {
+    for (const char* c : {"1", "3"}) {
+        const auto r = run_ok("disruption", std::string("case=") + c +
+                                                " impact=off resolution=6 t_end=400 dt_out=100 out=" +
+                                                fresh_dir("disruption-rest"));
+        EXPECT_LT(r.value("radius_change"), 2e-4) << "case " << c;
+        EXPECT_LT(r.value("central_density_change"), c[0] == '1' ? 1e-4 : 1e-3) << "case " << c;
+        EXPECT_LT(std::abs(r.value("energy_drift")), 1e-6) << "case " << c;
+    }
+}
+
+// A tiny disruption (2208 particles, 20 s) prints its result line; momentum is conserved to
+// round-off (theta = 0: the tree sums every pair, so gravity is antisymmetric; Barnes-Hut at
+// theta > 0 is not), the energy, with the gravitational energy, to the integrator's accuracy:
+// its drift falls by ~5 (second order: 4) when the Courant factor is halved.
+TEST(Problems, TinyDisruptionConserves) {
+    double drift[2] = {0.0, 0.0};
+    for (const char* c : {"2", "4"}) {
+        const auto r = run_ok("disruption", std::string("case=") + c +
+                                                " resolution=8 t_end=20 dt_out=10 theta=0 out=" +
+                                                fresh_dir("disruption-tiny"));
+        EXPECT_LT(r.value("momentum_drift"), 1e-14) << "case " << c;
+        EXPECT_LT(std::abs(r.value("energy_drift")), 4e-4) << "case " << c;
+        EXPECT_GT(r.value("largest_remnant"), 0.8) << "case " << c;
+        EXPECT_NEAR(r.value("Q"), 8.86e4, 0.03 * 8.86e4) << "case " << c;  // (27/100)^3 (3 km/s)^2 / 2
+        if (c[0] == '2') drift[0] = r.value("energy_drift");
+    }
+    drift[1] = run_ok("disruption", "case=2 resolution=8 t_end=20 dt_out=10 theta=0 courant=0.15 out=" +
+                                        fresh_dir("disruption-tiny")).value("energy_drift");
+    EXPECT_GT(std::abs(drift[0] / drift[1]), 3.0);
+}
+
+TEST(Hostile, DisruptionRefusesImpossibleImpacts) {
+    expect_rejected("disruption", "R_p=2e5", "R_p < R_t");
+    expect_rejected("disruption", "v_impact=0", "impact speed");
+    expect_rejected("disruption", "v_impact=-3000", "impact speed");
+    expect_rejected("disruption", "angle=90", "[0, 90)");
+    expect_rejected("disruption", "angle=-1", "[0, 90)");
+    expect_rejected("disruption", "case=5", "case");
+    expect_rejected("disruption", "case=rubble", "case");
+}
