@@ -3,9 +3,9 @@
 // and cohesion, measured by the largest remnant M_lr/M_tot (src/remnant.hpp).
 //
 // What it shows: in the gravity regime a target's strength is its friction and its pores:
-// a fluid (case 1) is blown apart, friction of the damaged rock (2) keeps most of it, and
+// a fluid (case 1) loses most of its mass, friction of the damaged rock (2) keeps most of it, and
 // crushing its pores (3, 4) takes up the impact's energy before it can throw mass out.
-// Run:      make disruption                    (case 4; see the README for its time)
+// Run:      make disruption                    (case 4 at R_t/dx = 16: 17,560 particles; the README has its time)
 //           make disruption CASES='1 2 3 4'    (the four targets)
 //           make build/disruption && build/disruption case=2 resolution=16 t_end=1200
 // Cases:    (the seed's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
@@ -232,23 +232,22 @@ std::pair<double, double> radius_and_central_density(const Particles<S>& p, doub
     return {std::sqrt(5.0 / 3.0 * r2 / M), count > 0.0 ? rho_sum / count : 0.0};
 }
 
-template <class S>
-int disruption(const Parameters& par, int number) {
-    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
-    const double angle_deg = par.real("angle"), rho_bulk = par.real("rho_bulk");
+// The refusals of an impossible impact (before anything is written).
+void check_impact(const Parameters& par) {
+    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact"), angle = par.real("angle");
     if (!(R_p < R_t)) throw InputError("disruption: the projectile must be smaller than the target (R_p < R_t)");
     if (!(v > 0.0)) throw InputError("disruption: the impact speed must be > 0 (v_impact = " + show(v) + ")");
-    if (!(angle_deg >= 0.0 && angle_deg < 90.0)) {
-        throw InputError("disruption: the impact angle must lie in [0, 90) degrees (angle = " + show(angle_deg) + ")");
+    if (!(angle >= 0.0 && angle < 90.0)) {
+        throw InputError("disruption: the impact angle must lie in [0, 90) degrees (angle = " + show(angle) + ")");
     }
-    const bool impact = par.text("impact") == "on";
-    const double dx = R_t / static_cast<double>(par.integer("resolution")), dx_p = std::min(dx, 0.5 * R_p);
-    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * (std::pow(R_t / dx + 1.0, 3) + std::pow(R_p / dx_p + 1.0, 3)),
-                            par.real("h_factor"), "resolution = " + show(par.integer("resolution")));
-    const typename S::Eos eos = case_eos<S>(par, rho_bulk);
+}
+
+// The run options of a case: tree gravity with kernel softening, the strength and friction
+// of the targets (cohesion only for the intact case 4), the flaws, the distention step.
+template <class S>
+RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos) {
     RunOptions opt = read_run_options(par, "disruption");
-    const double G = par.real("G_newton");
-    opt.self_gravity = {.G = G, .softening = Softening::kernel, .theta = par.real("theta")};
+    opt.self_gravity = {.G = par.real("G_newton"), .softening = Softening::kernel, .theta = par.real("theta")};
     double alpha_0 = 1.0;
     if constexpr (S::porosity) alpha_0 = eos.initial_distention();
     opt.strength.shear_modulus = matrix_shear_modulus(par, alpha_0);
@@ -259,18 +258,56 @@ int disruption(const Parameters& par, int number) {
     if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("disruption: Y_M must exceed the cohesion");
     opt.damage = read_damage_parameters(par);
     opt.alpha_step = par.real("alpha_step");
+    return opt;
+}
 
-    // the target at rest at the origin; the projectile one spacing short of contact
-    // the projectile on the target's lattice, or on one of spacing R_p/2 if that is finer
+// The outcome of an impact against the seed: the largest remnant at t_end (and at half of
+// it), the impact energies, the universal-law Q*_RD; the tables remnant.dat, fragments.dat.
+template <class S>
+std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& history, const Particles<S>& p,
+                                                            const RunOptions& opt, int number, double bond_dx,
+                                                            double m_p, double M_t, double v) {
+    const double M_tot = m_p + M_t, Q_R = reduced_impact_energy(m_p, M_t, v);
+    const Remnant<3> remnant = history.measure(p);
+    const double largest = remnant.mass / M_tot, seed = seed_largest_remnant[number - 1];
+    history.write(opt.out + "/remnant.dat");
+    write_fragment_table(opt.out + "/fragments.dat", find_fragments(p, history.bond(), Box<3>(), 2.0), M_tot,
+                         "disruption case " + std::to_string(number) + " bodies at t = " + show(opt.t_end) +
+                             " s (friends-of-friends of all particles, bond " + show(bond_dx) +
+                             " dx); masses over M_tot");
+    std::vector<std::pair<std::string, double>> results = {
+        {"largest_remnant", largest}, {"seed_value", seed}, {"largest_remnant_err", largest - seed},
+        {"remnant_iterations", static_cast<double>(remnant.iterations)},
+        {"Q", specific_impact_energy(m_p, M_t, v)}, {"Q_R", Q_R}, {"R_C1", combined_radius(M_tot)},
+        {"Qstar_RD_universal", universal_law_threshold(Q_R, largest)}};
+    const auto& entries = history.entries();
+    if (entries.size() >= 2) results.push_back({"largest_remnant_half_time", entries[entries.size() / 2 - 1].largest});
+    return results;
+}
+
+template <class S>
+int disruption(const Parameters& par, int number) {
+    check_impact(par);
+    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
+    const double angle_deg = par.real("angle"), rho_bulk = par.real("rho_bulk");
+    const bool impact = par.text("impact") == "on";
+    const double dx = R_t / static_cast<double>(par.integer("resolution")), dx_p = std::min(dx, 0.5 * R_p);
+    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * (std::pow(R_t / dx + 1.0, 3) + std::pow(R_p / dx_p + 1.0, 3)),
+                            par.real("h_factor"), "resolution = " + show(par.integer("resolution")));
+    const typename S::Eos eos = case_eos<S>(par, rho_bulk);
+    const RunOptions opt = case_run_options<S>(par, eos);
+    const double G = opt.self_gravity.G;
+
+    // the target at rest at the origin; the projectile one spacing short of contact, on the
+    // target's lattice or on one of spacing R_p/2 if that is finer
     const double theta = angle_deg * std::numbers::pi / 180.0;
     std::vector<Ball> balls = {{R_t, dx, Vec<3>::Zero(), Vec<3>::Zero()}};
     if (impact) balls.push_back({R_p, dx_p, oblique_impact_start(R_t, R_p, theta, dx), Vec<3>(v, 0.0, 0.0)});
     Particles<S> p = balls_at_rest_inside<S>(balls, eos, rho_bulk, G);
     const std::size_t n_target = lattice_ball<3>(R_t, dx).size();
-    double M_t = 0.0, M_tot = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : M_tot) += p.m[i];
-    const double m_p = M_tot;
-    M_tot += M_t;
+    double M_t = 0.0, m_p = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : m_p) += p.m[i];
+    const double M_tot = M_t + m_p;
     const double Q = specific_impact_energy(m_p, M_t, v), Q_R = reduced_impact_energy(m_p, M_t, v);
     std::printf("disruption: case %d (%s): target %zu particles (R_t = %.4g km, %.4g kg), projectile %zu particles "
                 "(R_p = %.4g km, %.4g kg) at %.4g m/s, %.4g deg; dx = %.4g km\n"
@@ -300,21 +337,7 @@ int disruption(const Parameters& par, int number) {
     const double step = stats.step_cpu_seconds;
     std::vector<std::pair<std::string, double>> results;
     if (impact) {
-        const Remnant<3> remnant = history.measure(p);
-        const double largest = remnant.mass / M_tot;
-        history.write(opt.out + "/remnant.dat");
-        write_fragment_table(opt.out + "/fragments.dat", find_fragments(p, bond, Box<3>(), 2.0), M_tot,
-                             "disruption case " + std::to_string(number) + " bodies at t = " + show(opt.t_end) +
-                                 " s (friends-of-friends of all particles, bond " + show(par.real("bond")) +
-                                 " dx); masses over M_tot");
-        results = {{"largest_remnant", largest}, {"seed_value", seed_largest_remnant[number - 1]},
-                   {"largest_remnant_err", largest - seed_largest_remnant[number - 1]},
-                   {"remnant_iterations", static_cast<double>(remnant.iterations)},
-                   {"Q", Q}, {"Q_R", Q_R}, {"R_C1", combined_radius(M_tot)},
-                   {"Qstar_RD_universal", universal_law_threshold(Q_R, largest)}};
-        if (history.entries().size() >= 2) {
-            results.push_back({"largest_remnant_half_time", history.entries()[history.entries().size() / 2 - 1].largest});
-        }
+        results = remnant_results(history, p, opt, number, par.real("bond"), m_p, M_t, v);
     } else {
         // no remnant: an earlier impact's tables in this directory would be taken for this run's
         for (const char* stale : {"/remnant.dat", "/fragments.dat"}) std::filesystem::remove(opt.out + stale);

@@ -159,14 +159,14 @@ public:
     void observe(double t, const Particles& q) {
         if (t < next_ * (1.0 - 1e-9)) return;
         next_ += dt_out_;
-        last_ = measure(q);
+        const Remnant<D> r = measure(q);
         double body = 0.0;
         for (std::size_t j = 0; j < q.size(); ++j) body += seed_[j] ? q.m[j] : 0.0;
-        entries_.push_back({t, last_.mass / total_mass_, body / total_mass_, static_cast<double>(last_.iterations),
-                            last_.converged});
+        entries_.push_back({t, r.mass / total_mass_, body / total_mass_, static_cast<double>(r.iterations),
+                            r.converged});
         std::printf("%s: t = %.4g s: largest remnant M_lr/M_tot = %.4f (%ld particles, %d iterations%s); largest "
-                    "body %.4f\n", problem_.c_str(), t, entries_.back().largest, last_.particles, last_.iterations,
-                    last_.converged ? "" : ", NOT converged", entries_.back().body);
+                    "body %.4f\n", problem_.c_str(), t, entries_.back().largest, r.particles, r.iterations,
+                    r.converged ? "" : ", NOT converged", entries_.back().body);
     }
     template <class Particles>
     Remnant<D> measure(const Particles& q) {
@@ -174,7 +174,7 @@ public:
         return largest_remnant<D>(q.x, q.v, q.m, q.h, gravity_, seed_);
     }
     const std::vector<Entry>& entries() const { return entries_; }
-    const Remnant<D>& last() const { return last_; }
+    double bond() const { return bond_; }
 
     void write(const std::string& path) const {
         std::string rows = "# " + problem_ + ": the largest remnant (remnant.hpp R1-R2) against time\n" +
@@ -191,7 +191,6 @@ private:
     double dt_out_, next_, bond_, total_mass_;
     GravityOptions gravity_;
     std::vector<char> seed_;
-    Remnant<D> last_;
     std::vector<Entry> entries_;
 };
 

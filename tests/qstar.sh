@@ -3,11 +3,15 @@
 # R_C1 for the four targets of problems/disruption.cpp (the seed's figure 4), at 3 km/s and
 # 45 degrees, target radii 1, 10 and 100 km (QSTAR_SIZES), resolution 8 (QSTAR_RES).
 #
-# Per case and size: a probe run at m_p/M_t = 0.02; its outcome gives a first Q*_RD by the
-# universal law (remnant.hpp R6); three runs at 0.6, 1 and 1.6 times that Q_R (the
-# projectile's radius from Q_R = gamma/(1 + gamma)^2 v^2/2, gamma = m_p/M_t); Q*_RD is the
-# Q_R where M_lr/M_tot crosses 0.5, interpolated linearly in log Q_R between the two runs
-# that bracket it (R6 from the nearest run where none does: flagged). The run time scales
+# Per case, from the largest size down: a first run at the Q_R of the size before scaled as
+# R^1.5 (the default impact, Q_R ~ 8.6e4 J/kg, at the largest), then steps of 3 in Q_R
+# towards M_lr/M_tot = 0.5 until a pair of runs brackets it (at most 6 runs), and one
+# geometric bisection of the bracket; the projectile's radius from Q_R = gamma/(1 + gamma)^2
+# v^2/2, gamma = m_p/M_t, with R_p >= R_t/(4 res) (the smallest projectile the target's
+# lattice resolves: its own lattice has 2 spacings per radius). Q*_RD is the Q_R where
+# M_lr/M_tot crosses 0.5, interpolated linearly in log Q_R between the two runs that bracket
+# it; where none do (the threshold is below the smallest projectile), the universal law
+# (remnant.hpp R6) from the nearest run, flagged 0: then an upper bound. The run time scales
 # with the size: t_end = 800 s R_t / 100 km (the same number of sound crossings; the
 # remnant is measured by energy, not by waiting for the re-accumulation).
 # Restartable: a run whose result.txt exists is not repeated (delete output/qstar to redo).
@@ -48,27 +52,50 @@ gamma_for() {
         low = (1 / (4 * res))^3; if (g < low) g = low; printf "%.4g", g}'
 }
 
-campaign() {  # one case, every size: the rows of qstar.dat
-    local c=$1
-    for R_t in $sizes; do
-        local probe Q0 L0 estimate rows
-        probe=$(run_one $c $R_t 0.02)
-        Q0=${probe%% *}; L0=$(echo $probe | cut -d' ' -f2)
-        estimate=$(awk -v Q=$Q0 -v L=$L0 'BEGIN {if (L > 0.95) L = 0.95; if (L < 0.05) L = 0.05; print Q / (2 * (1 - L))}')
-        rows="$probe"
-        for f in 0.6 1 1.6; do
-            rows="$rows
-$(run_one $c $R_t $(gamma_for $(awk -v e=$estimate -v f=$f 'BEGIN {print e * f}')))"
+# the runs of one search, "Q_R M_lr cpu R_C1" a line, in $rows; a run at Q_R = $1
+runs_at() { rows="$rows
+$(run_one $c $R_t $(gamma_for $1))"; }
+last_remnant() { echo "$rows" | tail -1 | cut -d' ' -f2; }
+last_Q() { echo "$rows" | tail -1 | cut -d' ' -f1; }
+
+campaign() {  # one case, every size from the largest: the rows of qstar.dat
+    c=$1
+    local previous_Q="" previous_R=""
+    for R_t in $(for R in $sizes; do echo $R; done | sort -gr); do
+        # the first guess: the size before scaled as R^1.5 (between the gravity regime's R^2
+        # and the strength regime's fall), or the default impact (Q_R ~ 8.6e4 J/kg)
+        local Q=${previous_Q:+$(awk -v Q=$previous_Q -v R=$R_t -v P=$previous_R 'BEGIN {print Q * (R / P)^1.5}')}
+        Q=${Q:-8.6e4}
+        rows=""
+        runs_at $Q
+        # steps of 3 in Q_R towards M_lr = 0.5 until it is bracketed, at most 6 runs, within
+        # the projectile sizes gamma_for allows (then it is not bracketed: flagged)
+        local side k=1 bracketed=0
+        side=$(awk -v L=$(last_remnant) 'BEGIN {print (L > 0.5) ? 3 : 1/3}')
+        while [ $k -lt 6 ]; do
+            local Q_next next_side
+            Q_next=$(awk -v Q=$(last_Q) -v s=$side 'BEGIN {print Q * s}')
+            [ "$(gamma_for $Q_next)" = "$(gamma_for $(last_Q))" ] && break  # at a bound
+            runs_at $Q_next
+            k=$((k + 1))
+            next_side=$(awk -v L=$(last_remnant) 'BEGIN {print (L > 0.5) ? 3 : 1/3}')
+            if [ "$next_side" != "$side" ]; then bracketed=1; break; fi
         done
-        echo "$rows" | sort -g | awk -v c=$c -v R=$R_t '
+        # one geometric bisection of the bracket
+        if [ $bracketed = 1 ]; then
+            runs_at $(echo "$rows" | tail -2 | awk '{p = p == "" ? $1 : sqrt(p * $1)} END {print p}')
+        fi
+        echo "$rows" | sed '/^$/d' | sort -g | awk -v c=$c -v R=$R_t '
             {Q[NR] = $1; L[NR] = $2; cpu += $3; R_C1[NR] = $4}
             END {
                 for (k = 1; k < NR; ++k) if ((L[k] - 0.5) * (L[k + 1] - 0.5) <= 0 && L[k] != L[k + 1]) {
                     w = (L[k] - 0.5) / (L[k] - L[k + 1]);
-                    printf "%d %g %.4g %.4g 1 %.0f\n", c, R, R_C1[k], exp(log(Q[k]) + w * (log(Q[k + 1]) - log(Q[k]))), cpu; exit }
+                    printf "%d %g %.4g %.4g 1 %.0f %d\n", c, R, R_C1[k], exp(log(Q[k]) + w * (log(Q[k + 1]) - log(Q[k]))), cpu, NR; exit }
                 best = 1; for (k = 2; k <= NR; ++k) if ((L[k] - 0.5)^2 < (L[best] - 0.5)^2) best = k;
                 l = L[best]; if (l > 0.95) l = 0.95; if (l < 0.05) l = 0.05;
-                printf "%d %g %.4g %.4g 0 %.0f\n", c, R, R_C1[best], Q[best] / (2 * (1 - l)), cpu }'
+                printf "%d %g %.4g %.4g 0 %.0f %d\n", c, R, R_C1[best], Q[best] / (2 * (1 - l)), cpu, NR }' | tee /dev/stderr
+        previous_Q=$(tail -1 "$out/case$c.dat.partial" 2>/dev/null | cut -d' ' -f4)
+        previous_R=$R_t
     done
 }
 
@@ -79,18 +106,19 @@ lanes=("" "")
 k=0
 for c in "$@"; do lanes[$((k % 2))]="${lanes[$((k % 2))]} $c"; k=$((k + 1)); done
 for lane in "${lanes[@]}"; do
-    (for c in $lane; do campaign $c > "$out/case$c.dat"; done) &
+    (for c in $lane; do campaign $c > "$out/case$c.dat.partial" && mv "$out/case$c.dat.partial" "$out/case$c.dat"; done) &
 done
 wait
 {
-    echo "# Q*_RD against R_C1 (tests/qstar.sh): case R_t[m] R_C1[m] Q*_RD[J/kg] bracketed(1)/universal-law(0) cpu_s"
+    echo "# Q*_RD against R_C1 (tests/qstar.sh): case R_t[m] R_C1[m] Q*_RD[J/kg] bracketed(1)/universal-law(0) cpu_s runs"
     cat $(for c in $cases; do echo "$out/case$c.dat"; done)
 } > "$out/qstar.dat"
 cat "$out/qstar.dat"
 awk '!/^#/ {q[$1 " " $2] = $4; sizes[$2] = 1}
      END {print "# ratios of Q*_RD per size (the seed: friction/hydro 5-10, crushing/friction 2-3, cohesion/crushing ~1 for R_t >= 1 km)";
-          for (R in sizes) printf "R_t=%s friction/hydro=%.3g crushing/friction=%.3g cohesion/crushing=%.3g\n", R,
-              q["2 " R] / q["1 " R], q["3 " R] / q["2 " R], q["4 " R] / q["3 " R]}' "$out/qstar.dat" | tee "$out/ratios.txt"
+          for (R in sizes) printf "R_t=%s friction/hydro=%s crushing/friction=%s cohesion/crushing=%s\n", R,
+              ratio(q["2 " R], q["1 " R]), ratio(q["3 " R], q["2 " R]), ratio(q["4 " R], q["3 " R])}
+     function ratio(a, b) {return (a > 0 && b > 0) ? sprintf("%.3g", a / b) : "n/a"}' "$out/qstar.dat" | tee "$out/ratios.txt"
 total=$(cat $(for c in $cases; do echo "$out/case$c.dat"; done) | awk '{s += $6} END {print s}')
 echo "qstar: campaign CPU seconds (these runs) $total; wall $(( $(date +%s) - start )) s" | tee -a "$out/ratios.txt"
 gnuplot -e "dir='$out'" plots/qstar.gp && echo "plot: plots/qstar.png"
