@@ -16,7 +16,10 @@
 // changes by less than `tolerance` (1e-4) relative. A particle leaves the set again if it
 // is no longer bound (the seed can hold unbound particles).
 // The iteration is accurate where the remnant is a sizeable part of the mass
-// (M_lr/M_tot >~ 0.1-0.2, Jutzi 2010): the bound set of a small remnant depends on the seed.
+// (M_lr/M_tot >~ 0.1-0.2, Jutzi 2010): the bound set of a small remnant depends on the seed,
+// and from a small seed in a hot remnant (particles moving faster than the seed's escape
+// speed) it does not grow at all (lecture note 09 sec. 9.3): the problems seed it with the
+// largest friends-of-friends body.
 // Impact energies (the seed's sec. 1; Leinhardt & Stewart 2012, "LS12"):
 //   Q    = m_p v^2 / (2 M_t)                      specific impact energy              (R3)
 //   Q_R  = mu v^2 / (2 M_tot),  mu = m_p M_t / M_tot,  M_tot = m_p + M_t               (R4)
@@ -36,8 +39,8 @@
 #include <vector>
 
 #include "diagnostics.hpp"
-#include "io.hpp"
 #include "gravity.hpp"
+#include "io.hpp"
 #include "vectors.hpp"
 
 namespace shatter {
