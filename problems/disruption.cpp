@@ -172,6 +172,10 @@ double equilibrium_density(const typename S::Eos& eos, double P, double rho_bulk
     double rho_0 = rho_bulk;
     if constexpr (S::porosity) rho_0 = rho_bulk * eos.initial_distention() / alpha;
     if (!(P > 0.0)) return rho_0;
+    if (!(excess(2.0 * rho_0) > 0.0)) {  // self-gravity beyond what the material can carry
+        throw InputError("disruption: the lithostatic pressure " + show(P) + " Pa (setup.hpp L1) would compress the "
+                         "material beyond twice its density: lower G_newton, rho_bulk or R_t");
+    }
     return brent_root(excess, rho_0, 2.0 * rho_0, 0.0, 1e-14, "lithostatic density");
 }
 

@@ -169,4 +169,7 @@ TEST(Hostile, DisruptionRefusesImpossibleImpacts) {
     expect_rejected("disruption", "angle=-1", "[0, 90)");
     expect_rejected("disruption", "case=5", "case");
     expect_rejected("disruption", "case=rubble", "case");
+    // a body whose own gravity would crush it beyond twice its density (a fuzz case once
+    // ended in an unbracketed root, exit 1)
+    expect_rejected("disruption", "resolution=4 G_newton=0.6", "lithostatic");
 }
