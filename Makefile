@@ -4,7 +4,7 @@
 #   make disruption      the asteroid disruption (case 4; CASES='1 2 3 4' for all four)
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
-#   make test            unit, property and problem tests (about two minutes)
+#   make test            unit, property and problem tests (about five minutes on two cores)
 #                        TESTS='Sod*' runs a subset
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
@@ -145,7 +145,7 @@ build/bench_search: tests/bench_search.cpp $(HEADERS) build/.deps-ok
 bench: all build/bench_search
 	bash tests/bench.sh
 
-# the Q*_RD curves of the four disruption targets (tests/qstar.sh; about an hour, restartable)
+# the Q*_RD curves of the four disruption targets (tests/qstar.sh; about 15 minutes on two cores, restartable)
 qstar: build/disruption
 	bash tests/qstar.sh
 
