@@ -16,7 +16,7 @@
 # N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
 # h-terms and its share of gravity; output/bench/long.txt); the asteroid disruption (four
 # cases at three resolutions, the sensitivity to c_e; output/bench/disruption.txt). Takes
-# ~2 hours. `bash tests/bench.sh shocks`, `... fracture`, `... porosity`, `... long` and
+# ~1 3/4 hours. `bash tests/bench.sh shocks`, `... fracture`, `... porosity`, `... long` and
 # `... disruption` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -133,7 +133,7 @@ long_runs() {
 # The asteroid disruption (problems/disruption.cpp): the resolution study of the four cases
 # (the honest error bar of M_lr/M_tot), its cost and shares; the sensitivity of the
 # hydrodynamic and the porous target to the elastic wave speed c_e the seed does not give.
-# Alone: bash tests/bench.sh disruption (about 50 minutes; two runs at a time).
+# Alone: bash tests/bench.sh disruption (about 20 minutes; two runs at a time).
 disruption() {
     local f=$out/disruption.txt
     echo "# disruption: case resolution N | M_lr/M_tot (seed) | largest at t_end/2 | momentum energy drift | cpu_s steps | gravity neighbour hydro shares" | tee $f
