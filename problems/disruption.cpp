@@ -44,6 +44,7 @@
 // Refused:  R_p >= R_t, v <= 0, an angle outside [0, 90) degrees, an unknown case.
 // Output:   output/disruption/{params.txt, snap_*.dat, conserved.dat, remnant.dat, fragments.dat},
 //           `result: ... largest_remnant= seed_value= largest_remnant_err= Q= Q_R= ...`.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -184,26 +185,30 @@ double equilibrium_density(const typename S::Eos& eos, double P, double rho_bulk
 // cut from a lattice of spacing dx holds N cells whose volume N dx^3 misses (4 pi/3) R^3 by
 // up to 25% at a few spacings per radius (a projectile of 27 km at dx = 12.5 km); each ball's
 // lattice is therefore stretched to the spacing dx_b = ((4 pi/3) R^3 / N)^(1/3), so that it
-// carries the ball's mass and Q is the one asked for.
+// carries the ball's mass and Q is the one asked for. The particles' body is their ball's
+// index (for the flaws: damage.hpp assign_weibull_flaws), n_target the first ball's count.
 struct Ball {
     double R, dx;  // radius, lattice spacing
     Vec<3> centre, v;
 };
 template <class S>
-Particles<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typename S::Eos& eos, double rho_bulk,
-                                  double G) {
+ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typename S::Eos& eos, double rho_bulk,
+                                    double G) {
     std::vector<Vec<3>> x;
-    std::vector<std::size_t> ball_of;
+    std::vector<int> ball_of;
     std::vector<double> spacing;
     for (std::size_t b = 0; b < balls.size(); ++b) {
         const std::vector<Vec<3>> points = lattice_ball<3>(balls[b].R, balls[b].dx);
         const double dx_b = std::cbrt(4.0 / 3.0 * std::numbers::pi * std::pow(balls[b].R, 3) /
                                       static_cast<double>(points.size()));
         for (const Vec<3>& point : points) x.push_back(balls[b].centre + point * (dx_b / balls[b].dx));
-        ball_of.insert(ball_of.end(), points.size(), b);
+        ball_of.insert(ball_of.end(), points.size(), static_cast<int>(b));
         spacing.push_back(dx_b);
     }
-    Particles<S> p;
+    ImpactSetup<S> s;
+    s.n_target = static_cast<std::size_t>(std::count(ball_of.begin(), ball_of.end(), 0));
+    s.body = ball_of;
+    Particles<S>& p = s.p;
     p.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
         const Ball& ball = balls[ball_of[i]];
@@ -216,7 +221,7 @@ Particles<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typename
         if constexpr (S::porosity) p.distention[i] = alpha;
         if constexpr (S::friction) p.damage[i] = S::damage ? 0.0 : 1.0;
     }
-    return p;
+    return s;
 }
 
 // The target's radius (sqrt(5/3) of the rms radius about its centre of mass: R for a
@@ -307,8 +312,7 @@ int disruption(const Parameters& par, int number) {
     const double theta = angle_deg * std::numbers::pi / 180.0;
     std::vector<Ball> balls = {{R_t, dx, Vec<3>::Zero(), Vec<3>::Zero()}};
     if (impact) balls.push_back({R_p, dx_p, oblique_impact_start(R_t, R_p, theta, dx), Vec<3>(v, 0.0, 0.0)});
-    Particles<S> p = balls_at_rest_inside<S>(balls, eos, rho_bulk, G);
-    const std::size_t n_target = lattice_ball<3>(R_t, dx).size();
+    auto [p, n_target, body] = balls_at_rest_inside<S>(balls, eos, rho_bulk, G);
     double M_t = 0.0, m_p = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : m_p) += p.m[i];
     const double M_tot = M_t + m_p;
@@ -318,9 +322,7 @@ int disruption(const Parameters& par, int number) {
                 "disruption: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
                 number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
                 angle_deg, dx * 1e-3, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
-    if constexpr (S::damage) {
-        std::vector<int> body(p.size(), 0);
-        for (std::size_t i = n_target; i < p.size(); ++i) body[i] = 1;
+    if constexpr (S::damage) {  // each body its own flaws
         assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "disruption");
     }
 
