@@ -31,6 +31,7 @@
 // positions [m], velocities [m/s], masses [kg], smoothing lengths [m].
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -120,11 +121,7 @@ Remnant<D> largest_remnant(const std::vector<Vec<D>>& x, const std::vector<Vec<D
 // Seed: the particle at the deepest potential (phi as the run computed it), alone.
 inline std::vector<char> potential_minimum_seed(const std::vector<double>& phi) {
     std::vector<char> seed(phi.size(), 0);
-    std::size_t deepest = 0;
-    for (std::size_t j = 1; j < phi.size(); ++j) {
-        if (phi[j] < phi[deepest]) deepest = j;
-    }
-    if (!phi.empty()) seed[deepest] = 1;
+    if (!phi.empty()) seed[static_cast<std::size_t>(std::min_element(phi.begin(), phi.end()) - phi.begin())] = 1;
     return seed;
 }
 
@@ -135,10 +132,7 @@ std::vector<char> largest_body_seed(const std::vector<Vec<D>>& x, const std::vec
     const Bodies bodies = find_bodies<D>(x, bond, Box<D>());
     std::vector<double> mass(static_cast<std::size_t>(bodies.count), 0.0);
     for (std::size_t j = 0; j < x.size(); ++j) mass[static_cast<std::size_t>(bodies.label[j])] += m[j];
-    int largest = 0;
-    for (int k = 1; k < bodies.count; ++k) {
-        if (mass[static_cast<std::size_t>(k)] > mass[static_cast<std::size_t>(largest)]) largest = k;
-    }
+    const int largest = static_cast<int>(std::max_element(mass.begin(), mass.end()) - mass.begin());
     std::vector<char> seed(x.size(), 0);
     for (std::size_t j = 0; j < x.size(); ++j) seed[j] = bodies.label[j] == largest;
     return seed;
