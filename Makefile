@@ -4,8 +4,8 @@
 #   make disruption      the asteroid disruption (case 4; CASES='1 2 3 4' for all four)
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
-#   make test            unit, property and problem tests (about five minutes on two cores)
-#                        TESTS='Sod*' runs a subset
+#   make test            the fast tier: unit, property and short problem tests (TESTS='Sod*': a subset)
+#   make check           the whole suite: the fast tier and the long tests (what CI runs)
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
 #   make bench           work-precision tables and plots, particle-updates per second
@@ -14,7 +14,7 @@
 #   make mutants         the mutation check: deliberate physics errors the tests must catch
 #   make deps            install missing Debian packages (as root), or print the command
 #
-# Dependencies (Debian packages): libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
+# Dependencies (Debian packages): libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time
 
 # Build the binaries in parallel on every core (the tests themselves run one at a time).
 MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
@@ -29,14 +29,21 @@ OPT      := -O3 -march=native -DNDEBUG
 DEBUG    := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
 LIBS     := -lgsl -lgslcblas -lm
 TESTLIBS := -lgtest -lpthread
+# each object's header dependencies, written by the compiler beside it (build/**/*.d)
+DEPFLAGS  = -MMD -MP -MF $@.d
 
 # every problems/NAME.cpp is a problem: `make NAME` builds, runs and plots it
 PROBLEMS := $(sort $(basename $(notdir $(wildcard problems/*.cpp))))
 HEADERS  := $(wildcard src/*.hpp)
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
-PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make
+# the code that does not depend on a scene (parameters, files), compiled once into a
+# library that every problem and the tests link
+LIB_SOURCES  := $(wildcard src/*.cpp)
+LIB       := build/libshatter.a
+LIB_DEBUG := build-debug/libshatter.a
+PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time
 
-.PHONY: all deps test debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
+.PHONY: all deps test check debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
 .DELETE_ON_ERROR:
 
 all: $(addprefix build/,$(PROBLEMS))
@@ -60,13 +67,35 @@ build/.deps-ok: Makefile
 
 deps: build/.deps-ok
 
-# --- problems -----------------------------------------------------------------
-build/%: problems/%.cpp $(HEADERS) build/.deps-ok
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $< -o $@ $(LIBS)
+# --- objects: one per source file, in build/obj/ (optimised) or build-debug/obj/ ---------
+# build/obj/src/io.o from src/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
+# (The packages are an order-only prerequisite: they must be there before the first
+# compile, but an edit of this Makefile does not rebuild every object.)
+build/obj/%.o: %.cpp | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(DEPFLAGS) -c $< -o $@
 
-build-debug/%: problems/%.cpp $(HEADERS) build/.deps-ok
-	@mkdir -p build-debug
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $< -o $@ $(LIBS)
+build-debug/obj/%.o: %.cpp | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(DEPFLAGS) -c $< -o $@
+
+.PRECIOUS: build/obj/%.o build-debug/obj/%.o
+
+# --- the library ----------------------------------------------------------------
+$(LIB): $(patsubst src/%.cpp,build/obj/src/%.o,$(LIB_SOURCES))
+	@rm -f $@
+	ar rcs $@ $^
+
+$(LIB_DEBUG): $(patsubst src/%.cpp,build-debug/obj/src/%.o,$(LIB_SOURCES))
+	@rm -f $@
+	ar rcs $@ $^
+
+# --- problems -----------------------------------------------------------------
+build/%: build/obj/problems/%.o $(LIB)
+	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS)
+
+build-debug/%: build-debug/obj/problems/%.o $(LIB_DEBUG)
+	$(CXX) $(STD) $(DEBUG) $^ -o $@ $(LIBS)
 
 # make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png
 # (a problem without a plot script yet just runs)
@@ -107,30 +136,48 @@ disruption: build/disruption
 	@echo "result lines: output/disruption/summary.dat"
 
 # --- tests --------------------------------------------------------------------
-build/tests: $(TEST_SOURCES) tests/main.cpp $(wildcard tests/*.hpp) $(HEADERS) build/.deps-ok
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
+# one object per test file: `make -j` builds them side by side, an edit rebuilds one
+TEST_OBJECTS := $(patsubst tests/%.cpp,build/obj/tests/%.o,$(TEST_SOURCES) tests/main.cpp)
+build/tests: $(TEST_OBJECTS) $(LIB)
+	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS) $(TESTLIBS)
 
-build-debug/tests: $(TEST_SOURCES) tests/main.cpp $(wildcard tests/*.hpp) $(HEADERS) build/.deps-ok
-	@mkdir -p build-debug
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(TEST_SOURCES) tests/main.cpp -o $@ $(LIBS) $(TESTLIBS)
+build-debug/tests: $(patsubst build/%,build-debug/%,$(TEST_OBJECTS)) $(LIB_DEBUG)
+	$(CXX) $(STD) $(DEBUG) $^ -o $@ $(LIBS) $(TESTLIBS)
 
-# TESTS='Tillotson*' runs a subset (a GoogleTest filter). The whole suite runs as two
-# Two halves of the suite side by side (one per core of the 2-core machine), each logged
-# to build/test-shard-N.log; the logs are shown in full and the two summaries added up.
-# The first half is the longest test (the plate, ~90 s) with five others, about half of
-# the suite's time; every other test, and every new one, runs in the second.
-FIRST_HALF := Problems.PlatePeriod*:Problems.RingsRebound*:Problems.StrongPlanar*:Problems.SodPlanar*:Problems.SedovEnergy*:Problems.SedovThreeDimensional*
+# a GoogleTest filter from a list of patterns: $(call filter_list,A* B*) is A*:B*
+empty :=
+space := $(empty) $(empty)
+filter_list = $(subst $(space),:,$(strip $(1)))
+
+# Two tiers. `make test`, the fast tier a student runs after each change: every test but
+# the long ones below (about a minute on two cores once built). `make check`, the whole
+# suite (what .ci/run calls): the fast tier and the long tests, the convergence studies,
+# the plate, the blast series, the rings, the cliff and the heaps.
+# TESTS='Tillotson*' runs a subset (a GoogleTest filter) of either.
+# A new test is in the fast tier unless it is named here; one that takes more than about
+# ten seconds belongs here.
+LONG_TESTS := $(call filter_list,Problems.PlatePeriod* Problems.SedovAtGammaOnePointFour* \
+    Problems.SedovShockRadius* Problems.SedovThreeDimensional* Problems.RingsRebound* Problems.SodPlanarTube* \
+    Problems.CliffWithInertial* Problems.GypsumSphere* Problems.GranularHeap* Problems.SedovEnergyWithIndividual* \
+    Problems.TensionFirstCrack* Problems.SteepHeap* Problems.StrongPlanar* Problems.TinyDisruption*)
+# Both tiers run as two shards side by side (tests/run_tests.sh). The fast tier splits by
+# GoogleTest's own sharding, every other test; the whole suite puts the longest tests,
+# about half of its time (README: the suite's time), in the first shard and every other
+# test, every new one included, in the second.
+CHECK_FIRST_SHARD := $(call filter_list,Problems.PlatePeriod* Problems.SedovAtGammaOnePointFour* \
+    Problems.SedovThreeDimensional* Problems.TensionFirstCrack*)
 test: build/tests all
 ifneq ($(TESTS),)
 	./build/tests --bin=build --gtest_filter='$(TESTS)'
 else
-	@./build/tests --bin=build --gtest_filter='$(FIRST_HALF)' > build/test-shard-0.log 2>&1 & \
-	./build/tests --bin=build --gtest_filter='-$(FIRST_HALF)' > build/test-shard-1.log 2>&1; \
-	status1=$$?; wait $$!; status0=$$?; \
-	grep -hv '^tests: ' build/test-shard-0.log build/test-shard-1.log; \
-	cat build/test-shard-0.log build/test-shard-1.log | \
-	  awk '/^tests: [0-9]+ passed, [0-9]+ failed$$/ {p += $$2; f += $$4} END {printf "tests: %d passed, %d failed\n", p, f}'; \
-	test $$status0 -eq 0 -a $$status1 -eq 0
+	@bash tests/run_tests.sh build '-$(LONG_TESTS)'
+endif
+
+check: build/tests all
+ifneq ($(TESTS),)
+	./build/tests --bin=build --gtest_filter='$(TESTS)'
+else
+	@bash tests/run_tests.sh build '$(CHECK_FIRST_SHARD)' '-$(CHECK_FIRST_SHARD)'
 endif
 
 debug: $(addprefix build-debug/,$(PROBLEMS)) build-debug/tests
@@ -139,8 +186,8 @@ test-debug: debug
 	./build-debug/tests --bin=build-debug
 
 # --- benchmark and stress (minutes; not part of the tests) --------------------
-build/bench_search: tests/bench_search.cpp $(HEADERS) build/.deps-ok
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $< -o $@ $(LIBS)
+build/bench_search: build/obj/tests/bench_search.o $(LIB)
+	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS)
 
 bench: all build/bench_search
 	bash tests/bench.sh
@@ -164,3 +211,5 @@ mutants: build/.deps-ok
 
 clean:
 	rm -rf build build-debug output
+
+-include $(shell find build build-debug -name '*.d' 2>/dev/null)

@@ -118,61 +118,77 @@ std::vector<double> surface_profile(const Particles<CliffScene<D>>& p, const std
     return top;
 }
 
-template <int D>
-int cliff(const Parameters& par) {
-    using Scene = CliffScene<D>;
-    const bool heap = par.text("shape") == "heap";
-    const double a = par.real("a"), L0 = par.real("L0"), g = par.real("g"), rho0 = par.real("rho0");
-    const double H0 = a * L0;
-    const double dx = std::min(H0, L0) / static_cast<double>(par.integer("n"));
-    const double c0 = par.real("sound_factor") * std::sqrt(g * H0), nu = par.real("nu");
-    const double K = rho0 * c0 * c0, G = 3.0 * K * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu));
-    const Murnaghan eos(rho0, K);
-    const double tau = std::sqrt(H0 / g);
-    const double slope = par.real("slope") * std::numbers::pi / 180.0;
-    double floor_length = par.real("floor_length") * L0;
-    // heap: its base 2 (L0 + H0/tan slope) wide, with 2 L0 of floor on either side
-    const double heap_margin = 2.0 * L0;
-    if (floor_length == 0.0) floor_length = heap ? 2.0 * (L0 + H0 / std::tan(slope)) + 2.0 * heap_margin
-                                                 : L0 * (1.0 + 1.5 * std::max(runout_lube(a), runout_lajeunesse(a)));
+// The column (or heap) and its floor: sizes, the material, and where the floor ends.
+struct CliffGeometry {
+    bool heap;
+    double a, L0, H0, g, rho0, dx, K, G, tau, slope;
+    double floor_length;         // [m]
+    double heap_margin = 0.0;    // heap: floor on either side of its base [m]
+    double x_start = 0.0;        // where the granular lattice begins [m]
+    double x_heap_centre = 0.0;  // [m]
+    double base_width = 0.0;     // of the column (L0) or the heap's base [m]
+    long nx = 0, ny = 0;         // lattice columns and rows of the granular material
+};
 
-    // --- the particles: column (or heap), floor and back wall -------------------------
-    const double heap_width = 2.0 * L0 + 2.0 * H0 / std::tan(slope);
-    check_particle_count<Scene>((3.0 * (floor_length / dx + 3.0) + 3.0 * (H0 / dx + 3.0) +
-                                 (heap ? heap_width : L0) * H0 / (dx * dx)) * (D == 3 ? par.integer("width") : 1),
-                                par.real("h_factor"), "n = " + show(par.integer("n")) + ", floor_length = " +
-                                show(floor_length / L0) + " L0");
-    struct Seed { Vec<2> x; bool wall; };
+CliffGeometry cliff_geometry(const Parameters& par) {
+    CliffGeometry c;
+    c.heap = par.text("shape") == "heap";
+    c.a = par.real("a"), c.L0 = par.real("L0"), c.g = par.real("g"), c.rho0 = par.real("rho0");
+    c.H0 = c.a * c.L0;
+    c.dx = std::min(c.H0, c.L0) / static_cast<double>(par.integer("n"));
+    const double c0 = par.real("sound_factor") * std::sqrt(c.g * c.H0), nu = par.real("nu");
+    c.K = c.rho0 * c0 * c0, c.G = 3.0 * c.K * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu));
+    c.tau = std::sqrt(c.H0 / c.g);
+    c.slope = par.real("slope") * std::numbers::pi / 180.0;
+    c.floor_length = par.real("floor_length") * c.L0;
+    // heap: its base 2 (L0 + H0/tan slope) wide, with 2 L0 of floor on either side
+    c.heap_margin = 2.0 * c.L0;
+    if (c.floor_length == 0.0) {
+        c.floor_length = c.heap ? 2.0 * (c.L0 + c.H0 / std::tan(c.slope)) + 2.0 * c.heap_margin
+                                : c.L0 * (1.0 + 1.5 * std::max(runout_lube(c.a), runout_lajeunesse(c.a)));
+    }
+    c.base_width = c.heap ? 2.0 * c.L0 + 2.0 * c.H0 / std::tan(c.slope) : c.L0;
+    c.ny = std::lround(c.H0 / c.dx);
+    c.nx = std::lround(c.base_width / c.dx);
+    c.x_start = c.heap ? c.heap_margin : 0.0;
+    c.x_heap_centre = c.x_start + 0.5 * c.nx * c.dx;
+    return c;
+}
+
+// One lattice point of the 2-D section: a wall particle (held) or a granular one.
+struct Seed {
+    Vec<2> x;
+    bool wall;
+};
+
+// The section: three layers of floor, the back wall (a column), the column or the heap,
+// the granular points displaced at random by up to +-perturb dx (an ensemble of runs with
+// displaced lattices measures how much the deposit depends on the particle arrangement:
+// the front of a granular flow is a few particles thick).
+std::vector<Seed> cliff_section(const CliffGeometry& c, const Parameters& par) {
     std::vector<Seed> seeds;
     const int layers = 3;
-    const long nx_floor = std::lround(floor_length / dx);
-    for (long i = -layers; i < nx_floor; ++i) {
+    const double dx = c.dx;
+    for (long i = -layers; i < std::lround(c.floor_length / dx); ++i) {
         for (int j = -layers; j < 0; ++j) seeds.push_back({Vec<2>((i + 0.5) * dx, (j + 0.5) * dx), true});
     }
-    const long ny = std::lround(H0 / dx);
-    if (!heap) {
+    if (!c.heap) {
         for (int i = -layers; i < 0; ++i) {  // back wall, a little higher than the column
-            for (long j = 0; j < ny + layers; ++j) seeds.push_back({Vec<2>((i + 0.5) * dx, (j + 0.5) * dx), true});
+            for (long j = 0; j < c.ny + layers; ++j) seeds.push_back({Vec<2>((i + 0.5) * dx, (j + 0.5) * dx), true});
         }
     }
-    const long nx = std::lround((heap ? heap_width : L0) / dx);
-    const double x_start = heap ? heap_margin : 0.0;
-    const double x_heap_centre = x_start + 0.5 * nx * dx;
-    for (long i = 0; i < nx; ++i) {
-        for (long j = 0; j < ny; ++j) {
-            const Vec<2> x(x_start + (i + 0.5) * dx, (j + 0.5) * dx);
-            if (heap && std::abs(x[0] - x_heap_centre) > L0 + (H0 - x[1]) / std::tan(slope)) continue;
+    for (long i = 0; i < c.nx; ++i) {
+        for (long j = 0; j < c.ny; ++j) {
+            const Vec<2> x(c.x_start + (i + 0.5) * dx, (j + 0.5) * dx);
+            if (c.heap && std::abs(x[0] - c.x_heap_centre) > c.L0 + (c.H0 - x[1]) / std::tan(c.slope)) continue;
             seeds.push_back({x, false});
         }
     }
-    if (heap && !(x_start + nx * dx < floor_length)) throw InputError("floor_length is shorter than the heap");
-    if (!heap && !(floor_length >= 1.5 * L0)) {
-        throw InputError("floor_length = " + show(floor_length / L0) + " L0: the floor must reach past the "
+    if (c.heap && !(c.x_start + c.nx * dx < c.floor_length)) throw InputError("floor_length is shorter than the heap");
+    if (!c.heap && !(c.floor_length >= 1.5 * c.L0)) {
+        throw InputError("floor_length = " + show(c.floor_length / c.L0) + " L0: the floor must reach past the "
                          "column (at least 1.5 L0; 0 chooses 1.5 x the expected runout + 1)");
     }
-
-    // An ensemble of runs with displaced lattices measures how much the deposit depends on
-    // the particle arrangement (the front of a granular flow is a few particles thick).
     const double perturb = par.real("perturb");
     if (perturb > 0.0) {
         gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -185,70 +201,76 @@ int cliff(const Parameters& par) {
         }
         gsl_rng_free(rng);
     }
-    // 3-D: the same section repeated across a periodic slab of `width` particles (y).
-    const long width = D == 3 ? par.integer("width") : 1;
-    Particles<Scene> p;
+    return seeds;
+}
+
+// The particles of the section, repeated across a periodic slab of `width` particles (y)
+// in 3-D, at the lithostatic density of the column above them (the floor under the
+// column carries H0), fully damaged (granular), the walls held.
+template <int D>
+Particles<CliffScene<D>> cliff_particles(const std::vector<Seed>& seeds, const CliffGeometry& c, long width) {
+    Particles<CliffScene<D>> p;
     p.resize(seeds.size() * width);
     p.fixed.assign(p.size(), 0);
     for (std::size_t k = 0; k < p.size(); ++k) {
         const Seed& seed = seeds[k % seeds.size()];
         const Vec<2> x = seed.x;  // (along the flow, up)
-        // lithostatic: the weight of the column above (the floor under the column carries H0)
-        const bool under_column = heap ? std::abs(x[0] - x_heap_centre) < L0 : x[0] < L0;
-        const double depth = x[1] < 0.0 ? (under_column ? H0 : 0.0) - x[1] : H0 - x[1];
-        const double P = seed.wall && !under_column && x[1] < 0.0 ? 0.0 : rho0 * g * std::max(0.0, depth);
+        const bool under_column = c.heap ? std::abs(x[0] - c.x_heap_centre) < c.L0 : x[0] < c.L0;
+        const double depth = x[1] < 0.0 ? (under_column ? c.H0 : 0.0) - x[1] : c.H0 - x[1];
+        const double P = seed.wall && !under_column && x[1] < 0.0 ? 0.0 : c.rho0 * c.g * std::max(0.0, depth);
         p.x[k][0] = x[0];
         p.x[k][D - 1] = x[1];
-        if constexpr (D == 3) p.x[k][1] = (static_cast<double>(k / seeds.size()) + 0.5) * dx;
-        p.rho[k] = rho0 * (1.0 + P / K);  // linear EOS
-        p.m[k] = p.rho[k] * std::pow(dx, D);
+        if constexpr (D == 3) p.x[k][1] = (static_cast<double>(k / seeds.size()) + 0.5) * c.dx;
+        p.rho[k] = c.rho0 * (1.0 + P / c.K);  // linear EOS
+        p.m[k] = p.rho[k] * std::pow(c.dx, D);
         p.damage[k] = 1.0;
         p.fixed[k] = seed.wall;
     }
-    Box<D> box;  // open, and periodic across the slab in 3-D
-    if constexpr (D == 3) {
-        box.periodic[1] = true;
-        box.lo[1] = 0.0;
-        box.hi[1] = static_cast<double>(width) * dx;
-    }
-    double back0 = floor_length, front0 = 0.0, top0 = 0.0;  // the granular material at t = 0
-    for (std::size_t k = 0; k < p.size(); ++k) {
-        if (p.fixed[k]) continue;
-        back0 = std::min(back0, p.x[k][0]);
-        front0 = std::max(front0, p.x[k][0]);
-        top0 = std::max(top0, p.x[k][D - 1] + 0.5 * dx);
-    }
+    return p;
+}
 
-    // --- 3. run, recording the profile at t = tau --------------------------------------
+// The run's options: times in units of tau, gravity, the elastic solid and its friction.
+RunOptions cliff_run_options(const Parameters& par, const CliffGeometry& c) {
     if (par.given("t_end") || par.given("dt_out")) {
         throw InputError("cliff: the times are set in units of tau = sqrt(H0/g): use t_tau "
                          "(snapshots every t_tau/6), not t_end or dt_out");
     }
     RunOptions opt = read_run_options(par, "cliff");
-    opt.t_end = par.real("t_tau") * tau;
+    opt.t_end = par.real("t_tau") * c.tau;
     opt.dt_out = opt.t_end / 6.0;
-    opt.gravity = g;
-    opt.strength = {G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                    read_artificial_stress(par, dx)};
+    opt.external_g = c.g;
+    opt.strength = {c.G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    read_artificial_stress(par, c.dx)};
     const double tan_s = par.real("mu_s"), mu_d = par.real("mu_d");
     opt.friction = {.cohesion = 0.0, .Y_M = std::numeric_limits<double>::infinity(),
                     .mu_i = 10.0 * std::max({mu_d, tan_s, par.real("mu_2"), 1.0}),  // Y_i >= Y_d always
                     .mu_d = mu_d,
                     .law = par.text("friction") == "inertial" ? FrictionLaw::inertial : FrictionLaw::constant,
                     .mu_s = tan_s, .mu_2 = par.real("mu_2"), .I0 = par.real("I0"),
-                    .grain_size = par.real("grain") * H0, .grain_density = rho0 / par.real("packing")};
-    const double x_max = floor_length;
-    std::vector<double> profile_tau;
-    double max_speed = 0.0;
-    const auto observe = [&](double t, const Particles<Scene>& q) {
-        if (profile_tau.empty() && t >= tau) profile_tau = surface_profile<D>(q, std::vector<int>(q.size(), 1), x_max, dx);
-        if (t > 0.9 * opt.t_end) {
-            for (std::size_t i = 0; i < q.size(); ++i) max_speed = std::max(max_speed, q.v[i].norm());
-        }
-    };
-    const RunStats stats = run(p, box, eos, opt, par, StepObserver<Scene>(observe));
+                    .grain_size = par.real("grain") * c.H0, .grain_density = c.rho0 / par.real("packing")};
+    return opt;
+}
 
-    // --- 4. compare the deposit with the experimental laws ------------------------------
+// The extent of the granular material (`in_body`: of the largest connected body only).
+struct Extent {
+    double back, front = 0.0, top = 0.0;
+};
+
+template <int D>
+Extent granular_extent(const Particles<CliffScene<D>>& p, double dx, double back, const std::vector<int>* in_body) {
+    Extent e{back};
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (p.fixed[k] || (in_body && !(*in_body)[k])) continue;
+        e.back = std::min(e.back, p.x[k][0] - (in_body ? 0.5 * dx : 0.0));
+        e.front = std::max(e.front, p.x[k][0] + (in_body ? 0.5 * dx : 0.0));
+        e.top = std::max(e.top, p.x[k][D - 1] + 0.5 * dx);
+    }
+    return e;
+}
+
+// The particles of the largest connected granular body (1) and the others (0).
+template <int D>
+std::vector<int> largest_granular_body(const Particles<CliffScene<D>>& p, double dx, const Box<D>& box) {
     std::vector<Vec<D>> moving;  // the granular particles only
     std::vector<std::size_t> slot;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -259,56 +281,101 @@ int cliff(const Parameters& par) {
     for (int label : bodies.label) ++body_size[label];
     const int largest = static_cast<int>(std::max_element(body_size.begin(), body_size.end()) - body_size.begin());
     std::vector<int> in_body(p.size(), 0);
-    double front = 0.0, back = x_max, top = 0.0;
-    for (std::size_t k = 0; k < moving.size(); ++k) {
-        if (bodies.label[k] != largest) continue;
-        in_body[slot[k]] = 1;
-        front = std::max(front, moving[k][0] + 0.5 * dx);
-        back = std::min(back, moving[k][0] - 0.5 * dx);
-        top = std::max(top, moving[k][D - 1] + 0.5 * dx);
-    }
-    const std::vector<double> profile_end = surface_profile<D>(p, in_body, x_max, dx);
-    if (profile_tau.empty()) profile_tau.assign(profile_end.size(), std::nan(""));
-    AtomicFile file(opt.out + "/profile.dat");
-    file.stream() << "# cliff a = " << a << ": deposit surface at t = tau and at t_end = " << opt.t_end << " s\n"
+    for (std::size_t k = 0; k < moving.size(); ++k) in_body[slot[k]] = bodies.label[k] == largest;
+    return in_body;
+}
+
+// profile.dat: the deposit's surface at t = tau and at t_end.
+void write_profiles(const std::string& out, const CliffGeometry& c, double t_end, const std::vector<double>& at_tau,
+                    const std::vector<double>& at_end) {
+    AtomicFile file(out + "/profile.dat");
+    file.stream() << "# cliff a = " << c.a << ": deposit surface at t = tau and at t_end = " << t_end << " s\n"
                   << column_legend({"x / L0", "height / H0 at t = tau", "height / H0 at t_end"});
-    for (std::size_t b = 0; b < profile_end.size(); ++b) {
-        file.stream() << (b + 0.5) * dx / L0 << ' ' << profile_tau[b] / H0 << ' ' << profile_end[b] / H0 << '\n';
+    for (std::size_t b = 0; b < at_end.size(); ++b) {
+        file.stream() << (b + 0.5) * c.dx / c.L0 << ' ' << at_tau[b] / c.H0 << ' ' << at_end[b] / c.H0 << '\n';
     }
     file.commit();
+}
 
-    const double released = stats.initial.potential - stats.final.potential;
-    const double kinetic_left = released > 0.0 ? stats.final.kinetic / released : 0.0;
-    if (heap) {
-        const double spread = (front - back) - (front0 - back0 + dx);
-        // the right flank's slope between a quarter and three quarters of the top height
-        double x_high = 0.0, x_low = 0.0;
-        for (std::size_t b = 0; b < profile_end.size(); ++b) {
-            const double x = (b + 0.5) * dx;
-            if (x < x_heap_centre) continue;
-            if (profile_end[b] >= 0.75 * top) x_high = x;
-            if (profile_end[b] >= 0.25 * top) x_low = x;
+// The heap's right flank: its slope between a quarter and three quarters of the top height
+// (x_low == x_high: the drop lies within one column, a vertical flank: 90 deg).
+double flank_slope_deg(const std::vector<double>& profile, const CliffGeometry& c, double top) {
+    double x_high = 0.0, x_low = 0.0;
+    for (std::size_t b = 0; b < profile.size(); ++b) {
+        const double x = (b + 0.5) * c.dx;
+        if (x < c.x_heap_centre) continue;
+        if (profile[b] >= 0.75 * top) x_high = x;
+        if (profile[b] >= 0.25 * top) x_low = x;
+    }
+    return std::atan2(0.5 * top, x_low - x_high) * 180.0 / std::numbers::pi;
+}
+
+template <int D>
+int cliff(const Parameters& par) {
+    using Scene = CliffScene<D>;
+    const CliffGeometry c = cliff_geometry(par);
+    const double dx = c.dx, L0 = c.L0, H0 = c.H0, g = c.g;
+    const Murnaghan eos(c.rho0, c.K);
+    check_particle_count<Scene>((3.0 * (c.floor_length / dx + 3.0) + 3.0 * (H0 / dx + 3.0) +
+                                 c.base_width * H0 / (dx * dx)) * (D == 3 ? par.integer("width") : 1),
+                                par.real("h_factor"), "n = " + show(par.integer("n")) + ", floor_length = " +
+                                show(c.floor_length / L0) + " L0");
+    const long width = D == 3 ? par.integer("width") : 1;
+    Particles<Scene> p = cliff_particles<D>(cliff_section(c, par), c, width);
+    Box<D> box;  // open, and periodic across the slab in 3-D
+    if constexpr (D == 3) {
+        box.periodic[1] = true;
+        box.lo[1] = 0.0;
+        box.hi[1] = static_cast<double>(width) * dx;
+    }
+    const Extent start = granular_extent<D>(p, dx, c.floor_length, nullptr);
+
+    // --- 3. run, recording the profile at t = tau --------------------------------------
+    const RunOptions opt = cliff_run_options(par, c);
+    std::vector<double> profile_tau;
+    double max_speed = 0.0;
+    const auto observe = [&](double t, const Particles<Scene>& q) {
+        if (profile_tau.empty() && t >= c.tau) {
+            profile_tau = surface_profile<D>(q, std::vector<int>(q.size(), 1), c.floor_length, dx);
         }
-        // (x_low == x_high: the drop lies within one column, a vertical flank: 90 deg)
-        const double flank = std::atan2(0.5 * top, x_low - x_high) * 180.0 / std::numbers::pi;
+        if (t > 0.9 * opt.t_end) {
+            for (std::size_t i = 0; i < q.size(); ++i) max_speed = std::max(max_speed, q.v[i].norm());
+        }
+    };
+    const RunStats stats = run(p, box, eos, opt, par, StepObserver<Scene>(observe));
+
+    // --- 4. compare the deposit with the experimental laws ------------------------------
+    const std::vector<int> in_body = largest_granular_body<D>(p, dx, box);
+    const Extent end = granular_extent<D>(p, dx, c.floor_length, &in_body);
+    const std::vector<double> profile_end = surface_profile<D>(p, in_body, c.floor_length, dx);
+    if (profile_tau.empty()) profile_tau.assign(profile_end.size(), std::nan(""));
+    write_profiles(opt.out, c, opt.t_end, profile_tau, profile_end);
+    const double released = stats.initial.potential - stats.final.potential;
+    const double drift = stats.final.total() - stats.initial.total();
+    const double speed = max_speed / std::sqrt(g * H0);
+    const std::vector<std::pair<std::string, std::string>> labels{
+        {"dim", show(D)}, {"shape", c.heap ? "heap" : "column"}, {"friction", par.text("friction")}};
+    if (c.heap) {
+        const double repose = opt.friction.law == FrictionLaw::constant ? opt.friction.mu_d : opt.friction.mu_s;
         print_result(opt, stats,
-                     {{"max_speed_end", max_speed}, {"max_speed_over_sqrt_gH", max_speed / std::sqrt(g * H0)},
-                      {"spread_over_L0", spread / L0}, {"height_change_over_H0", (top - top0) / H0},
-                      {"flank_slope_deg", flank},
-                      {"repose_deg", std::atan(opt.friction.law == FrictionLaw::constant ? mu_d : tan_s) * 180.0 / std::numbers::pi},
-                      {"energy_drift", (stats.final.total() - stats.initial.total()) / (rho0 * g * H0 * H0 * L0)}},
-                     {{"dim", show(D)}, {"shape", "heap"}, {"friction", par.text("friction")}});
+                     {{"max_speed_end", max_speed}, {"max_speed_over_sqrt_gH", speed},
+                      {"spread_over_L0", ((end.front - end.back) - (start.front - start.back + dx)) / L0},
+                      {"height_change_over_H0", (end.top - start.top) / H0},
+                      {"flank_slope_deg", flank_slope_deg(profile_end, c, end.top)},
+                      {"repose_deg", std::atan(repose) * 180.0 / std::numbers::pi},
+                      {"energy_drift", drift / (c.rho0 * g * H0 * H0 * L0)}},
+                     labels);
         return 0;
     }
-    const double runout = (front - L0) / L0, height = top / L0;
+    const double a = c.a, runout = (end.front - L0) / L0, height = end.top / L0;
     print_result(opt, stats,
                  {{"a", a}, {"runout", runout}, {"runout_lajeunesse", runout_lajeunesse(a)},
                   {"runout_err", (runout - runout_lajeunesse(a)) / runout_lajeunesse(a)},
                   {"runout_lube", runout_lube(a)}, {"runout_lagree", runout_lagree(a)}, {"height", height},
                   {"height_law", height_law(a)}, {"height_err", (height - height_law(a)) / height_law(a)},
-                  {"kinetic_left", kinetic_left}, {"max_speed_over_sqrt_gH", max_speed / std::sqrt(g * H0)},
-                  {"energy_drift", (stats.final.total() - stats.initial.total()) / released}},
-                 {{"dim", show(D)}, {"shape", "column"}, {"friction", par.text("friction")}});
+                  {"kinetic_left", released > 0.0 ? stats.final.kinetic / released : 0.0},
+                  {"max_speed_over_sqrt_gH", speed}, {"energy_drift", drift / released}},
+                 labels);
     return 0;
 }
 

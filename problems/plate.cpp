@@ -81,6 +81,47 @@ double period_from_crossings(const std::vector<double>& t, const std::vector<dou
     return 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
 }
 
+// The plate and its clamp on one lattice: the clamped part (x < 0) held, the free part
+// moving in the first mode at Vf c0 at its tip. `tip` gets the ids of the last column.
+Particles<PlateScene> plate_particles(const Parameters& par, double c0, std::set<long>& tip) {
+    const double L = par.real("L"), H = par.real("H"), clamp = par.real("clamp"), rho0 = par.real("rho0");
+    const long ny = par.integer("ny");
+    const double dx = H / ny;
+    const long nx = static_cast<long>(std::llround((clamp + L) / dx));
+    check_particle_count<PlateScene>(static_cast<double>(nx) * ny, par.real("h_factor"),
+                                     "ny = " + show(ny) + ", (clamp + L) / H = " + show((clamp + L) / H));
+    Particles<PlateScene> p;
+    p.resize(nx * ny);
+    p.fixed.assign(nx * ny, 0);
+    for (long i = 0; i < nx; ++i) {
+        for (long j = 0; j < ny; ++j) {
+            const long k = i * ny + j;
+            const double x = -clamp + (i + 0.5) * dx, y = -0.5 * H + (j + 0.5) * dx;
+            p.x[k] = Vec<2>(x, y);
+            p.m[k] = rho0 * dx * dx;
+            p.rho[k] = rho0;
+            p.u[k] = 0.0;
+            p.fixed[k] = x < 0.0;
+            if (x > 0.0) p.v[k][1] = par.real("Vf") * c0 * mode_shape(x, L);
+            if (i == nx - 1) tip.insert(k);
+        }
+    }
+    return p;
+}
+
+// tip.dat: the tip's displacement against time (at most ~4000 rows), beside the analytic
+// shape at the measured amplitude.
+void write_tip(const std::string& path, const std::vector<double>& times, const std::vector<double>& tip_y,
+               double T_exact, double T, double amplitude, double omega) {
+    AtomicFile file(path);
+    file.stream() << "# plate tip displacement; analytic period " << T_exact << " s, measured " << T
+                  << " s\n" << column_legend({"t [s]", "y_tip [m]", "analytic shape [m]"});
+    for (std::size_t i = 0; i < times.size(); i += std::max<std::size_t>(1, times.size() / 4000)) {
+        file.stream() << times[i] << ' ' << tip_y[i] << ' ' << amplitude * std::sin(omega * times[i]) << '\n';
+    }
+    file.commit();
+}
+
 int plate(const Parameters& par) {
     const double L = par.real("L"), H = par.real("H"), clamp = par.real("clamp");
     const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
@@ -107,26 +148,8 @@ int plate(const Parameters& par) {
                          "from two zero crossings of the tip");
     }
 
-    const long nx = static_cast<long>(std::llround((clamp + L) / dx));
-    check_particle_count<PlateScene>(static_cast<double>(nx) * ny, par.real("h_factor"),
-                                     "ny = " + show(ny) + ", (clamp + L) / H = " + show((clamp + L) / H));
-    Particles<PlateScene> p;
-    p.resize(nx * ny);
-    p.fixed.assign(nx * ny, 0);
     std::set<long> tip;  // ids of the last column
-    for (long i = 0; i < nx; ++i) {
-        for (long j = 0; j < ny; ++j) {
-            const long k = i * ny + j;
-            const double x = -clamp + (i + 0.5) * dx, y = -0.5 * H + (j + 0.5) * dx;
-            p.x[k] = Vec<2>(x, y);
-            p.m[k] = rho0 * dx * dx;
-            p.rho[k] = rho0;
-            p.u[k] = 0.0;
-            p.fixed[k] = x < 0.0;
-            if (x > 0.0) p.v[k][1] = par.real("Vf") * c0 * mode_shape(x, L);
-            if (i == nx - 1) tip.insert(k);
-        }
-    }
+    Particles<PlateScene> p = plate_particles(par, c0, tip);
     Box<2> box;  // open
 
     // --- 3. run, recording the tip ----------------------------------------------------
@@ -151,16 +174,9 @@ int plate(const Parameters& par) {
                        show(opt.t_end) + " s (thin-plate period " + show(T_exact) +
                        " s): no period to measure; run longer");
     }
-    AtomicFile file(opt.out + "/tip.dat");
-    file.stream() << "# plate tip displacement; analytic period " << T_exact << " s, measured " << T
-                  << " s\n" << column_legend({"t [s]", "y_tip [m]", "analytic shape [m]"});
     double amplitude = 0.0;
     for (double y : tip_y) amplitude = std::max(amplitude, std::abs(y));
-    for (std::size_t i = 0; i < times.size(); i += std::max<std::size_t>(1, times.size() / 4000)) {
-        file.stream() << times[i] << ' ' << tip_y[i] << ' '
-                      << amplitude * std::sin(omega * times[i]) << '\n';
-    }
-    file.commit();
+    write_tip(opt.out + "/tip.dat", times, tip_y, T_exact, T, amplitude, omega);
     const double energy_drift = (stats.final.total() - stats.initial.total()) / stats.initial.total();
     print_result(opt, stats,
                  {{"period", T}, {"period_exact", T_exact}, {"period_err", (T - T_exact) / T_exact},

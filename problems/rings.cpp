@@ -84,26 +84,25 @@ struct RingsSample {
     double closest, v_left, v_right;
 };
 
-int rings(const Parameters& par) {
+// Refuses rings that overlap, miss, or are too thin or too fine to resolve.
+void check_rings(const Parameters& par) {
     const double dx = par.real("dx"), r_in = par.real("r_in"), r_out = par.real("r_out");
-    const double offset = par.real("offset"), offset_y = par.real("offset_y");
-    const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
     if (!(r_in < r_out)) throw InputError("r_in must be smaller than r_out");
     const double across = (r_out - r_in) / dx;
     if (!(across >= 2.0 && across <= 1000.0)) {
         throw InputError("(r_out - r_in) / dx = " + show(across) + ": a ring needs 2 to 1000 particles "
                          "across its thickness");
     }
-    if (!(offset > r_out)) throw InputError("offset must exceed r_out: the rings would overlap");
-    if (!(offset_y < 2.0 * r_out)) throw InputError("offset_y must be below 2 r_out: the rings would miss");
+    if (!(par.real("offset") > r_out)) throw InputError("offset must exceed r_out: the rings would overlap");
+    if (!(par.real("offset_y") < 2.0 * r_out)) {
+        throw InputError("offset_y must be below 2 r_out: the rings would miss");
+    }
     check_particle_count<RingsScene>(4.0 * std::numbers::pi * (r_out * r_out - r_in * r_in) / (dx * dx),
                                      par.real("h_factor"), "two rings of thickness " + show(across) + " dx");
-    const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
-    const Murnaghan eos(rho0, K);
-    const double c0 = std::sqrt(K / rho0), speed = par.real("speed") * c0;
+}
 
-    const Ring left = ring_particles(Vec<2>(-offset, 0.5 * offset_y), r_in, r_out, dx, rho0);
-    const Ring right = ring_particles(Vec<2>(offset, -0.5 * offset_y), r_in, r_out, dx, rho0);
+// The particles of both rings, the left one (first) moving at +speed, the right at -speed.
+Particles<RingsScene> two_rings(const Ring& left, const Ring& right, double speed, double rho0) {
     const std::size_t n_left = left.x.size();
     Particles<RingsScene> p;
     p.resize(n_left + right.x.size());
@@ -117,6 +116,37 @@ int rings(const Parameters& par) {
         p.rho[i] = rho0;
         p.u[i] = 0.0;
     }
+    return p;
+}
+
+// rings.dat: the samples against time.
+void write_samples(const std::string& path, const std::vector<RingsSample>& samples, double bond, double dx,
+                   double c0) {
+    AtomicFile file(path);
+    file.stream() << "# rings: bodies (components at bond " << bond << " dx), closest pair, "
+                  << "ring centre-of-mass velocities\n"
+                  << column_legend({"t [s]", "bodies", "closest pair / dx", "v_x left ring / c0",
+                                    "v_x right ring / c0"});
+    for (const RingsSample& s : samples) {
+        file.stream() << s.t << ' ' << s.bodies << ' ' << s.closest / dx << ' ' << s.v_left / c0 << ' '
+                      << s.v_right / c0 << '\n';
+    }
+    file.commit();
+}
+
+int rings(const Parameters& par) {
+    const double dx = par.real("dx"), r_in = par.real("r_in"), r_out = par.real("r_out");
+    const double offset = par.real("offset"), offset_y = par.real("offset_y");
+    const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
+    check_rings(par);
+    const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
+    const Murnaghan eos(rho0, K);
+    const double c0 = std::sqrt(K / rho0), speed = par.real("speed") * c0;
+
+    const Ring left = ring_particles(Vec<2>(-offset, 0.5 * offset_y), r_in, r_out, dx, rho0);
+    const Ring right = ring_particles(Vec<2>(offset, -0.5 * offset_y), r_in, r_out, dx, rho0);
+    const std::size_t n_left = left.x.size();
+    Particles<RingsScene> p = two_rings(left, right, speed, rho0);
     Box<2> box;  // open
 
     // --- 3. run, sampling bodies and ring velocities ---------------------------------
@@ -144,20 +174,13 @@ int rings(const Parameters& par) {
     sample(opt.t_end, p);
 
     // --- 4. compare with what must hold ----------------------------------------------
-    AtomicFile file(opt.out + "/rings.dat");
-    file.stream() << "# rings: bodies (components at bond " << par.real("bond") << " dx), closest pair, "
-                  << "ring centre-of-mass velocities\n"
-                  << column_legend({"t [s]", "bodies", "closest pair / dx", "v_x left ring / c0",
-                                    "v_x right ring / c0"});
+    write_samples(opt.out + "/rings.dat", samples, par.real("bond"), dx, c0);
     int bodies_max = 0;
     double closest_min = std::numeric_limits<double>::infinity();
     for (const RingsSample& s : samples) {
         bodies_max = std::max(bodies_max, s.bodies);
         closest_min = std::min(closest_min, s.closest);
-        file.stream() << s.t << ' ' << s.bodies << ' ' << s.closest / dx << ' ' << s.v_left / c0 << ' '
-                      << s.v_right / c0 << '\n';
     }
-    file.commit();
     const RingsSample& end = samples.back();
     const double restitution = (end.v_right - end.v_left) / (2.0 * speed);  // v_rel(0) = -2 speed
     const bool whole = end.bodies == 2 && bodies_max <= 2 && end.v_left < 0.0 && end.v_right > 0.0;

@@ -72,50 +72,52 @@ Parameters sod_parameters() {
 template <int D>
 using SodScene = Scene<D, IdealGas>;
 
+// The tube's two lattices: N layers of spacing dx_L on the left, N/s of spacing s dx_L on
+// the right, each layer `across` particles (nt^(D-1)) wide.
+struct SodLattice {
+    long N, s, nxR, nL, nR, across_L, across_R;
+    double dxL, dxR, width;
+};
+
 template <int D>
-int sod(const Parameters& par) {
-    const long N = par.integer("N");
+SodLattice sod_lattice(const Parameters& par) {
+    SodLattice l;
+    l.N = par.integer("N");
+    // Lattice spacing ratio s and the particle masses that give the density ratio.
+    l.s = par.integer("spacing_ratio") > 0 ? par.integer("spacing_ratio") : (D == 1 ? 8 : 2);
+    if (l.N % l.s != 0) throw InputError("N must be a multiple of " + show(l.s) + " in " + show(D) + "-D");
+    l.dxL = 1.0 / l.N, l.dxR = l.s * l.dxL;
+    l.nR = par.integer("width"), l.nL = l.s * l.nR;  // transverse counts
+    l.width = l.nR * l.dxR;
+    l.nxR = l.N / l.s;
+    l.across_L = D == 1 ? 1 : (D == 2 ? l.nL : l.nL * l.nL);
+    l.across_R = D == 1 ? 1 : (D == 2 ? l.nR : l.nR * l.nR);
+    check_particle_count<SodScene<D>>(static_cast<double>(l.N) * l.across_L + static_cast<double>(l.nxR) * l.across_R,
+                                      par.real("h_factor"), "N = " + show(l.N) + ", width = " + show(l.nR));
+    return l;
+}
+
+// Refuses a t_end at which the fastest wave (or one of the mirrored problem at the periodic
+// seam, which moves towards the window) has left the measured window [0, 1].
+void check_window(const RiemannSolution& exact, double t_end) {
+    const double fastest = std::max(std::abs(exact.shock_or_head_speed(-1.0)), std::abs(exact.shock_or_head_speed(1.0)));
+    if (t_end * fastest < 0.5) return;
+    throw InputError("t_end = " + show(t_end) + " s: the fastest wave (" + show(fastest) +
+                     " m/s) leaves the measured window [0, 1], and the waves of the periodic image enter it, at "
+                     "t = " + show(0.5 / fastest) + " s; choose a shorter t_end");
+}
+
+// Layers of particles normal to x, placed by inverting the cumulative mass of a profile
+// whose jumps (at x = 0.5 and at the periodic seam 1.5 = -0.5) are smoothed over a width
+// w = smoothing * dx_right; w shrinks with resolution, so the smoothed start converges
+// to the Riemann problem. A sharp start (smoothing = 0) leaves the interface particles
+// with a density that does not match their spacing, and under the continuity equation
+// the first light particles are blown off the interface.
+template <int D>
+Particles<SodScene<D>> sod_particles(const Parameters& par, const SodLattice& l, const IdealGas& eos) {
     const double rhoL = par.real("rho_left"), rhoR = par.real("rho_right");
     const double pL = par.real("p_left"), pR = par.real("p_right");
-    const IdealGas eos(par.real("gamma"));
-    // Lattice spacing ratio s and the particle masses that give the density ratio.
-    const long s = par.integer("spacing_ratio") > 0 ? par.integer("spacing_ratio") : (D == 1 ? 8 : 2);
-    if (N % s != 0) throw InputError("N must be a multiple of " + show(s) + " in " +
-                                     show(D) + "-D");
-    const double dxL = 1.0 / N, dxR = s * dxL;
-    const long nR = par.integer("width"), nL = s * nR;  // transverse counts
-    const double width = nR * dxR;
-    const long nxR = N / s;
-    const long across_L = D == 1 ? 1 : (D == 2 ? nL : nL * nL);
-    const long across_R = D == 1 ? 1 : (D == 2 ? nR : nR * nR);
-    check_particle_count<SodScene<D>>(static_cast<double>(N) * across_L + static_cast<double>(nxR) * across_R,
-                                      par.real("h_factor"), "N = " + show(N) + ", width = " +
-                                      show(nR));
-    // The exact solution, and the time its waves (and those of the mirrored problem at the
-    // periodic seam, which move towards the window) take to reach the edges of [0, 1].
-    const RiemannSolution exact({rhoL, 0.0, pL}, {rhoR, 0.0, pR}, eos.gamma(), eos.gamma());
-    const double fastest = std::max(std::abs(exact.shock_or_head_speed(-1.0)), std::abs(exact.shock_or_head_speed(1.0)));
-    if (par.real("t_end") * fastest >= 0.5) {
-        throw InputError("t_end = " + show(par.real("t_end")) + " s: the fastest wave (" +
-                         show(fastest) + " m/s) leaves the measured window [0, 1], and the waves of "
-                         "the periodic image enter it, at t = " + show(0.5 / fastest) +
-                         " s; choose a shorter t_end");
-    }
-
-    Box<D> box;
-    box.lo.setZero();
-    box.lo[0] = -0.5;
-    box.hi.setConstant(width);
-    box.hi[0] = 1.5;
-    box.periodic.fill(true);
-
-    // Layers of particles normal to x, placed by inverting the cumulative mass of a profile
-    // whose jumps (at x = 0.5 and at the periodic seam 1.5 = -0.5) are smoothed over a width
-    // w = smoothing * dx_right; w shrinks with resolution, so the smoothed start converges
-    // to the Riemann problem. A sharp start (smoothing = 0) leaves the interface particles
-    // with a density that does not match their spacing, and under the continuity equation
-    // the first light particles are blown off the interface.
-    const double w = par.real("smoothing") * dxR;
+    const double w = par.real("smoothing") * l.dxR;
     const auto left_fraction = [&](double x) {  // 1 in the left state, 0 in the right
         if (w == 0.0) return (x >= -0.5 && x < 0.5) ? 1.0 : 0.0;
         const auto sigma = [](double z) { return 1.0 / (1.0 + std::exp(-z)); };
@@ -124,17 +126,16 @@ int sod(const Parameters& par) {
     const auto rho_at = [&](double x) { return rhoR + (rhoL - rhoR) * left_fraction(x); };
     const auto p_at = [&](double x) { return pR + (pL - pR) * left_fraction(x); };
     const std::vector<double> grid_mass = cumulative_mass(rho_at, -0.5, 1.5, 200000);
-
-    const double mu_L = rhoL * dxL, mu_R = rhoR * dxR;  // layer mass per unit cross-section
-    const double scale = grid_mass.back() / (N * mu_L + nxR * mu_R);
+    const double mu_L = rhoL * l.dxL, mu_R = rhoR * l.dxR;  // layer mass per unit cross-section
+    const double scale = grid_mass.back() / (l.N * mu_L + l.nxR * mu_R);
     Particles<SodScene<D>> p;
-    p.resize(N * across_L + nxR * across_R);
+    p.resize(l.N * l.across_L + l.nxR * l.across_R);
     long k = 0;
     double mass_before = 0.0;  // per unit cross-section, left of the current layer
-    for (long layer = 0; layer < N + nxR; ++layer) {
-        const bool left = layer < N;
-        const double mu = scale * (left ? mu_L : mu_R), dx = left ? dxL : dxR;
-        const long nt = left ? nL : nR;
+    for (long layer = 0; layer < l.N + l.nxR; ++layer) {
+        const bool left = layer < l.N;
+        const double mu = scale * (left ? mu_L : mu_R), dx = left ? l.dxL : l.dxR;
+        const long nt = left ? l.nL : l.nR;
         const double x_layer = invert_cumulative_mass(grid_mass, -0.5, 1.5, mass_before + 0.5 * mu);
         mass_before += mu;
         for (long t = 0; t < (D == 1 ? 1 : nt * (D == 3 ? nt : 1)); ++t) {
@@ -149,6 +150,37 @@ int sod(const Parameters& par) {
             ++k;
         }
     }
+    return p;
+}
+
+// exact.dat: the exact solution at t on [0, 1], 2001 points.
+void write_exact_curve(const std::string& out, const RiemannSolution& exact, const IdealGas& eos, double t,
+                       double x0) {
+    AtomicFile curve(out + "/exact.dat");
+    curve.stream() << "# exact Riemann solution at t = " << t << "\n" << column_legend({"x", "rho", "v_x", "P", "u"});
+    for (int i = 0; i <= 2000; ++i) {
+        const double x = i / 2000.0;
+        const GasState e = exact.sample((x - x0) / t);
+        curve.stream() << x << ' ' << e.rho << ' ' << e.u << ' ' << e.p << ' ' << eos.internal_energy(e.rho, e.p)
+                       << '\n';
+    }
+    curve.commit();
+}
+
+template <int D>
+int sod(const Parameters& par) {
+    const IdealGas eos(par.real("gamma"));
+    const SodLattice l = sod_lattice<D>(par);
+    const RiemannSolution exact({par.real("rho_left"), 0.0, par.real("p_left")},
+                                {par.real("rho_right"), 0.0, par.real("p_right")}, eos.gamma(), eos.gamma());
+    check_window(exact, par.real("t_end"));
+    Box<D> box;
+    box.lo.setZero();
+    box.lo[0] = -0.5;
+    box.hi.setConstant(l.width);
+    box.hi[0] = 1.5;
+    box.periodic.fill(true);
+    Particles<SodScene<D>> p = sod_particles<D>(par, l, eos);
 
     // --- 3. run ----------------------------------------------------------------------
     const RunOptions opt = read_run_options(par, "sod");
@@ -173,16 +205,7 @@ int sod(const Parameters& par) {
                          << p.u[i] << ' ' << e.rho << ' ' << e.u << ' ' << e.p << '\n';
     }
     profile.commit();
-    AtomicFile curve(opt.out + "/exact.dat");
-    curve.stream() << "# exact Riemann solution at t = " << t << "\n"
-                   << column_legend({"x", "rho", "v_x", "P", "u"});
-    for (int i = 0; i <= 2000; ++i) {
-        const double x = i / 2000.0;
-        const GasState e = exact.sample((x - x0) / t);
-        curve.stream() << x << ' ' << e.rho << ' ' << e.u << ' ' << e.p << ' '
-                       << eos.internal_energy(e.rho, e.p) << '\n';
-    }
-    curve.commit();
+    write_exact_curve(opt.out, exact, eos, t, x0);
     print_result(opt, stats,
                  {{"L1_rho", err_rho / volume}, {"L1_v", err_v / volume}, {"L1_P", err_P / volume}},
                  {{"dim", show(D)}, {"kernel", opt.kernel}});

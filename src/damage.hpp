@@ -61,17 +61,27 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "flaws.hpp"
 #include "strength.hpp"
 
 namespace shatter {
 
+// The growth laws of eq. (W4), and their names in the order of the enum (one list: a new
+// law is one enumerator and one name).
 enum class GrowthLaw { count, single, volume };
+inline const std::vector<std::string>& growth_law_names() {
+    static const std::vector<std::string> names{"count", "single", "volume"};
+    return names;
+}
 
 inline GrowthLaw growth_law(const std::string& name) {
-    if (name == "count") return GrowthLaw::count;
-    if (name == "single") return GrowthLaw::single;
-    if (name == "volume") return GrowthLaw::volume;
-    throw InputError("unknown damage growth law '" + name + "'; allowed: count, single, volume");
+    const auto& names = growth_law_names();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (names[k] == name) return static_cast<GrowthLaw>(k);
+    }
+    std::string allowed;
+    for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+    throw InputError("unknown damage growth law '" + name + "'; allowed: " + allowed);
 }
 
 struct DamageParameters {
@@ -82,28 +92,14 @@ struct DamageParameters {
     double young_modulus = 0.0;         // E [Pa] of (W2) if > 0 (a problem's measured value), else (W3)
 };
 
-// The flaws of every particle, by particle id: the thresholds of particle `id` are
-// threshold[offset[id] .. offset[id + 1]), sorted (one array for all: no per-particle
-// allocation, and reordering the particles leaves it alone).
-struct FlawTable {
-    std::vector<std::size_t> offset;  // size N + 1 once set
-    std::vector<double> threshold;    // activation strains [1]
-    std::vector<double> volume;       // V_p of each particle [m^3], by id (eq. W4')
+// The parameters this module owns: their registration and reading (damage.cpp).
+class Parameters;
 
-    std::size_t particles() const { return offset.empty() ? 0 : offset.size() - 1; }
-    int count(long id) const { return static_cast<int>(offset[id + 1] - offset[id]); }  // n_tot
-    std::span<const double> of(long id) const {
-        return {threshold.data() + offset[id], threshold.data() + offset[id + 1]};
-    }
-    // The number of the particle's thresholds at or below the strain eps.
-    int active(long id, double eps) const {
-        const auto t = of(id);
-        return static_cast<int>(std::upper_bound(t.begin(), t.end(), eps) - t.begin());
-    }
-    double bytes() const {
-        return static_cast<double>(offset.size() * sizeof(std::size_t) + (threshold.size() + volume.size()) * sizeof(double));
-    }
-};
+// Tensile damage (damage.hpp) for a brittle problem: Weibull k and m (defaults from
+// tests/reference/04_strength_fracture_SI.dat), the crack speed and the growth law.
+void add_damage_parameters(Parameters& par, double k, double m);
+
+DamageParameters read_damage_parameters(const Parameters& par);
 
 // (W1): the activation strain of the j-th weakest flaw of a body with k V flaws per unit strain^m.
 inline double activation_threshold(double j, double kV, double m) { return std::pow(j / kV, 1.0 / m); }
@@ -243,8 +239,7 @@ void damage_rates(Particles& p, const DamageParameters& d, const StrengthParamet
         const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
         if (!(sigma_t > 0.0)) continue;  // compression: no crack grows
         const double K = p.rho[i] * p.cs[i] * p.cs[i];
-        double G = particle_strength(p, i, eos, strength).shear_modulus;
-        if (!p.distention.empty()) G /= p.distention[i];  // a porous solid's (porosity.hpp eq. P6)
+        const double G = particle_shear_modulus(p, i, eos, strength);
         const double E = d.young_modulus > 0.0 ? d.young_modulus : young_modulus(K, G);
         const double eps = local_strain(sigma_t, p.damage[i], E);
         const int n = p.flaws.active(id, eps);

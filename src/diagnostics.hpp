@@ -27,6 +27,7 @@
 #include "io.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
+#include "strength.hpp"
 
 namespace shatter {
 

@@ -94,7 +94,7 @@ void write_fragment_table(const std::string& path, const std::vector<Fragment<D>
 }
 
 // The largest fragment and the fragment count at every dt_out of a run: a step observer
-// (simulation.hpp StepObserver) that prints each entry, and the table largest.dat.
+// (run_loop.hpp StepObserver) that prints each entry, and the table largest.dat.
 template <class Scene>
 class FragmentHistory {
 public:

@@ -68,7 +68,7 @@ inline double inertial_number(const FrictionParameters& f, double shear_rate, do
 }
 
 // (F2): the friction coefficient of the law in use, times the pressure (0 if P <= 0).
-inline double damaged_yield_strength(const FrictionParameters& f, double P, double shear_rate) {
+inline double friction_yield_strength(const FrictionParameters& f, double P, double shear_rate) {
     if (!(P > 0.0)) return 0.0;
     const double mu = f.law == FrictionLaw::constant
                           ? f.mu_d
@@ -80,7 +80,7 @@ inline double damaged_yield_strength(const FrictionParameters& f, double P, doub
 inline double yield_strength(const FrictionParameters& f, double P, double u, double u_melt,
                              double damage, double shear_rate) {
     const double Y_i = intact_yield_strength(f, P, u, u_melt);
-    const double Y_d = std::min(damaged_yield_strength(f, P, shear_rate), Y_i);
+    const double Y_d = std::min(friction_yield_strength(f, P, shear_rate), Y_i);
     return std::min((1.0 - damage) * Y_i + damage * Y_d, Y_i);
 }
 

@@ -30,6 +30,7 @@
 // Speeds are in the frame of the material at rest. Two waves exist while U_1 < U_e; a faster
 // piston drives one compaction wave from the state at rest (the same jump conditions with
 // P_e = 0). u_p <= v_e (no compaction wave) is refused.
+#pragma once
 
 #include <algorithm>
 #include <cmath>

@@ -133,16 +133,6 @@ void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos
     if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);
 }
 
-// The shear modulus of particle i: its material's G, over alpha in a porous solid
-// (porosity.hpp eq. P6).
-template <class Scene>
-double particle_shear_modulus(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
-                              const StrengthParameters& strength) {
-    const double G = particle_strength(p, i, eos, strength).shear_modulus;
-    if constexpr (Scene::porosity) return G / p.distention[i];
-    else return G;
-}
-
 // The longitudinal wave speed of a solid: c_L^2 = c^2 + 4 G / (3 rho).
 inline double longitudinal_speed(double cs, double G, double rho) {
     return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));
@@ -394,9 +384,88 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
             if (as.on()) {
                 w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
             }
-            p.c_signal[i] = longitudinal_speed(p.cs[i], particle_shear_modulus(p, eos, i, strength), p.rho[i]);
+            p.c_signal[i] = longitudinal_speed(p.cs[i], particle_shear_modulus(p, i, eos, strength), p.rho[i]);
         }
     }
+}
+
+// The sums of particle i over its run of pairs (stage 4), kept in registers.
+template <int D>
+struct OwnSums {
+    double drho = 0.0, du = 0.0, mu_max = 0.0, norm_sum = 0.0;
+    Vec<D> dv = Vec<D>::Zero();
+    Mat<D> grad_v = Mat<D>::Zero();
+};
+
+// Stage 4, every pair: continuity, pressure and viscous force, PdV and viscous heat
+// (H1)-(H3), and (self-gravity with h-terms) the gravitational h-term (gravity.hpp G7).
+template <class Scene, bool Corrected>
+inline void pressure_pair_terms(Particles<Scene>& p, const ParticleTerms<Scene::dim>& w, int i, int j, double Pi,
+                                const Vec<Scene::dim>& dv, const PairGradients<Scene::dim>& g,
+                                OwnSums<Scene::dim>& own) {
+    constexpr int D = Scene::dim;
+    const double m_i = p.m[i], m_j = p.m[j];
+    PairRates<D> pair;
+    pressure_viscosity_terms<Corrected>(dv, w.pressure_over_rho2[i], w.pressure_over_rho2[j], Pi, g, pair);
+    own.drho += m_j * pair.drho_i;
+    p.drho_dt[j] += m_i * pair.drho_j;
+    own.dv += m_j * pair.force;
+    p.dv_dt[j] -= m_i * pair.force;
+    own.du += m_j * pair.du_i;
+    p.du_dt[j] += m_i * pair.du_j;
+    if constexpr (Scene::gravity != GravityModel::none) {
+        if (w.gravity_h) {  // along the gradients of (H1)
+            const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);
+            own.dv += m_j * f_h;
+            p.dv_dt[j] -= m_i * f_h;
+        }
+    }
+}
+
+// Stage 4, a solid pair: the stress force (H9), the velocity gradient (H10) and the
+// artificial stress (strength.hpp S8-S10) with its heat.
+template <class Scene, class Kernel>
+inline void solid_pair_terms(Particles<Scene>& p, ParticleTerms<Scene::dim>& w, const ArtificialStress& as, int i,
+                             int j, const Mat<Scene::dim>& S_over_rho2_i, const Mat<Scene::dim>& R_i,
+                             const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
+                             const PairGradients<Scene::dim>& g, OwnSums<Scene::dim>& own) {
+    constexpr int D = Scene::dim;
+    const double m_i = p.m[i], m_j = p.m[j];
+    const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (H9)
+    own.dv += m_j * f_S;
+    p.dv_dt[j] -= m_i * f_S;
+    own.grad_v += m_j * (dv * g.i.transpose());  // (H10)
+    w.grad_v_sum[j] += m_i * (dv * g.j.transpose());
+    if (!as.on()) return;
+    const double f = Kernel::W(geo.r, geo.hbar) / Kernel::W(as.spacing, geo.hbar);
+    const double fn = as.n == 4.0 ? (f * f) * (f * f) : std::pow(f, as.n);
+    Vec<D> f_R;
+    double heat_i, heat_j;
+    artificial_stress_terms<D>(as, fn, R_i, w.R[j], geo, dv, g, f_R, heat_i, heat_j);
+    own.dv += m_j * f_R;
+    p.dv_dt[j] -= m_i * f_R;
+    own.du += m_j * heat_i;
+    p.du_dt[j] += m_i * heat_j;
+}
+
+// Stage 4, every pair: the viscosity Pi (H4, H5), with the largest mu of each side and
+// (individual time steps) each side's fastest neighbouring wave.
+template <class Scene>
+inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, const double* c, int i, int j,
+                             double balsara_i, const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
+                             OwnSums<Scene::dim>& own) {
+    double mu;
+    double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (c[i] + c[j]),
+                                     0.5 * (p.rho[i] + p.rho[j]), visc, mu);
+    if (visc.balsara) Pi *= 0.5 * (balsara_i + p.balsara[j]);
+    own.mu_max = std::max(own.mu_max, -mu);
+    p.mu_max[j] = std::max(p.mu_max[j], -mu);
+    if (!p.c_neighbours.empty()) {  // the wave of a solid is c_L, of a gas cs
+        const double* c_wave = Scene::strength ? p.c_signal.data() : p.cs.data();
+        p.c_neighbours[i] = std::max(p.c_neighbours[i], c_wave[j]);
+        p.c_neighbours[j] = std::max(p.c_neighbours[j], c_wave[i]);
+    }
+    return Pi;
 }
 
 // Stage 4: every pair's terms, in one pass. The search emits the pairs of one particle i
@@ -410,30 +479,19 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
     const ViscosityOptions& visc = opt.viscosity;
     const bool normalised = opt.gradient == GradientForm::normalised;
     const ArtificialStress& as = strength.artificial_stress;
-    const double* m = p.m.data();
-    const double* rho = p.rho.data();
-    const double* h = p.h.data();
     // the viscosity's sound speed (H4): a solid's c_L or its bulk speed, a gas's cs
     const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
     const double* c = longitudinal ? p.c_signal.data() : p.cs.data();
-    const double* pr2 = w.pressure_over_rho2.data();
-    const double* V = w.volume.data();
-    const double* norm = p.grad_norm.data();
-    double* norm_sum = w.norm_sum.data();
-    // individual time steps: the neighbours' fastest wave, for each one's Courant step
-    const double* c_wave = Scene::strength ? p.c_signal.data() : p.cs.data();
-    double* c_neighbours = p.c_neighbours.empty() ? nullptr : p.c_neighbours.data();
+    const double *m = p.m.data(), *V = w.volume.data(), *norm = p.grad_norm.data();
     const std::size_t n_pairs = pairs.size();
     for (std::size_t k = 0; k < n_pairs;) {
         const int i = pairs[k].i;
         const Vec<D> x_i = p.x[i], v_i = p.v[i];
-        const double h_i = h[i], c_i = c[i], rho_i = rho[i], pr2_i = pr2[i], m_i = m[i];
-        const double V_i = V[i], norm_i = normalised ? norm[i] : 1.0;
+        const double m_i = m[i], V_i = V[i], norm_i = normalised ? norm[i] : 1.0;
         const double balsara_i = visc.balsara ? p.balsara[i] : 1.0;
-        double drho_i = 0.0, du_i = 0.0, mu_max_i = p.mu_max[i], norm_sum_i = 0.0;
-        Vec<D> dv_i = Vec<D>::Zero();
-        Mat<D> S_over_rho2_i = Mat<D>::Zero(), grad_v_i = Mat<D>::Zero(), R_i = Mat<D>::Zero();
-        Mat<D> L_i = Mat<D>::Identity();
+        OwnSums<D> own;
+        own.mu_max = p.mu_max[i];
+        Mat<D> S_over_rho2_i = Mat<D>::Zero(), R_i = Mat<D>::Zero(), L_i = Mat<D>::Identity();
         if constexpr (Corrected) L_i = w.L[i];
         if constexpr (Scene::strength) {
             S_over_rho2_i = w.S_over_rho2[i];
@@ -441,81 +499,36 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
         }
         for (; k < n_pairs && pairs[k].i == i; ++k) {
             const int j = pairs[k].j;
-            PairGeometry<D> geo = pair_geometry<Kernel, D>(x_i, p.x[j], h_i, h[j], box);
+            PairGeometry<D> geo = pair_geometry<Kernel, D>(x_i, p.x[j], p.h[i], p.h[j], box);
             if (!geo.valid()) continue;  // coincident particles exert no kernel force
             if (normalised) {  // (H6): use c from the last evaluation, gather the next
-                norm_sum_i += V[j] * (-geo.r * geo.dW);
-                norm_sum[j] += V_i * (-geo.r * geo.dW);
+                own.norm_sum += V[j] * (-geo.r * geo.dW);
+                w.norm_sum[j] += V_i * (-geo.r * geo.dW);
                 geo.dW *= 0.5 * (norm_i + norm[j]);
             }
             PairGradients<D> g;
             g.plain = geo.gradient();  // grad_i W_ij
-            if constexpr (Corrected) {
-                g.i = L_i * g.plain;
-                g.j = w.L[j] * g.plain;
-            } else {
-                g.i = g.j = g.plain;
-            }
+            g.i = g.j = g.plain;
+            if constexpr (Corrected) g.i = L_i * g.plain, g.j = w.L[j] * g.plain;
             const Vec<D> dv = v_i - p.v[j];
-
-            double mu;  // (H4), (H5)
-            double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (c_i + c[j]),
-                                             0.5 * (rho_i + rho[j]), visc, mu);
-            if (visc.balsara) Pi *= 0.5 * (balsara_i + p.balsara[j]);
-            mu_max_i = std::max(mu_max_i, -mu);
-            p.mu_max[j] = std::max(p.mu_max[j], -mu);
-            if (c_neighbours) {
-                c_neighbours[i] = std::max(c_neighbours[i], c_wave[j]);
-                c_neighbours[j] = std::max(c_neighbours[j], c_wave[i]);
-            }
-
-            PairRates<D> pair;  // (H1)-(H3)
-            pressure_viscosity_terms<Corrected>(dv, pr2_i, pr2[j], Pi, g, pair);
-            drho_i += m[j] * pair.drho_i;
-            p.drho_dt[j] += m_i * pair.drho_j;
-            dv_i += m[j] * pair.force;
-            p.dv_dt[j] -= m_i * pair.force;
-            du_i += m[j] * pair.du_i;
-            p.du_dt[j] += m_i * pair.du_j;
-            if constexpr (Scene::gravity != GravityModel::none) {
-                if (w.gravity_h) {  // gravity.hpp (G7): along the gradients of (H1)
-                    const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);
-                    dv_i += m[j] * f_h;
-                    p.dv_dt[j] -= m_i * f_h;
-                }
-            }
-
+            const double Pi = pair_viscosity(p, visc, c, i, j, balsara_i, geo, dv, own);
+            pressure_pair_terms<Scene, Corrected>(p, w, i, j, Pi, dv, g, own);
             if constexpr (Scene::strength) {
-                const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (H9)
-                dv_i += m[j] * f_S;
-                p.dv_dt[j] -= m_i * f_S;
-                grad_v_i += m[j] * (dv * g.i.transpose());  // (H10)
-                w.grad_v_sum[j] += m_i * (dv * g.j.transpose());
-                if (as.on()) {  // strength.hpp (S8)-(S10)
-                    const double f = Kernel::W(geo.r, geo.hbar) / Kernel::W(as.spacing, geo.hbar);
-                    const double fn = as.n == 4.0 ? (f * f) * (f * f) : std::pow(f, as.n);
-                    Vec<D> f_R;
-                    double heat_i, heat_j;
-                    artificial_stress_terms<D>(as, fn, R_i, w.R[j], geo, dv, g, f_R, heat_i, heat_j);
-                    dv_i += m[j] * f_R;
-                    p.dv_dt[j] -= m_i * f_R;
-                    du_i += m[j] * heat_i;
-                    p.du_dt[j] += m_i * heat_j;
-                }
+                solid_pair_terms<Scene, Kernel>(p, w, as, i, j, S_over_rho2_i, R_i, geo, dv, g, own);
             }
             if (visc.alpha_u > 0.0) {  // (H7)
                 const double flux = conductivity_flux(visc.alpha_u, p.P[i], p.P[j], p.u[i], p.u[j],
-                                                      0.5 * (rho_i + rho[j]), geo.dW);
-                du_i += m[j] * flux;
+                                                      0.5 * (p.rho[i] + p.rho[j]), geo.dW);
+                own.du += m[j] * flux;
                 p.du_dt[j] -= m_i * flux;
             }
         }
-        p.drho_dt[i] += drho_i;
-        p.dv_dt[i] += dv_i;
-        p.du_dt[i] += du_i;
-        p.mu_max[i] = mu_max_i;
-        if (normalised) norm_sum[i] += norm_sum_i;
-        if constexpr (Scene::strength) w.grad_v_sum[i] += grad_v_i;
+        p.drho_dt[i] += own.drho;
+        p.dv_dt[i] += own.dv;
+        p.du_dt[i] += own.du;
+        p.mu_max[i] = own.mu_max;
+        if (normalised) w.norm_sum[i] += own.norm_sum;
+        if constexpr (Scene::strength) w.grad_v_sum[i] += own.grad_v;
     }
 }
 
@@ -557,7 +570,7 @@ void solid_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const Stre
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!is_active(subset, i)) continue;
         const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (H10)
-        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_shear_modulus(p, eos, i, strength));
+        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_shear_modulus(p, i, eos, strength));
         if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
         p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (H11)
     }

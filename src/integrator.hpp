@@ -58,7 +58,9 @@ struct StepControl {
 
 struct TimeStep {
     double dt;
-    const char* limited_by;  // "courant", "acceleration", "rate:rho", "rate:u", "dt_max"
+    // "courant", "acceleration", a field's rate limiter ("rate:rho", "rate:u", "rate:damage",
+    // "rate:alpha": particles.hpp), "dt_max", or "block" (the block of individual steps)
+    const char* limited_by;
     std::size_t particle = 0;  // slot of the particle that sets dt
 };
 

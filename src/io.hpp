@@ -11,21 +11,13 @@
 // Tables are plain text with a `#` header and a numbered column legend, e.g.
 //   # [01 x] [02 rho] [03 v_x]
 // which gnuplot reads with `using 1:2` and a person can read too.
+// (The bodies: io.cpp, compiled once into the library.)
 #pragma once
 
-#include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "errors.hpp"
 
@@ -33,31 +25,14 @@ namespace shatter {
 
 class AtomicFile {
 public:
-    explicit AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {
-        const auto parent = std::filesystem::path(path_).parent_path();
-        if (!parent.empty()) std::filesystem::create_directories(parent);
-        out_.open(partial_);
-        if (!out_) throw std::runtime_error("cannot open '" + partial_ + "' for writing");
-        out_.precision(10);
-    }
+    explicit AtomicFile(std::string path);
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
-    ~AtomicFile() {
-        if (!committed_) {
-            out_.close();
-            std::remove(partial_.c_str());
-        }
-    }
+    ~AtomicFile();
     std::ofstream& stream() { return out_; }
 
     // Makes the file visible under its real name; until then nothing is.
-    void commit() {
-        out_.flush();
-        if (!out_) throw std::runtime_error("write to '" + partial_ + "' failed (disk full?)");
-        out_.close();
-        std::filesystem::rename(partial_, path_);
-        committed_ = true;
-    }
+    void commit();
 
 private:
     std::string path_, partial_;
@@ -65,11 +40,7 @@ private:
     bool committed_ = false;
 };
 
-inline void write_file_atomically(const std::string& path, const std::string& text) {
-    AtomicFile file(path);
-    file.stream() << text;
-    file.commit();
-}
+void write_file_atomically(const std::string& path, const std::string& text);
 
 // Makes `dir` the place of a run's output: creates it if it is missing, checks that a file
 // can be created in it (by creating and removing one), and removes the `*.partial` files
@@ -77,83 +48,15 @@ inline void write_file_atomically(const std::string& path, const std::string& te
 // A path that is not a directory, cannot be created or cannot be written in (an existing
 // file, the null device, /proc, a symbolic-link loop, a read-only file system) is refused
 // with InputError, and a directory created here is removed again.
-inline void prepare_output_directory(const std::string& dir) {
-    namespace fs = std::filesystem;
-    const std::string name = "output directory '" + shown(dir) + "'";
-    if (dir.empty()) throw InputError("no " + name);
-    std::error_code ec;
-    const fs::file_status status = fs::status(dir, ec);
-    if (ec && ec != std::errc::no_such_file_or_directory) throw InputError("cannot use " + name + ": " + ec.message());
-    fs::path created;  // the highest directory this call creates
-    if (fs::exists(status)) {
-        if (!fs::is_directory(status)) throw InputError("cannot use " + name + ": it exists and is not a directory");
-    } else {
-        for (fs::path p = fs::absolute(dir, ec); !ec && !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-            created = p;
-            if (p == p.parent_path()) break;
-        }
-        fs::create_directories(dir, ec);
-        if (ec) {
-            const std::string why = ec.message();
-            if (!created.empty()) fs::remove_all(created, ec);
-            throw InputError("cannot create " + name + ": " + why);
-        }
-    }
-    std::string probe = dir + "/.shatter-probe-XXXXXX";
-    const int fd = mkstemp(probe.data());
-    if (fd < 0) {
-        const std::string why = std::strerror(errno);
-        if (!created.empty()) fs::remove_all(created, ec);
-        throw InputError("cannot write in " + name + ": " + why);
-    }
-    close(fd);
-    std::remove(probe.c_str());
-    int stale = 0;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-        const std::string file = entry.path().filename().string();
-        if (file.size() > 8 && file.ends_with(".partial") && entry.is_regular_file(ec) && fs::remove(entry.path(), ec)) {
-            ++stale;
-        }
-    }
-    if (stale > 0) std::printf("removed %d unfinished *.partial file(s) of an earlier run from %s\n", stale, dir.c_str());
-}
+void prepare_output_directory(const std::string& dir);
 
 // Prints a problem's `result: key=value ...` line and stores it as DIR/result.txt, unless
 // a value in it is not finite (nan, inf): then the run has failed (RunError, exit 3) and
 // no result.txt is written.
-inline void write_result_line(const std::string& dir, const std::string& line) {
-    std::string bad;
-    std::size_t start = 0;
-    while (start < line.size()) {
-        const std::size_t end = std::min(line.find(' ', start), line.size());
-        const std::string word = line.substr(start, end - start);
-        const std::size_t eq = word.find('=');
-        if (eq != std::string::npos) {
-            const std::string value = word.substr(eq + 1);
-            char* used = nullptr;
-            const double x = std::strtod(value.c_str(), &used);  // a number, or text (kernel=cubic)
-            const bool number = !value.empty() && used == value.c_str() + value.size();
-            if (number && !std::isfinite(x)) bad += (bad.empty() ? "" : ", ") + word;
-        }
-        start = end + 1;
-    }
-    if (!bad.empty()) {
-        throw RunError("the result is not finite (" + bad + "): the run failed; its line was\n" + line);
-    }
-    std::printf("%s\n", line.c_str());
-    write_file_atomically(dir + "/result.txt", line + "\n");
-}
+void write_result_line(const std::string& dir, const std::string& line);
 
 // "# [01 x] [02 rho] ..." for a list of column names.
-inline std::string column_legend(const std::vector<std::string>& names) {
-    std::string s = "#";
-    char buffer[32];
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        std::snprintf(buffer, sizeof buffer, " [%02zu ", i + 1);
-        s += buffer + names[i] + "]";
-    }
-    return s + "\n";
-}
+std::string column_legend(const std::vector<std::string>& names);
 
 // The output of a study of several runs in one directory (out/params.txt, out/run_NN/):
 // a later run's input can still be refused (exit 2) after an earlier one wrote. refused()
@@ -161,25 +64,8 @@ inline std::string column_legend(const std::vector<std::string>& names) {
 // names it added to it, so that a refused input leaves nothing.
 class StudyOutput {
 public:
-    explicit StudyOutput(const std::string& dir) : dir_(dir) {
-        std::error_code ec;  // a path that cannot even be looked at is refused just below
-        existed_ = std::filesystem::exists(dir, ec);
-        prepare_output_directory(dir);
-        if (existed_) {
-            for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) before_.push_back(entry.path());
-        }
-    }
-    void refused() const {
-        namespace fs = std::filesystem;
-        std::error_code ec;
-        if (!existed_) {
-            fs::remove_all(dir_, ec);
-            return;
-        }
-        for (const auto& entry : fs::directory_iterator(dir_, ec)) {
-            if (std::find(before_.begin(), before_.end(), entry.path()) == before_.end()) fs::remove_all(entry.path(), ec);
-        }
-    }
+    explicit StudyOutput(const std::string& dir);
+    void refused() const;
 
 private:
     std::string dir_;

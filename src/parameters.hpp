@@ -15,24 +15,19 @@
 // checked, and that number is what the problem reads. The parameter file must be a
 // readable regular file of at most 1 MiB (a UTF-8 byte-order mark is skipped). `help`
 // lists every parameter. `write(path)` stores the resolved set, with units, beside the
-// output, so that a run can be repeated exactly.
+// output, so that a run can be repeated exactly. (The bodies: parameters.cpp, compiled once
+// into the library every problem links.)
 #pragma once
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "errors.hpp"
-#include "io.hpp"
 
 namespace shatter {
 
@@ -48,21 +43,7 @@ struct Range {
         if (hi_open ? !(x < hi) : !(x <= hi)) return false;
         return true;
     }
-    std::string describe() const {
-        std::ostringstream s;
-        s.precision(10);
-        const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
-        if (has_lo && has_hi) {
-            s << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-        } else if (has_lo) {
-            s << (lo_open ? "> " : ">= ") << lo;
-        } else if (has_hi) {
-            s << (hi_open ? "< " : "<= ") << hi;
-        } else {
-            s << "any finite number";
-        }
-        return s.str();
-    }
+    std::string describe() const;
 };
 
 inline Range any_value() { return {}; }
@@ -97,56 +78,11 @@ public:
     // Reads `params=FILE` first, then every other key=value argument (which wins over the
     // file; a key given twice on the command line is refused).
     // Returns false if the user asked for `help` (the list has been printed).
-    bool parse(int argc, char** argv) {
-        std::vector<std::pair<std::string, std::string>> overrides;
-        std::map<std::string, std::string> seen;  // command-line key -> its first value
-        std::string params_file;
-        for (int i = 1; i < argc; ++i) {
-            const std::string arg = argv[i];
-            if (arg == "help" || arg == "--help" || arg == "-h") {
-                print_help();
-                return false;
-            }
-            const auto eq = arg.find('=');
-            if (eq == std::string::npos || eq == 0) {
-                throw InputError("argument '" + shown(arg) + "' is not of the form key=value "
-                                 "(try 'help' for the list of parameters)");
-            }
-            const std::string key = arg.substr(0, eq), value = arg.substr(eq + 1);
-            if (seen.count(key)) {
-                throw InputError("parameter '" + shown(key) + "' is given twice on the command line (" +
-                                 shown(key + "=" + seen[key]) + " and " + shown(arg) + "); give it once");
-            }
-            seen[key] = value;
-            if (key == "params") {
-                params_file = value;
-            } else {
-                overrides.emplace_back(key, value);
-            }
-        }
-        if (seen.count("params")) read_file(params_file);
-        for (const auto& [key, value] : overrides) set(key, value, "command line");
-        return true;
-    }
+    bool parse(int argc, char** argv);
 
     // Sets one value from `where` (a file line, or "command line"). A key may be set once
     // in the file and once on the command line (which wins), not twice in one place.
-    void set(const std::string& key, const std::string& value, const std::string& where) {
-        auto it = entries_.find(key);
-        if (it == entries_.end()) {
-            throw InputError("unknown parameter '" + shown(key) + "' (" + where + "); allowed: " + key_list());
-        }
-        Entry& e = it->second;
-        const bool same_place = e.given && (where == "command line") == (e.where == "command line");
-        if (same_place) {
-            throw InputError("parameter '" + key + "' is given twice (" + e.where + " and " + where +
-                             "); give it once");
-        }
-        e.number = checked_value(key, e, value);
-        e.value = value;
-        e.given = true;
-        e.where = where;
-    }
+    void set(const std::string& key, const std::string& value, const std::string& where);
 
     // Whether the user set this parameter (in a file or on the command line).
     bool given(const std::string& key) const {
@@ -158,51 +94,20 @@ public:
     double real(const std::string& key) const { return entry(key, Kind::real).number; }
     long integer(const std::string& key) const { return static_cast<long>(entry(key, Kind::integer).number); }
     bool flag(const std::string& key) const { return entry(key, Kind::boolean).value == "true"; }
-    std::string text(const std::string& key) const {
-        const Entry& e = find(key);
-        if (e.kind != Kind::choice && e.kind != Kind::text) {
-            throw std::logic_error("parameter '" + key + "' is not text");
-        }
-        return e.value;
-    }
+    std::string text(const std::string& key) const;
 
     // The resolved set, one `key = value  # [unit] meaning` line each; readable back
     // with params=FILE.
-    std::string to_text() const {
-        std::ostringstream s;
-        s << "# parameters of " << problem_ << " (resolved: defaults < file < command line)\n";
-        for (const auto& key : order_) {
-            const Entry& e = entries_.at(key);
-            s << key << " = " << e.value << "    # [" << e.unit << "] " << e.help << "\n";
-        }
-        return s.str();
-    }
-    void write(const std::string& path) const { write_file_atomically(path, to_text()); }
+    std::string to_text() const;
+    void write(const std::string& path) const;
 
     // A key that steers the run -- when it ends, what it prints and writes -- without
     // entering its arithmetic: a restart (restart.hpp) may change it.
-    void mark_run_control(const std::string& key) {
-        find(key);
-        control_.insert(key);
-    }
+    void mark_run_control(const std::string& key);
     bool run_control(const std::string& key) const { return control_.count(key) > 0; }
-    std::string run_control_list() const {
-        std::string list;
-        for (const auto& key : order_) {
-            if (control_.count(key)) list += (list.empty() ? "" : ", ") + key;
-        }
-        return list;
-    }
+    std::string run_control_list() const;
 
-    void print_help() const {
-        std::printf("%s parameters (key=value on the command line, each key once, or params=FILE; "
-                    "the command line wins over the file):\n", problem_.c_str());
-        for (const auto& key : order_) {
-            const Entry& e = entries_.at(key);
-            std::printf("  %-16s default %-14s [%s] %s; allowed: %s\n", key.c_str(),
-                        e.value.c_str(), e.unit.c_str(), e.help.c_str(), allowed(e).c_str());
-        }
-    }
+    void print_help() const;
 
 private:
     enum class Kind { real, integer, boolean, choice, text };
@@ -218,74 +123,17 @@ private:
 
     static constexpr std::size_t max_file_bytes = 1 << 20;  // a parameter file is small
 
-
-
-    static std::string format_number(double x) {
-        std::ostringstream s;
-        s.precision(17);
-        s << x;
-        return s.str();
-    }
+    // The shortest decimal that reads back to the same double (0.4, not 0.40000000000000002).
+    static std::string format_number(double x);
 
     void declare(const std::string& key, Kind kind, const std::string& value,
                  const std::string& unit, const std::string& help, Range range,
-                 std::vector<std::string> choices) {
-        if (entries_.count(key)) throw std::logic_error("parameter '" + key + "' declared twice");
-        Entry e{kind, value, unit, help, range, std::move(choices), 0.0, false, {}};
-        e.number = checked_value(key, e, value);  // a default outside its own range is a bug
-        entries_.emplace(key, e);
-        order_.push_back(key);
-    }
+                 std::vector<std::string> choices);
 
-    static std::string allowed(const Entry& e) {
-        switch (e.kind) {
-            case Kind::real: return "real " + e.range.describe();
-            case Kind::integer: return "integer " + e.range.describe();
-            case Kind::text: return "any text";
-            default: {
-                std::string s;
-                for (const auto& c : e.choices) s += (s.empty() ? "" : "|") + c;
-                return s;
-            }
-        }
-    }
+    static std::string allowed(const Entry& e);
 
     // Checks a value against its entry and returns its number (0 for non-numbers).
-    double checked_value(const std::string& key, const Entry& e, const std::string& value) const {
-        const std::string bad = "parameter " + shown(key + "=" + value) + " is invalid; allowed: " + allowed(e);
-        switch (e.kind) {
-            case Kind::real: {
-                double x;
-                if (!parse_decimal(value, x)) throw InputError(bad + " (not a decimal number)");
-                if (!e.range.contains(x)) throw InputError(bad);
-                return x;
-            }
-            case Kind::integer: {
-                long n;
-                if (!parse_decimal(value, n)) throw InputError(bad + " (not a decimal integer)");
-                if (std::abs(n) > 1000000000000000L || !e.range.contains(static_cast<double>(n))) {
-                    throw InputError(bad);
-                }
-                return static_cast<double>(n);
-            }
-            case Kind::boolean:
-            case Kind::choice: {
-                bool found = false;
-                for (const auto& c : e.choices) found = found || c == value;
-                if (!found) throw InputError(bad);
-                return 0.0;
-            }
-            case Kind::text:
-                if (value.empty()) throw InputError(bad + " (non-empty)");
-                for (char c : value) {
-                    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-                        throw InputError(bad + " (no control characters)");
-                    }
-                }
-                return 0.0;
-        }
-        return 0.0;
-    }
+    double checked_value(const std::string& key, const Entry& e, const std::string& value) const;
 
     // A decimal number (double or long), all of the text: an optional sign, digits, a
     // point, an exponent. (std::from_chars reads no hexadecimal and reports overflow; inf
@@ -301,67 +149,13 @@ private:
 
     // The parameter file: a readable regular file (a symbolic link to one is fine) of at
     // most max_file_bytes, read whole before any line is used.
-    std::string file_text(const std::string& path) const {
-        namespace fs = std::filesystem;
-        const std::string name = "parameter file '" + shown(path) + "'";
-        std::error_code ec;
-        const fs::file_status status = fs::status(path, ec);
-        if (path.empty() || ec || !fs::exists(status)) {
-            throw InputError("cannot read " + name + ": " + (path.empty() ? "no file named" : "no such file"));
-        }
-        if (!fs::is_regular_file(status)) {
-            throw InputError("cannot read " + name + ": not a regular file (a directory or a device)");
-        }
-        const auto bytes = fs::file_size(path, ec);
-        if (ec || bytes > max_file_bytes) {
-            throw InputError("cannot read " + name + ": larger than " + std::to_string(max_file_bytes) + " bytes");
-        }
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw InputError("cannot read " + name + ": permission denied");
-        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        if (in.bad()) throw InputError("cannot read " + name + ": read error");
-        if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
-        if (text.find('\0') != std::string::npos) throw InputError(name + " is not text (a NUL byte)");
-        return text;
-    }
+    std::string file_text(const std::string& path) const;
 
-    void read_file(const std::string& path) {
-        std::istringstream in(file_text(path));
-        std::string line;
-        int number = 0;
-        while (std::getline(in, line)) {
-            ++number;
-            line = line.substr(0, line.find('#'));
-            const auto eq = line.find('=');
-            const auto trim = [](std::string s) {
-                const auto b = s.find_first_not_of(" \t\r"), e = s.find_last_not_of(" \t\r");
-                return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-            };
-            const std::string where = shown(path) + ":" + std::to_string(number);
-            if (trim(line).empty()) continue;
-            if (eq == std::string::npos) {
-                throw InputError(where + ": expected 'key = value', got '" + shown(trim(line)) + "'");
-            }
-            if (trim(line.substr(0, eq)) == "params") throw InputError(where + ": a parameter file cannot name another");
-            set(trim(line.substr(0, eq)), trim(line.substr(eq + 1)), where);
-        }
-    }
+    void read_file(const std::string& path);
 
-    const Entry& find(const std::string& key) const {
-        auto it = entries_.find(key);
-        if (it == entries_.end()) throw std::logic_error("parameter '" + key + "' not declared");
-        return it->second;
-    }
-    const Entry& entry(const std::string& key, Kind kind) const {
-        const Entry& e = find(key);
-        if (e.kind != kind) throw std::logic_error("parameter '" + key + "' read as wrong kind");
-        return e;
-    }
-    std::string key_list() const {
-        std::string s;
-        for (const auto& k : order_) s += (s.empty() ? "" : ", ") + k;
-        return s;
-    }
+    const Entry& find(const std::string& key) const;
+    const Entry& entry(const std::string& key, Kind kind) const;
+    std::string key_list() const;
 
     std::string problem_;
     std::map<std::string, Entry> entries_;

@@ -7,9 +7,9 @@
 // the rest is recomputed from it), whether it is a snapshot column, the values allowed at
 // t = 0, and, for an evolved field, its rate, the clamp after each integrator stage and
 // the time-step limiter on it. Sizing, reordering, the memory count, the non-finite guard
-// (diagnostics.hpp), the snapshot columns, the check of the initial state (simulation.hpp)
+// (diagnostics.hpp), the snapshot columns, the check of the initial state (run_checks.hpp)
 // and the integrator (integrator.hpp) all walk this list, so a new field is one member
-// and one line here (lecture note 03, exercise 5).
+// and one line here (lecture note 03, exercise 6).
 //
 // Fields (SI):
 //   id      [-]       label given at set-up; arrays are reordered for cache locality,
@@ -62,9 +62,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "damage.hpp"
+#include "flaws.hpp"
 #include "scene.hpp"
-#include "strength.hpp"
 #include "vectors.hpp"
 
 namespace shatter {

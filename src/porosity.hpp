@@ -79,6 +79,15 @@ struct PorosityParameters {
     double P_t = 0.0, alpha_E = 1.0, alpha_t = 1.0, n1 = 1.0, n2 = 1.0;
 };
 
+// The parameters this module owns: their registration and reading (porosity.cpp).
+class Parameters;
+
+// The crush curve of a porous problem (porosity.hpp eqs. P2, P3), its defaults `d`; alpha_0
+// and the matrix density are the problem's.
+void add_crush_curve_parameters(Parameters& par, const PorosityParameters& d);
+
+PorosityParameters read_crush_curve(const Parameters& par, double alpha_0, double rho_solid);
+
 // The crush curve of one porous material, with alpha_e found once from (P2).
 class CrushCurve {
 public:

@@ -139,7 +139,7 @@ std::vector<char> largest_body_seed(const std::vector<Vec<D>>& x, const std::vec
 }
 
 // The largest remnant at every dt_out of a run, seeded by the largest friends-of-friends
-// body (bond length `bond`): a step observer (simulation.hpp StepObserver) that prints each
+// body (bond length `bond`): a step observer (run_loop.hpp StepObserver) that prints each
 // entry, and the table remnant.dat.
 template <int D>
 class RemnantHistory {

@@ -8,9 +8,8 @@
 // off is still compiled and type-checked but costs no time, and the particle container
 // (particles.hpp) allocates no memory for its fields.
 //
-// The slots of the physics roadmap (README). Each is off in the base scene; a slot whose
-// module is not written yet is refused at compile time by check_scene() rather than
-// silently ignored.
+// The physics a scene can switch on, each off in the base scene. check_scene() refuses at
+// compile time a combination that makes no sense (friction without strength, ...).
 #pragma once
 
 namespace shatter {
@@ -23,7 +22,7 @@ struct Scene {
     static constexpr int dim = Dim;
     using Eos = EquationOfState;
 
-    // Deviatoric stress S with the Jaumann rate and a yield criterion (issue 3).
+    // Deviatoric stress S with the Jaumann rate and a yield criterion (strength.hpp).
     static constexpr bool strength = false;
     // Pressure-dependent yield (Collins et al. 2004) and friction of damaged rock
     // (friction.hpp); needs strength. Brings the per-particle damage D.
@@ -45,11 +44,7 @@ struct Scene {
     static constexpr GravityModel gravity = GravityModel::none;
 };
 
-// Refuses, at compile time, a scene that asks for physics this code does not have yet
-// (strength: strength.hpp; friction: friction.hpp; damage: damage.hpp; porosity: porosity.hpp;
-// gravity: gravity.hpp),
-// or a combination
-// that makes no sense.
+// Refuses, at compile time, a combination of physics that makes no sense.
 template <class S>
 constexpr void check_scene() {
     static_assert(!S::friction || S::strength, "friction acts on the deviatoric stress: it needs strength");

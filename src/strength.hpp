@@ -16,8 +16,8 @@
 //                   (the elastic work: stored as u while the solid is loaded, given back
 //                   on unloading; only the part the yield limit (S5) removes is lost as heat)
 // Yield (von Mises): the measure of the stress state is sqrt(J2), J2 = S:S/2, as in the
-//   seed (Jutzi 2015 sec. 2.2), so that the pressure-dependent yield of issue 4 compares
-//   the same quantity. Where sqrt(J2) > Y, S is scaled by Y/sqrt(J2) onto the surface   (S5)
+//   seed (Jutzi 2015 sec. 2.2), so that the pressure-dependent yield (friction.hpp)
+//   compares the same quantity. Where sqrt(J2) > Y, S is scaled by Y/sqrt(J2) onto the surface   (S5)
 //   Y = Y0 (1 - u/u_melt) for u < u_melt, 0 above                                         (S6)
 //   NB: Benz & Asphaug write f = min(Y^2/(3 J2), 1), i.e. they cap sqrt(3 J2): their Y is
 //   sqrt(3) times ours for the same material.
@@ -60,8 +60,6 @@
 
 namespace shatter {
 
-using Tensor3 = Eigen::Matrix3d;
-
 struct ArtificialStress {
     double epsilon = 0.0;   // strength [1]; 0 = off
     double n = 4.0;         // exponent of f_ij [1]
@@ -69,6 +67,14 @@ struct ArtificialStress {
     bool central = false;   // eq. (S10): only the part along r_ij
     bool on() const { return epsilon > 0.0; }
 };
+
+// The parameters this module owns: their registration and reading (strength.cpp).
+class Parameters;
+
+// Artificial stress (strength.hpp eqs. S7-S9) for a solid problem: its default epsilon.
+void add_artificial_stress_parameters(Parameters& par, double epsilon);
+
+ArtificialStress read_artificial_stress(const Parameters& par, double particle_spacing);
 
 enum class FrictionLaw { constant, inertial };  // mu_d, or mu(I) of friction.hpp eq. (F4)
 enum class IntactTension { cone, constant };    // Y_i for P < 0 in friction.hpp eq. (F1)
@@ -129,6 +135,14 @@ const StrengthParameters& particle_strength(const Particles& p, std::size_t i, c
                                             const StrengthParameters& strength) {
     if constexpr (requires { eos.strength(std::size_t{0}); }) return eos.strength(p.material[i]);
     else return strength;
+}
+
+// The shear modulus particle i carries: its material's G, over its distention alpha in a
+// porous solid (porosity.hpp eq. P6; the distention is sized in porosity scenes only).
+template <class Particles, class Eos>
+double particle_shear_modulus(const Particles& p, std::size_t i, const Eos& eos, const StrengthParameters& strength) {
+    const double G = particle_strength(p, i, eos, strength).shear_modulus;
+    return p.distention.empty() ? G : G / p.distention[i];
 }
 
 // The friction parameters of particle i: its material's in a set of materials, else the

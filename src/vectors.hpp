@@ -15,6 +15,10 @@ using Vec = Eigen::Matrix<double, D, 1>;
 template <int D>
 using Mat = Eigen::Matrix<double, D, D>;
 
+// The stress and velocity-gradient tensors: 3x3 in every dimension (a 1-D or 2-D scene
+// embeds its D x D gradient), so that the strength laws are written once.
+using Tensor3 = Eigen::Matrix3d;
+
 // Angular momentum of a point mass about the origin: a scalar (z) in 2-D, a vector
 // in 3-D, nothing in 1-D. Stored as a 3-vector so that output has fixed columns.
 template <int D>

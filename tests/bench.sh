@@ -16,9 +16,9 @@
 # N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
 # h-terms and its share of gravity; output/bench/long.txt); the asteroid disruption (four
 # cases at three resolutions, the sensitivity to c_e; output/bench/disruption.txt);
-# individual time steps against the global step (output/bench/timesteps.txt). Takes
-# ~2 hours. `bash tests/bench.sh shocks`, `... fracture`, `... porosity`, `... long`,
-# `... disruption` and `... timesteps` run only that section.
+# individual time steps against the global step (output/bench/timesteps.txt); the build
+# and test times (output/bench/build.txt). Takes ~2.5 hours. `bash tests/bench.sh shocks`, `... fracture`, `... porosity`, `... long`,
+# `... disruption`, `... timesteps` and `... build [BASE]` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -109,7 +109,7 @@ porosity() {
     done
     gnuplot -e "dir='$out'" plots/bench_gypsum.gp
 }
-# Long 3-D runs (issue 13): the group walk against the walk per particle in one run (error
+# Long 3-D runs: the group walk against the walk per particle in one run (error
 # and CPU at theta 0.5, N = 1e4 / 1e5 / 1e6; at 1e6 without direct summation), the
 # neighbour search with far ejecta against the compact cloud, and the collapse: its
 # energy drift with and without the h-terms, and the share of a step spent in gravity.
@@ -196,6 +196,52 @@ timesteps() {
         tsrow gypsum "largest_fraction v_antipode damaged_fraction crushed_fraction energy_drift" timestep=$ts
     done
 }
+# The build and the tests: a clean clone of HEAD built with `make -j2` (every problem and
+# the tests), each compiler call's CPU seconds and peak memory, the clean build's wall
+# time, then the wall time of `make test` and `make check` once built; and, with a base
+# revision, particle-updates per second of sod, sedov 3-D, rings and the disruption, built
+# from HEAD and from BASE and run one after the other (output/bench/build.txt).
+# `bash tests/bench.sh build [BASE]`; about 25 minutes (and 15 more with BASE).
+build_times() {
+    local base=${1:-} f=$out/build.txt work
+    work=$(mktemp -d /tmp/shatter-bench-build.XXXXXX)
+    git clone -q . "$work/head"
+    cat > "$work/cxx" <<EOS
+#!/bin/bash
+# one line per compiler call: the file it writes, user CPU seconds, peak memory in kB
+out=""; prev=""; for a in "\$@"; do [ "\$prev" = "-o" ] && out=\$a; prev=\$a; done
+exec /usr/bin/time -a -o "$work/compile.log" -f "\$out %U %M" g++ "\$@"
+EOS
+    chmod +x "$work/cxx"
+    local t0 t1 t2 t3
+    t0=$(date +%s.%N)
+    (cd "$work/head" && make -s -j2 CXX="$work/cxx" all build/tests > "$work/build.log" 2>&1)
+    t1=$(date +%s.%N)
+    (cd "$work/head" && make -s test > "$work/test.log" 2>&1)
+    t2=$(date +%s.%N)
+    (cd "$work/head" && make -s check > "$work/check.log" 2>&1)
+    t3=$(date +%s.%N)
+    {
+        echo "# build (clean clone of $(git rev-parse --short HEAD), make -j2): object cpu_s peak_MB"
+        sort -k2 -n "$work/compile.log" | awk '{sub(".*/", "", $1); printf "%-22s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
+            END {printf "# all compiler calls: %.0f s CPU, peak %.0f MB\n", s, m / 1024}'
+        awk -v a=$t0 -v b=$t1 -v c=$t2 -v d=$t3 'BEGIN {printf "# wall: clean build %.0f s, make test %.0f s, make check %.0f s (built)\n", b - a, c - b, d - c}'
+        grep -h '^tests: ' "$work/test.log" "$work/check.log" | sed 's/^/# /'
+    } | tee $f
+    if [ -n "$base" ]; then
+        git clone -q . "$work/base" && (cd "$work/base" && git checkout -q "$base" && make -s -j2 all > /dev/null 2>&1)
+        echo "# particle-updates per second, HEAD against $base, alternating runs: problem head base ratio" | tee -a $f
+        local probes=("sod N=3200" "sedov dim=3 N=24 t_end=0.02" "rings t_end=0.0002" "disruption resolution=8 t_end=100 dt_out=50")
+        for probe in "${probes[@]}"; do
+            local name=${probe%% *} args=${probe#* } h b
+            h=$("$work/head/build/$name" $args quiet=true out=$work/run-head | grep '^result:' | get updates_per_s)
+            b=$("$work/base/build/$name" $args quiet=true out=$work/run-base | grep '^result:' | get updates_per_s)
+            awk -v n=$name -v h=$h -v b=$b 'BEGIN {printf "%s %.4g %.4g %.3f\n", n, h, b, h / b}' | tee -a $f
+        done
+    fi
+    rm -rf "$work"
+}
+if [ "${1:-}" = build ]; then build_times "${2:-}"; exit 0; fi
 if [ "${1:-}" = timesteps ]; then timesteps; exit 0; fi
 if [ "${1:-}" = disruption ]; then disruption; exit 0; fi
 if [ "${1:-}" = long ]; then long_runs; exit 0; fi
@@ -316,4 +362,6 @@ disruption
 cat $out/disruption.txt >> $out/table.txt
 timesteps
 cat $out/timesteps.txt >> $out/table.txt
+build_times
+cat $out/build.txt >> $out/table.txt
 echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png plots/bench_gypsum.png"

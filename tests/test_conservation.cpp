@@ -149,7 +149,7 @@ void check_solid_conservation() {
         << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
     // Angular momentum: the stress force (S_i/rho_i^2 + S_j/rho_j^2) . grad W is not along
     // r_ij, so this form conserves it only to the spatial truncation error (~1e-3 of the
-    // scale here, independent of dt). Reported, not bounded: see the note of issue 3.
+    // scale here, independent of dt). Reported, not bounded (lecture note 04).
     std::printf("solid cloud D=%d: angular momentum drift %.3e (dt) %.3e (dt/2); energy %.3e -> %.3e\n",
                 D, l_coarse, l_fine, coarse.energy, fine.energy);
 }

@@ -46,8 +46,8 @@ TEST(Friction, IntactStrengthByHand) {
 TEST(Friction, DamagedStrengthBlendAndCap) {
     const FrictionParameters f = rock();
     const double P = 1e8, Y_i = intact_yield_strength(f, P, 0.0, inf);
-    EXPECT_DOUBLE_EQ(damaged_yield_strength(f, P, 0.0), 6e7);
-    EXPECT_DOUBLE_EQ(damaged_yield_strength(f, -1e6, 0.0), 0.0);  // no pressure, no friction
+    EXPECT_DOUBLE_EQ(friction_yield_strength(f, P, 0.0), 6e7);
+    EXPECT_DOUBLE_EQ(friction_yield_strength(f, -1e6, 0.0), 0.0);  // no pressure, no friction
     EXPECT_DOUBLE_EQ(yield_strength(f, P, 0.0, inf, 0.0, 0.0), Y_i);
     EXPECT_DOUBLE_EQ(yield_strength(f, P, 0.0, inf, 1.0, 0.0), 6e7);
     EXPECT_DOUBLE_EQ(yield_strength(f, P, 0.0, inf, 0.5, 0.0), 0.5 * Y_i + 0.5 * 6e7);
@@ -80,9 +80,9 @@ TEST(Friction, InertialNumberLaw) {
     // no NaN at P <= 0: no strength
     for (double P : {0.0, -1.0, -1e9}) {
         EXPECT_FALSE(std::isnan(inertial_number(f, 10.0, P)));
-        EXPECT_EQ(damaged_yield_strength(f, P, 10.0), 0.0);
+        EXPECT_EQ(friction_yield_strength(f, P, 10.0), 0.0);
     }
-    EXPECT_DOUBLE_EQ(damaged_yield_strength(f, 2500.0, 10.0), friction_coefficient(f, 0.01) * 2500.0);
+    EXPECT_DOUBLE_EQ(friction_yield_strength(f, 2500.0, 10.0), friction_coefficient(f, 0.01) * 2500.0);
     // simple shear v_x = s y has |gamma_dot| = s
     Tensor3 grad_v = Tensor3::Zero();
     grad_v(0, 1) = 7.0;

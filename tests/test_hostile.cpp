@@ -1,4 +1,4 @@
-// tests/test_hostile.cpp -- hostile input and honest endings (issue 10): each defect that
+// tests/test_hostile.cpp -- hostile input and honest endings: each defect that
 // a parameter fuzz found, as one fast test. Refused input: exit 2, a message, nothing
 // written. A run that fails: exit 3, a message. tests/fuzz.sh (make fuzz) runs the
 // seeded generator over every binary; these are its findings, kept.
@@ -157,7 +157,7 @@ TEST(Hostile, ARestartRefusesAStateItCannotContinue) {
     const std::string snap = dir + "/snap_0001.dat";
     expect_rejected("sod", "N=200 restart=" + dir + "/snap_0009.dat", "is not a readable regular file");
     expect_rejected("sod", "N=200 restart=/dev/zero", "is not a readable regular file");
-    expect_rejected("sod", "N=200 gamma=1.6 restart=" + snap, "gamma = 1.6 here, but gamma = 1.3999999999999999");
+    expect_rejected("sod", "N=200 gamma=1.6 restart=" + snap, "gamma = 1.6 here, but gamma = 1.4 in");
     expect_rejected("sod", "N=400 restart=" + snap, "N = 400 here, but N = 200");
     expect_rejected("sedov", "restart=" + snap, "it is a state of 'sod', not of 'sedov'");
     expect_rejected("sod", "N=200 t_end=0.02 restart=" + snap, "t_end = 0.02 s must be later");

@@ -125,9 +125,13 @@ TEST(BlockSteps, AWokenNeighbourStepsShorterAndStaysExact) {
         blocks.start_active_steps(p, next, lattice.search.pairs(), lattice.box);
         if (first) {
             for (std::size_t i = 0; i < p.size(); ++i) {
-                if (lattice.hot(i)) EXPECT_EQ(blocks.level(i), 8);
-                if (!lattice.hot(i) && before[i] == 4) EXPECT_EQ(blocks.level(i), 6) << "x = " << p.x[i][0];
-                if (!lattice.hot(i) && before[i] == 2) EXPECT_EQ(blocks.level(i), 2) << "x = " << p.x[i][0];
+                if (lattice.hot(i)) {
+                    EXPECT_EQ(blocks.level(i), 8);
+                } else if (before[i] == 4) {
+                    EXPECT_EQ(blocks.level(i), 6) << "x = " << p.x[i][0];
+                } else if (before[i] == 2) {
+                    EXPECT_EQ(blocks.level(i), 2) << "x = " << p.x[i][0];
+                }
                 woken += !lattice.hot(i) && blocks.level(i) != before[i];
             }
             first = false;

@@ -1,0 +1,176 @@
+// rates.hpp -- one evaluation of every rate at the current state: the neighbour search,
+// self-gravity, hydrodynamics and strength (hydro.hpp), damage and distention growth, the
+// external field and the clamp; and the run options that size the particles' fields.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "damage.hpp"
+#include "gravity.hpp"
+#include "hydro.hpp"
+#include "kernels.hpp"
+#include "neighbours.hpp"
+#include "particles.hpp"
+#include "porosity.hpp"
+#include "run_options.hpp"
+
+namespace shatter {
+
+// A uniform external field: g along -y in 2-D, -z in 3-D.
+template <class Scene>
+void add_uniform_gravity(Particles<Scene>& p, double g) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i][Scene::dim - 1] -= g;
+}
+
+// A clamp: fixed particles keep v = 0 and so their position (they start at rest).
+template <class Scene>
+void hold_fixed_particles(Particles<Scene>& p) {
+    for (std::size_t i = 0; i < p.fixed.size(); ++i) {
+        if (p.fixed[i]) p.dv_dt[i].setZero();
+    }
+}
+
+// Stage: the bounds of the run from the initial state (h from the density first), and
+// the run options that size fields. The periodic box must hold the kernel diameter.
+template <class Scene>
+FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, const RunOptions& opt) {
+    constexpr int D = Scene::dim;
+    double h_lo = std::numeric_limits<double>::infinity(), h_hi = 0.0;
+    double rho_lo = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        box.wrap(p.x[i]);
+        rho_lo = std::min(rho_lo, p.rho[i]);
+        p.h[i] = opt.h_factor * std::pow(p.m[i] / p.rho[i], 1.0 / D);
+        h_lo = std::min(h_lo, p.h[i]);
+        h_hi = std::max(h_hi, p.h[i]);
+    }
+    // h_max: the user's bound, and below a quarter of the shortest periodic axis (the
+    // minimum image needs the kernel diameter 4h inside the box).
+    double h_max = opt.h_max_ratio * h_hi;
+    for (int d = 0; d < D; ++d) {
+        if (box.periodic[d]) h_max = std::min(h_max, 0.24 * (box.hi[d] - box.lo[d]));
+    }
+    if (h_max < h_hi) {
+        throw InputError("the periodic box is too small for the initial smoothing length: "
+                         "4h = " + std::to_string(4 * h_hi) + " does not fit; use more particles "
+                         "or a smaller h_factor");
+    }
+    FieldOptions f;
+    f.balsara = opt.hydro.viscosity.balsara;
+    f.grad_norm = opt.hydro.gradient == GradientForm::normalised;
+    f.shear_rate = Scene::friction && opt.friction.law == FrictionLaw::inertial;
+    f.crack_moments = Scene::damage && opt.damage.law == GrowthLaw::volume;
+    f.evolve_h = opt.evolve_h;
+    f.individual_steps = opt.individual_steps;
+    f.rho_floor = opt.rho_min_ratio * rho_lo;
+    f.h_min = opt.h_min_ratio * h_lo;
+    f.h_max = h_max;
+    f.u_floor = opt.u_floor;
+    f.delta_alpha = opt.alpha_step;
+    return f;
+}
+
+// Stage: one evaluation of every rate at the current state: neighbours, hydrodynamics
+// (and strength), damage growth, external and self-gravity, the clamp. The kernel is
+// chosen once, here: only the pair loops (hydro.hpp) are compiled per kernel, so that
+// they inline it, and the rest of the driver once per scene.
+template <class Scene>
+struct RateEvaluation {
+    static constexpr int D = Scene::dim;
+    using HydroRates = void (*)(Particles<Scene>&, const PairList&, const Box<D>&, const typename Scene::Eos&,
+                                const HydroOptions&, const StrengthParameters&, const std::vector<double>&,
+                                const ActiveSubset*);
+    RateEvaluation(const Box<D>& b, const typename Scene::Eos& e, const RunOptions& o)
+        : box(b), eos(e), opt(o), hydro_rates(with_kernel<D>(o.kernel, [](auto kernel) -> HydroRates {
+              return &compute_hydro_rates<Scene, decltype(kernel)>;
+          })) {}
+    const Box<D>& box;
+    const typename Scene::Eos& eos;
+    const RunOptions& opt;
+    HydroRates hydro_rates;  // compute_hydro_rates with the run's kernel
+    NeighbourSearch<D> search;
+    std::vector<Vec<D>> self_acceleration;  // self-gravity scenes only
+    std::vector<double> zeta, h_terms;      // self-gravity with kernel softening: (G6), (G7)
+    GravityTree<D> tree;
+    double cpu = 0.0, gravity_cpu = 0.0, neighbour_cpu = 0.0, pair_sum = 0.0, particle_evaluations = 0.0;
+    PairList last_pairs{nullptr, 0};
+    std::vector<Pair> active_pairs;  // individual time steps only
+    std::vector<char> near_active;
+
+    // Every particle's rates, or with `active` (individual time steps) those of the active
+    // particles only, from the pairs that have an active particle in them.
+    void operator()(Particles<Scene>& p, const std::vector<char>* active = nullptr) {
+        const double t0 = cpu_seconds_now();
+        std::optional<ActiveSubset> subset;
+        if (active) {
+            subset.emplace(ActiveSubset{*active, find_active_pairs(p, *active)});
+        } else {
+            search.build(p.x, p.h, box);
+            last_pairs = search.pairs();
+        }
+        neighbour_cpu += cpu_seconds_now() - t0;
+        pair_sum += static_cast<double>(last_pairs.size());
+        particle_evaluations += active ? static_cast<double>(std::count(active->begin(), active->end(), 1))
+                                       : static_cast<double>(p.size());
+        // self-gravity first: its h-terms (G7) join the hydrodynamic pair loop
+        if constexpr (Scene::gravity != GravityModel::none) {
+            const double g0 = cpu_seconds_now();
+            self_gravity(p);
+            gravity_cpu += cpu_seconds_now() - g0;
+        }
+        hydro_rates(p, last_pairs, box, eos, opt.hydro, opt.strength, h_terms, subset ? &*subset : nullptr);
+        if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos, active);
+        if constexpr (Scene::porosity) {
+            distention_rates(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, eos, i); }, active);
+        }
+        if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.external_g);
+        if constexpr (Scene::gravity != GravityModel::none) {
+            for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += self_acceleration[i];
+        }
+        hold_fixed_particles(p);
+        cpu += cpu_seconds_now() - t0;
+    }
+
+    // The pairs of the last evaluation: every pair, or those with an active particle.
+    const PairList& pairs() const { return last_pairs; }
+
+    // The pairs with an active particle (in the search's order, so each particle's pairs
+    // stay together for the pair loop) and, for the sums of eqs. H12 and H5, the pairs
+    // with an active particle or a neighbour of one. Returns the second list.
+    PairList find_active_pairs(const Particles<Scene>& p, const std::vector<char>& active) {
+        search.build_active(p.x, p.h, box, active);
+        active_pairs.assign(search.pairs().begin(), search.pairs().end());
+        last_pairs = {active_pairs.data(), active_pairs.size()};
+        near_active.assign(active.begin(), active.end());
+        for (const Pair& pr : active_pairs) near_active[pr.i] = near_active[pr.j] = 1;
+        const bool whole_sums = (Scene::strength && opt.hydro.gradient == GradientForm::corrected) ||
+                                opt.hydro.viscosity.balsara;
+        if (!whole_sums) return last_pairs;
+        search.build_active(p.x, p.h, box, near_active);
+        return search.pairs();
+    }
+
+    // a, phi and, with kernel softening and h-terms on, gamma (G6-G7) of every particle.
+    void self_gravity(Particles<Scene>& p) {
+        const GravityOptions& g = opt.self_gravity;
+        const bool with_h_terms = g.softening == Softening::kernel && g.h_terms;
+        std::vector<double>* z = with_h_terms ? &zeta : nullptr;
+        if constexpr (Scene::gravity == GravityModel::direct) {
+            direct_gravity<D>(p.x, p.m, p.h, g, self_acceleration, p.phi, z);
+        } else {
+            tree_gravity<D>(p.x, p.m, p.h, g, self_acceleration, p.phi, tree, z);
+        }
+        h_terms.clear();
+        if (!with_h_terms) return;
+        h_terms.resize(p.size());
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            h_terms[i] = softening_h_term(zeta[i], p.h[i], p.rho[i], D, p.options.h_min, p.options.h_max);
+        }
+    }
+};
+
+}  // namespace shatter

@@ -1,0 +1,174 @@
+// run_checks.hpp -- what a run refuses before it writes anything (exit 2, InputError):
+// an impossible initial state, a particle count beyond the memory, a material index out of
+// the set, a porous state beyond its crush curve, a first step too small for max_steps;
+// and the messages that name the particle that set a collapsing step.
+#pragma once
+
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+#include <unistd.h>
+
+#include "errors.hpp"
+#include "hydro.hpp"
+#include "integrator.hpp"
+#include "particles.hpp"
+#include "run_options.hpp"
+
+namespace shatter {
+
+// Checks what the physics needs of the initial state, before anything is written: every
+// state field that particles.hpp declares is finite and within its allowed values.
+template <class Scene>
+void check_initial_state(const Particles<Scene>& p) {
+    if (p.size() == 0) throw InputError("the scene has no particles");
+    p.for_each_field([&](const FieldSpec& s, const auto& q, const auto&...) {
+        if (!s.state || !s.on) return;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            using T = typename std::decay_t<decltype(q)>::value_type;
+            bool ok;
+            if constexpr (std::is_arithmetic_v<T>) {
+                ok = std::isfinite(static_cast<double>(q[i])) && s.admits(static_cast<double>(q[i]));
+            } else {
+                ok = q[i].allFinite();
+            }
+            if (ok) continue;
+            std::ostringstream m;
+            m << "particle " << p.id[i] << " has an impossible initial " << s.name;
+            if constexpr (std::is_arithmetic_v<T>) m << " = " << static_cast<double>(q[i]);
+            m << " [" << s.unit << "]; allowed: finite";
+            if (std::isfinite(s.lo) || std::isfinite(s.hi)) {
+                m << ", " << (s.lo_open ? "> " : ">= ") << s.lo;
+                if (std::isfinite(s.hi)) m << " and <= " << s.hi;
+            }
+            throw InputError(m.str());
+        }
+    });
+}
+
+// The memory of one particle of this scene, in bytes: every field it may carry (all
+// options on), and its share of the neighbour list: half the particles within 2h, twice
+// over (the list grows by doubling), 8 bytes a pair.
+template <class Scene>
+double bytes_per_particle_needed(double h_factor) {
+    constexpr int D = Scene::dim;
+    Particles<Scene> q;
+    q.resize(1);
+    FieldOptions all;
+    all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = all.crack_moments = true;
+    q.configure(all);
+    const double r = 2.0 * h_factor;  // kernel support in particle spacings
+    const double within = D == 1 ? 2.0 * r : (D == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r);
+    return q.bytes_per_particle() + 2.0 * 0.5 * within * sizeof(Pair);
+}
+
+// The flaw table's share of a particle: about ln N + 0.6 thresholds and one offset.
+inline double flaw_bytes_per_particle(double count) {
+    return (std::log(std::max(count, 1.0)) + 4.0) * sizeof(double) + sizeof(std::size_t);
+}
+
+// Refuses, before any particle is made, a count that the pair list cannot index (int) or
+// that needs more than half of this machine's memory; `what` says where the count comes
+// from ("N = 400: 400^3 lattice points").
+template <class Scene>
+void check_particle_count(double count, double h_factor, const std::string& what) {
+    const double per_particle = bytes_per_particle_needed<Scene>(h_factor) +
+                                (Scene::damage ? flaw_bytes_per_particle(count) : 0.0);
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    const double limit = std::min(0.5 * memory, per_particle * 1e9);  // and at most 1e9 particles
+    if (count >= 1.0 && count * per_particle <= limit) return;
+    std::ostringstream s;
+    s.precision(3);
+    if (count < 1.0) {
+        s << what << " gives no particles";
+    } else {
+        s << what << " gives " << count << " particles; at " << std::fixed << std::setprecision(0) << per_particle
+          << std::defaultfloat << std::setprecision(3) << " bytes each (fields and neighbour pairs) they need "
+          << count * per_particle << " bytes, more than " << limit << " (half of this machine's memory, and at "
+          << "most 1e9 particles): use fewer particles";
+    }
+    throw InputError(s.str());
+}
+
+// Refuses a particle whose material index is not in the scene's set of materials.
+template <class Scene>
+void check_materials(const Particles<Scene>& p, const typename Scene::Eos& materials) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.material[i] >= materials.size()) {
+            throw InputError("particle " + show(p.id[i]) + " has material " + show(static_cast<long>(p.material[i])) +
+                             ", but the scene has " + show(static_cast<long>(materials.size())) + " materials");
+        }
+    }
+}
+
+// Refuses a porous particle whose state lies beyond its crush curve (more distended than
+// the curve allows at its pressure; porosity.hpp), or beyond alpha_0.
+template <class Scene>
+void check_distention(const Particles<Scene>& p, const typename Scene::Eos& eos) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto& e = particle_eos<Scene>(p, eos, i);
+        double P, cs;
+        e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
+        const double allowed = e.porous() ? e.crush().distention(P) : 1.0;
+        if (p.distention[i] <= allowed * (1.0 + 1e-12)) continue;
+        throw InputError("particle " + show(p.id[i]) + " starts with distention alpha = " + show(p.distention[i]) +
+                         " at P = " + show(P) + " Pa, beyond its crush curve (alpha <= " + show(allowed) +
+                         "): a porous solid starts at rho = rho_s0 / alpha_0 and P <= 0, or on the curve");
+    }
+}
+
+// The state of the particle that set a time step, for the messages below.
+template <class Scene>
+std::string limiting_particle(const Particles<Scene>& p, const TimeStep& ts) {
+    const std::size_t i = ts.particle;
+    std::ostringstream s;
+    s << "limited by " << ts.limited_by << " of particle id " << p.id[i] << " at x = " << p.x[i].transpose()
+      << ": rho = " << p.rho[i] << ", drho/dt = " << p.drho_dt[i] << ", u = " << p.u[i] << ", h = " << p.h[i]
+      << ", |a| = " << p.dv_dt[i].norm();
+    return s.str();
+}
+
+// Why the step collapsed, with the state of the particle that set it.
+template <class Scene>
+std::string step_collapse_message(const Particles<Scene>& p, const TimeStep& ts, double dt_first, double t,
+                                  long step) {
+    std::ostringstream s;
+    s << "time step collapsed to dt = " << ts.dt << " s (the first step was " << dt_first << " s) at t = " << t
+      << " (step " << step << "), " << limiting_particle(p, ts);
+    return s.str();
+}
+
+// Stage: refuses, before anything is written, a run that its first time step shows
+// cannot reach t_end within max_steps.
+template <class Scene>
+void check_step_count(const Particles<Scene>& p, const TimeStep& ts, const RunOptions& opt) {
+    const double needed = opt.t_end / ts.dt;
+    if (needed <= static_cast<double>(opt.max_steps)) return;
+    std::ostringstream s;
+    s << "t_end = " << opt.t_end << " s is about " << needed << " steps away at the first time step dt = " << ts.dt
+      << " s (" << limiting_particle(p, ts) << "), more than max_steps = " << opt.max_steps
+      << ": shorten t_end, change the parameters that set the sound speed or the acceleration, or raise max_steps";
+    throw InputError(s.str());
+}
+
+// Stage: the checks that the first evaluation of the rates makes possible, before anything
+// is written: a NaN from the set-up is refused input, and so is a run too long for
+// max_steps. Returns the first time step, dt_1.
+template <class Scene>
+double check_first_rates(Particles<Scene>& p, const RunOptions& opt) {
+    try {
+        check_finite(p, 0.0, 0);
+    } catch (const NonFiniteError& e) {
+        throw InputError(std::string("the initial state gives a ") + e.what() +
+                         " (before any step: check the set-up, e.g. too few neighbours for h_factor)");
+    }
+    const TimeStep first = choose_time_step(p, opt.step, opt.hydro.viscosity);
+    check_step_count(p, first, opt);
+    return first.dt;
+}
+
+}  // namespace shatter
