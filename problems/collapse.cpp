@@ -11,7 +11,7 @@
 //           The particles are a cubic lattice cut to a sphere and stretched radially,
 //           r -> R (r/R)^(3/2), which turns the uniform density into rho ~ 1/r with equal
 //           masses. Kernel-consistent softening (eps_ij = (h_i + h_j)/2) with its h-terms
-//           (gravity.hpp G7; h_terms=false leaves them out). Time unit
+//           (softening.hpp G7; h_terms=false leaves them out). Time unit
 //           sqrt(R^3/(G M)).
 // Reference: energy conservation, |E(t) - E(0)| / |W(0)|; and the energies of the
 //           analytic initial state, W(0) = -(2/3) G M^2 / R, E_int(0) = 0.05 G M^2/R.

@@ -36,12 +36,12 @@
 //   cap            D <= n_max / n_tot,  n_max the largest n the particle has reached  (W5)
 //                  (a particle with a few flaws active cannot fail through; the record
 //                  n_max never decreases, and so D never does). D = 1 stops the growth.
-// What damage does (applied where the stress is used: hydro.hpp, integrator.hpp):
+// What damage does (applied where the stress is used: hydro.hpp, leapfrog.hpp):
 //   tension        P -> (1 - D) P for P < 0 (friction.hpp damaged_pressure)          (W6)
 //   von Mises      Y -> (1 - D) Y (strength.hpp limit_stresses); with Collins, the blend
 //                  Y = (1 - D) Y_i + D Y_d of friction.hpp                             (W7)
 //   so a particle with D = 1 carries no tension and no shear: it is rubble.
-// Time step: the rate limiter of integrator.hpp on D^(1/3) with floor 1: D^(1/3) changes by
+// Time step: the rate limiter of timestep.hpp on D^(1/3) with floor 1: D^(1/3) changes by
 //   at most C_rate (D^(1/3) + 1) per step. The limit is set by the fastest-growing particle
 //   with n <= n_tot flaws active, dt >= C_rate R_s / (n_tot c_g), a bounded multiple of the
 //   Courant step: the step cannot collapse when many particles crack at once.

@@ -32,7 +32,7 @@
 //                contact discontinuity otherwise keeps, which with the continuity equation
 //                (density never smoothed) biases the whole Sod star state by ~3%.
 //   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (H8)
-// Self-gravity scenes with kernel softening: the softening's h-terms (gravity.hpp G7),
+// Self-gravity scenes with kernel softening: the softening's h-terms (softening.hpp G7),
 //   dv_i/dt += -sum_j m_j (gamma_i + gamma_j) grad_i W_ij, added in the same pair loop
 //   (the gradients of H1, so that they return to the kinetic energy exactly what the
 //   change of h with rho takes from W).
@@ -349,7 +349,7 @@ inline double conductivity_flux(double alpha_u, double P_i, double P_j, double u
 template <int D>
 struct ParticleTerms {
     std::vector<double> pressure_over_rho2, volume, norm_sum;
-    const double* gravity_h = nullptr;  // self-gravity scenes: gamma of gravity.hpp (G7), or none
+    const double* gravity_h = nullptr;  // self-gravity scenes: gamma of softening.hpp (G7), or none
     std::vector<Mat<D>> S_over_rho2, grad_v_sum, R, L;  // strength scenes only
 };
 
@@ -389,35 +389,59 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
     }
 }
 
-// The sums of particle i over its run of pairs (stage 4), kept in registers.
+// Particle i in stage 4: its data, read once for its run of pairs, and its sums; all of it
+// stays in registers while the partners j are updated in memory.
 template <int D>
-struct OwnSums {
-    double drho = 0.0, du = 0.0, mu_max = 0.0, norm_sum = 0.0;
+struct OwnTerms {
+    Vec<D> x, v;
+    double h, c, rho, pr2, m, V, norm, balsara;
+    Mat<D> S_over_rho2 = Mat<D>::Zero(), R = Mat<D>::Zero(), L = Mat<D>::Identity();
+    double drho = 0.0, du = 0.0, mu_max = 0.0, norm_sum = 0.0;  // the sums
     Vec<D> dv = Vec<D>::Zero();
     Mat<D> grad_v = Mat<D>::Zero();
 };
 
+// Stage 4, every pair: the viscosity Pi (H4, H5), with the largest mu of each side and
+// (individual time steps, `c_neighbours` not null) each side's fastest neighbouring wave.
+template <class Scene>
+inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, const double* c,
+                             double* c_neighbours, const double* c_wave, int i, int j,
+                             const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
+                             OwnTerms<Scene::dim>& own) {
+    double mu;
+    double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (own.c + c[j]),
+                                     0.5 * (own.rho + p.rho[j]), visc, mu);
+    if (visc.balsara) Pi *= 0.5 * (own.balsara + p.balsara[j]);
+    own.mu_max = std::max(own.mu_max, -mu);
+    p.mu_max[j] = std::max(p.mu_max[j], -mu);
+    if (c_neighbours) {
+        c_neighbours[i] = std::max(c_neighbours[i], c_wave[j]);
+        c_neighbours[j] = std::max(c_neighbours[j], c_wave[i]);
+    }
+    return Pi;
+}
+
 // Stage 4, every pair: continuity, pressure and viscous force, PdV and viscous heat
-// (H1)-(H3), and (self-gravity with h-terms) the gravitational h-term (gravity.hpp G7).
+// (H1)-(H3), and (self-gravity with h-terms) the gravitational h-term (softening.hpp G7).
 template <class Scene, bool Corrected>
 inline void pressure_pair_terms(Particles<Scene>& p, const ParticleTerms<Scene::dim>& w, int i, int j, double Pi,
                                 const Vec<Scene::dim>& dv, const PairGradients<Scene::dim>& g,
-                                OwnSums<Scene::dim>& own) {
+                                OwnTerms<Scene::dim>& own) {
     constexpr int D = Scene::dim;
-    const double m_i = p.m[i], m_j = p.m[j];
+    const double m_j = p.m[j];
     PairRates<D> pair;
-    pressure_viscosity_terms<Corrected>(dv, w.pressure_over_rho2[i], w.pressure_over_rho2[j], Pi, g, pair);
+    pressure_viscosity_terms<Corrected>(dv, own.pr2, w.pressure_over_rho2[j], Pi, g, pair);
     own.drho += m_j * pair.drho_i;
-    p.drho_dt[j] += m_i * pair.drho_j;
+    p.drho_dt[j] += own.m * pair.drho_j;
     own.dv += m_j * pair.force;
-    p.dv_dt[j] -= m_i * pair.force;
+    p.dv_dt[j] -= own.m * pair.force;
     own.du += m_j * pair.du_i;
-    p.du_dt[j] += m_i * pair.du_j;
+    p.du_dt[j] += own.m * pair.du_j;
     if constexpr (Scene::gravity != GravityModel::none) {
         if (w.gravity_h) {  // along the gradients of (H1)
             const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);
             own.dv += m_j * f_h;
-            p.dv_dt[j] -= m_i * f_h;
+            p.dv_dt[j] -= own.m * f_h;
         }
     }
 }
@@ -425,52 +449,50 @@ inline void pressure_pair_terms(Particles<Scene>& p, const ParticleTerms<Scene::
 // Stage 4, a solid pair: the stress force (H9), the velocity gradient (H10) and the
 // artificial stress (strength.hpp S8-S10) with its heat.
 template <class Scene, class Kernel>
-inline void solid_pair_terms(Particles<Scene>& p, ParticleTerms<Scene::dim>& w, const ArtificialStress& as, int i,
-                             int j, const Mat<Scene::dim>& S_over_rho2_i, const Mat<Scene::dim>& R_i,
+inline void solid_pair_terms(Particles<Scene>& p, ParticleTerms<Scene::dim>& w, const ArtificialStress& as, int j,
                              const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
-                             const PairGradients<Scene::dim>& g, OwnSums<Scene::dim>& own) {
+                             const PairGradients<Scene::dim>& g, OwnTerms<Scene::dim>& own) {
     constexpr int D = Scene::dim;
-    const double m_i = p.m[i], m_j = p.m[j];
-    const Vec<D> f_S = stress_force<D>(S_over_rho2_i, w.S_over_rho2[j], g);  // (H9)
+    const double m_j = p.m[j];
+    const Vec<D> f_S = stress_force<D>(own.S_over_rho2, w.S_over_rho2[j], g);  // (H9)
     own.dv += m_j * f_S;
-    p.dv_dt[j] -= m_i * f_S;
+    p.dv_dt[j] -= own.m * f_S;
     own.grad_v += m_j * (dv * g.i.transpose());  // (H10)
-    w.grad_v_sum[j] += m_i * (dv * g.j.transpose());
+    w.grad_v_sum[j] += own.m * (dv * g.j.transpose());
     if (!as.on()) return;
     const double f = Kernel::W(geo.r, geo.hbar) / Kernel::W(as.spacing, geo.hbar);
     const double fn = as.n == 4.0 ? (f * f) * (f * f) : std::pow(f, as.n);
     Vec<D> f_R;
     double heat_i, heat_j;
-    artificial_stress_terms<D>(as, fn, R_i, w.R[j], geo, dv, g, f_R, heat_i, heat_j);
+    artificial_stress_terms<D>(as, fn, own.R, w.R[j], geo, dv, g, f_R, heat_i, heat_j);
     own.dv += m_j * f_R;
-    p.dv_dt[j] -= m_i * f_R;
+    p.dv_dt[j] -= own.m * f_R;
     own.du += m_j * heat_i;
-    p.du_dt[j] += m_i * heat_j;
+    p.du_dt[j] += own.m * heat_j;
 }
 
-// Stage 4, every pair: the viscosity Pi (H4, H5), with the largest mu of each side and
-// (individual time steps) each side's fastest neighbouring wave.
-template <class Scene>
-inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, const double* c, int i, int j,
-                             double balsara_i, const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
-                             OwnSums<Scene::dim>& own) {
-    double mu;
-    double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (c[i] + c[j]),
-                                     0.5 * (p.rho[i] + p.rho[j]), visc, mu);
-    if (visc.balsara) Pi *= 0.5 * (balsara_i + p.balsara[j]);
-    own.mu_max = std::max(own.mu_max, -mu);
-    p.mu_max[j] = std::max(p.mu_max[j], -mu);
-    if (!p.c_neighbours.empty()) {  // the wave of a solid is c_L, of a gas cs
-        const double* c_wave = Scene::strength ? p.c_signal.data() : p.cs.data();
-        p.c_neighbours[i] = std::max(p.c_neighbours[i], c_wave[j]);
-        p.c_neighbours[j] = std::max(p.c_neighbours[j], c_wave[i]);
+// Stage 4, particle i's data for its run of pairs.
+template <class Scene, bool Corrected>
+inline OwnTerms<Scene::dim> own_terms(const Particles<Scene>& p, const ParticleTerms<Scene::dim>& w,
+                                      const HydroOptions& opt, const ArtificialStress& as, const double* c, int i) {
+    OwnTerms<Scene::dim> own;
+    own.x = p.x[i], own.v = p.v[i];
+    own.h = p.h[i], own.c = c[i], own.rho = p.rho[i], own.pr2 = w.pressure_over_rho2[i], own.m = p.m[i];
+    own.V = w.volume[i];
+    own.norm = opt.gradient == GradientForm::normalised ? p.grad_norm[i] : 1.0;
+    own.balsara = opt.viscosity.balsara ? p.balsara[i] : 1.0;
+    own.mu_max = p.mu_max[i];
+    if constexpr (Corrected) own.L = w.L[i];
+    if constexpr (Scene::strength) {
+        own.S_over_rho2 = w.S_over_rho2[i];
+        if (as.on()) own.R = w.R[i];
     }
-    return Pi;
+    return own;
 }
 
 // Stage 4: every pair's terms, in one pass. The search emits the pairs of one particle i
-// together: its data and its sums stay in registers for that run of pairs, and only the
-// partners j are updated in memory.
+// together: its data and its sums stay in registers for that run of pairs (OwnTerms), and
+// only the partners j are updated in memory.
 template <class Scene, class Kernel, bool Corrected>
 void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box,
                            const HydroOptions& opt, const StrengthParameters& strength,
@@ -482,45 +504,36 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
     // the viscosity's sound speed (H4): a solid's c_L or its bulk speed, a gas's cs
     const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
     const double* c = longitudinal ? p.c_signal.data() : p.cs.data();
-    const double *m = p.m.data(), *V = w.volume.data(), *norm = p.grad_norm.data();
+    const double *V = w.volume.data(), *norm = p.grad_norm.data();
+    // individual time steps: the neighbours' fastest wave (a solid's c_L, a gas's cs)
+    const double* c_wave = Scene::strength ? p.c_signal.data() : p.cs.data();
+    double* c_neighbours = p.c_neighbours.empty() ? nullptr : p.c_neighbours.data();
     const std::size_t n_pairs = pairs.size();
     for (std::size_t k = 0; k < n_pairs;) {
         const int i = pairs[k].i;
-        const Vec<D> x_i = p.x[i], v_i = p.v[i];
-        const double m_i = m[i], V_i = V[i], norm_i = normalised ? norm[i] : 1.0;
-        const double balsara_i = visc.balsara ? p.balsara[i] : 1.0;
-        OwnSums<D> own;
-        own.mu_max = p.mu_max[i];
-        Mat<D> S_over_rho2_i = Mat<D>::Zero(), R_i = Mat<D>::Zero(), L_i = Mat<D>::Identity();
-        if constexpr (Corrected) L_i = w.L[i];
-        if constexpr (Scene::strength) {
-            S_over_rho2_i = w.S_over_rho2[i];
-            if (as.on()) R_i = w.R[i];
-        }
+        OwnTerms<D> own = own_terms<Scene, Corrected>(p, w, opt, as, c, i);
         for (; k < n_pairs && pairs[k].i == i; ++k) {
             const int j = pairs[k].j;
-            PairGeometry<D> geo = pair_geometry<Kernel, D>(x_i, p.x[j], p.h[i], p.h[j], box);
+            PairGeometry<D> geo = pair_geometry<Kernel, D>(own.x, p.x[j], own.h, p.h[j], box);
             if (!geo.valid()) continue;  // coincident particles exert no kernel force
             if (normalised) {  // (H6): use c from the last evaluation, gather the next
                 own.norm_sum += V[j] * (-geo.r * geo.dW);
-                w.norm_sum[j] += V_i * (-geo.r * geo.dW);
-                geo.dW *= 0.5 * (norm_i + norm[j]);
+                w.norm_sum[j] += own.V * (-geo.r * geo.dW);
+                geo.dW *= 0.5 * (own.norm + norm[j]);
             }
             PairGradients<D> g;
             g.plain = geo.gradient();  // grad_i W_ij
             g.i = g.j = g.plain;
-            if constexpr (Corrected) g.i = L_i * g.plain, g.j = w.L[j] * g.plain;
-            const Vec<D> dv = v_i - p.v[j];
-            const double Pi = pair_viscosity(p, visc, c, i, j, balsara_i, geo, dv, own);
+            if constexpr (Corrected) g.i = own.L * g.plain, g.j = w.L[j] * g.plain;
+            const Vec<D> dv = own.v - p.v[j];
+            const double Pi = pair_viscosity(p, visc, c, c_neighbours, c_wave, i, j, geo, dv, own);
             pressure_pair_terms<Scene, Corrected>(p, w, i, j, Pi, dv, g, own);
-            if constexpr (Scene::strength) {
-                solid_pair_terms<Scene, Kernel>(p, w, as, i, j, S_over_rho2_i, R_i, geo, dv, g, own);
-            }
+            if constexpr (Scene::strength) solid_pair_terms<Scene, Kernel>(p, w, as, j, geo, dv, g, own);
             if (visc.alpha_u > 0.0) {  // (H7)
                 const double flux = conductivity_flux(visc.alpha_u, p.P[i], p.P[j], p.u[i], p.u[j],
-                                                      0.5 * (p.rho[i] + p.rho[j]), geo.dW);
-                own.du += m[j] * flux;
-                p.du_dt[j] -= m_i * flux;
+                                                      0.5 * (own.rho + p.rho[j]), geo.dW);
+                own.du += p.m[j] * flux;
+                p.du_dt[j] -= own.m * flux;
             }
         }
         p.drho_dt[i] += own.drho;
@@ -532,7 +545,7 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
     }
 }
 
-// Individual time steps (integrator.hpp): the particles whose rates a substep evaluates
+// Individual time steps (block_steps.hpp): the particles whose rates a substep evaluates
 // (active[i] = 1), and every pair of their neighbours, which the per-particle pair sums of
 // (H12) and (H5) need whole for the neighbours too. The pair list given with it holds
 // every pair of an active particle. Without it, every particle is active.

@@ -8,7 +8,7 @@
 // t = 0, and, for an evolved field, its rate, the clamp after each integrator stage and
 // the time-step limiter on it. Sizing, reordering, the memory count, the non-finite guard
 // (diagnostics.hpp), the snapshot columns, the check of the initial state (run_checks.hpp)
-// and the integrator (integrator.hpp) all walk this list, so a new field is one member
+// and the integrator (leapfrog.hpp, timestep.hpp) all walk this list, so a new field is one member
 // and one line here (lecture note 03, exercise 6).
 //
 // Fields (SI):
@@ -27,7 +27,7 @@
 //                     signal speed is cs (signal_speed())
 //   mu_max  [m/s]     max_j |mu_ij| of the artificial viscosity, for the Courant step
 //   c_neighbours [m/s] max_j of the neighbours' signal speeds, for the Courant step of
-//                     individual time steps only (integrator.hpp)
+//                     individual time steps only (block_steps.hpp)
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
 //   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. H6), when it is on;
 //                     lagged by one evaluation, so it is part of the state

@@ -16,9 +16,9 @@
 //   alpha_u [1]                  artificial conductivity (hydro.hpp eq. H7), 0 = off
 //   gradient                     normalised (hydro.hpp eq. H6, default) | standard |
 //                                corrected (eq. H12; strength scenes only)
-//   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (integrator.hpp)
+//   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (timestep.hpp)
 //   timestep                     global (every particle on the smallest step) | individual
-//                                (block steps, integrator.hpp; not with self-gravity)
+//                                (block steps, block_steps.hpp; not with self-gravity)
 //   step_limiter, step_levels    individual steps: the limiter (Saitoh & Makino 2009) and
 //                                the most levels a block spans at its start
 //   conserved_every              steps between rows of conserved.dat
@@ -71,7 +71,7 @@ struct RunOptions {
     double external_g = 0.0;      // external_gravity scenes: g [m/s^2] along -y (2-D), -z (3-D)
     GravityOptions self_gravity;  // self-gravity scenes (gravity.hpp): G, softening, theta
     StepControl step;
-    bool individual_steps = false;  // timestep=individual: block steps (integrator.hpp)
+    bool individual_steps = false;  // timestep=individual: block steps (block_steps.hpp)
     BlockOptions blocks;            // their limiter and the levels of a block
     double u_floor = 0.0;         // floor of the limiter on u [J/kg]; 0: u not limited
     long conserved_every = 10;

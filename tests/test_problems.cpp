@@ -344,7 +344,7 @@ TEST(Problems, CollapseConservesEnergyToTheIntegratorsAccuracy) {
     EXPECT_GT(coarse.value("energy_drift_max") / fine.value("energy_drift_max"), 3.0);
 }
 
-// The same collapse with kernel softening, whose eps follows h: with its h-terms (gravity.hpp
+// The same collapse with kernel softening, whose eps follows h: with its h-terms (softening.hpp
 // G7) the energy drift falls with the step as with a fixed softening; without them it
 // stays at the level of the missing terms.
 TEST(Problems, CollapseWithKernelSofteningConservesEnergyWithItsHTerms) {

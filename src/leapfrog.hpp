@@ -1,0 +1,178 @@
+// leapfrog.hpp -- second-order kick-drift-kick leapfrog with a predicted state.
+//
+// Scheme (one rate evaluation per step; the rates at the end of a step start the next):
+//   q^{1/2}  = q^n + dt/2 dq/dt^n           for every evolved q (v, rho, u, h, S, ...)
+//   x^{n+1}  = x^n + dt v^{1/2}
+//   q*       = q^{1/2} + dt/2 dq/dt^n        predicted end-of-step state
+//   dq/dt^{n+1} = rates(x^{n+1}, q*)         (hydro.hpp; viscosity needs v*)
+//   q^{n+1}  = q^{1/2} + dt/2 dq/dt^{n+1}
+// The evolved q are the fields particles.hpp declares with a rate; a module that evolves a
+// new quantity declares it there and the integrator carries it. After each stage the state
+// is finished in one place (finish_stage): the clamps declared with the fields (the density
+// floor; the bounds of an evolved h; D^(1/3) in [0, 1] and its cap, damage.hpp eq. W5; the
+// distention returned to its crush curve, porosity.hpp eq. P7), h
+// from the density, and the yield limit (strength.hpp eq. S5, with the strength of
+// friction.hpp in friction scenes, reduced by the damage).
+// For forces that depend on position only this is the symplectic velocity Verlet; with
+// viscosity it stays second order because the predicted v* is first-order accurate.
+//
+// Density floor: rho >= rho_min (vacuum). A particle whose neighbours fly apart (the
+//   centre of a blast, a fragment's edge) keeps a drho/dt set by its neighbours' mass, not
+//   by its own rho, so its continuity density falls to ~0 in a few steps and would collapse
+//   the step; the floor ends that, at a density that is vacuum for the problem.
+// Smoothing length: either evolved by dh/dt (hydro.hpp eq. H8) or set from the density,
+//   h = h_factor (m/rho)^(1/D); in both cases bounded to [h_min, h_max].
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "hydro.hpp"
+#include "particles.hpp"
+
+namespace shatter {
+
+// Half-step copies of the evolved fields, one store per value type.
+template <int D>
+class HalfSteps {
+public:
+    void restart() { next_vec_ = next_scalar_ = next_tensor_ = 0; }
+    // The first store of type T (v's, among the vectors), whatever was taken since.
+    template <class T>
+    std::vector<T>& first() {
+        if constexpr (std::is_same_v<T, double>) return scalar_.at(0);
+        else if constexpr (std::is_same_v<T, Tensor3>) return tensor_.at(0);
+        else return vec_.at(0);
+    }
+    template <class T>
+    std::vector<T>& next() {
+        if constexpr (std::is_same_v<T, double>) return take(scalar_, next_scalar_);
+        else if constexpr (std::is_same_v<T, Tensor3>) return take(tensor_, next_tensor_);
+        else return take(vec_, next_vec_);
+    }
+
+private:
+    template <class T>
+    static std::vector<T>& take(std::vector<std::vector<T>>& store, std::size_t& next) {
+        if (store.size() <= next) store.resize(next + 1);
+        return store[next++];
+    }
+    std::vector<std::vector<Vec<D>>> vec_;
+    std::vector<std::vector<double>> scalar_;
+    std::vector<std::vector<Tensor3>> tensor_;
+    std::size_t next_vec_ = 0, next_scalar_ = 0, next_tensor_ = 0;
+};
+
+template <class Scene>
+class Leapfrog {
+public:
+    static constexpr int D = Scene::dim;
+
+    // h_factor: h = h_factor (m/rho)^(1/D) when h is not evolved. Friction scenes also give
+    // the friction parameters and the EOS (the yield strength depends on the pressure of
+    // the state just reached).
+    explicit Leapfrog(double h_factor, const StrengthParameters& strength = {},
+                      const FrictionParameters& friction = {}, const typename Scene::Eos* eos = nullptr)
+        : h_factor_(h_factor), strength_(strength), friction_(friction), eos_(eos) {
+        if ((Scene::friction || Scene::multi_material || Scene::porosity) && eos == nullptr) {
+            throw std::invalid_argument("Leapfrog: a friction, porous or multi-material scene needs its EOS");
+        }
+    }
+
+    // First half kick, drift, and prediction of the end-of-step state.
+    void kick_drift_predict(Particles<Scene>& p, double dt, const Box<D>& box) {
+        for_each_evolved(p, [&](auto& q, const auto& rate, auto& half) {
+            half.resize(q.size());
+            for (std::size_t i = 0; i < q.size(); ++i) half[i] = q[i] + 0.5 * dt * rate[i];
+        });
+        const std::vector<Vec<D>>& v_half = halves_.template next<Vec<D>>();  // v: the first
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.x[i] += dt * v_half[i];
+            box.wrap(p.x[i]);
+        }
+        for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
+            for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
+        });
+        finish_stage(p);
+    }
+
+    // Second half kick with the rates at the new positions.
+    void kick(Particles<Scene>& p, double dt) {
+        for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
+            for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
+        });
+        finish_stage(p);
+    }
+
+    // The clamps the fields declare (density floor, bounds of an evolved h), h from the
+    // density, then the yield limit (strength scenes). Also applied by the driver to the
+    // initial state.
+    void finish_stage(Particles<Scene>& p) const {
+        apply_field_clamps(p);
+        if constexpr (Scene::damage) apply_damage_cap(p);  // damage.hpp eq. W5, then D
+        if constexpr (Scene::porosity) {  // porosity.hpp eq. P7, before the yield limit takes P
+            return_to_crush_curves(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos_, i); });
+        }
+        if (!p.options.evolve_h) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                p.h[i] = std::clamp(h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D), p.options.h_min,
+                                    p.options.h_max);
+            }
+        }
+        if constexpr (Scene::friction) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                double P, cs;
+                particle_pressure(p, *eos_, i, P, cs);
+                const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
+                const double u_melt = particle_strength(p, i, *eos_, strength_).u_melt;
+                limit_to_yield_surface(p.S[i], yield_strength(particle_friction(p, i, *eos_, friction_), P,
+                                                              p.u[i], u_melt, p.damage[i], rate));
+            }
+        } else if constexpr (Scene::multi_material) {
+            limit_stresses(p, strength_, *eos_);  // each material's Y0 and u_melt
+        } else if constexpr (Scene::strength) {
+            limit_stresses(p, strength_);
+        }
+    }
+
+private:
+    static void apply_field_clamps(Particles<Scene>& p) {
+        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
+            using T = typename std::decay_t<decltype(q)>::value_type;
+            if constexpr (sizeof...(rate) == 1 && std::is_same_v<T, double>) {
+                if (!s.evolved) return;
+                if (s.clamp_lo == -std::numeric_limits<double>::infinity() &&
+                    s.clamp_hi == std::numeric_limits<double>::infinity()) return;
+                for (double& value : q) value = std::clamp(value, s.clamp_lo, s.clamp_hi);
+            }
+        });
+    }
+
+    // f(q, rate, half) for every evolved field of this run, in the order of particles.hpp
+    // (v first).
+    template <class F>
+    void for_each_evolved(Particles<Scene>& p, F&& f) {
+        halves_.restart();
+        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
+            if constexpr (sizeof...(rate) == 1) {
+                if (!s.evolved) return;
+                using T = typename std::decay_t<decltype(q)>::value_type;
+                f(q, (rate, ...), halves_.template next<T>());
+            }
+        });
+        halves_.restart();
+    }
+
+    double h_factor_;
+    StrengthParameters strength_;
+    FrictionParameters friction_;
+    const typename Scene::Eos* eos_;
+    HalfSteps<D> halves_;
+};
+
+}  // namespace shatter
