@@ -150,7 +150,7 @@ space := $(empty) $(empty)
 filter_list = $(subst $(space),:,$(strip $(1)))
 
 # Two tiers. `make test`, the fast tier a student runs after each change: every test but
-# the long ones below (about a minute on two cores once built). `make check`, the whole
+# the long ones below (its time: the README, build and test times). `make check`, the whole
 # suite (what .ci/run calls): the fast tier and the long tests, the convergence studies,
 # the plate, the blast series, the rings, the cliff and the heaps.
 # TESTS='Tillotson*' runs a subset (a GoogleTest filter) of either.
