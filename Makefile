@@ -34,7 +34,6 @@ DEPFLAGS  = -MMD -MP -MF $@.d
 
 # every problems/NAME.cpp is a problem: `make NAME` builds, runs and plots it
 PROBLEMS := $(sort $(basename $(notdir $(wildcard problems/*.cpp))))
-HEADERS  := $(wildcard src/*.hpp)
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
 # the code that does not depend on a scene (parameters, files), compiled once into a
 # library that every problem and the tests link
