@@ -4,6 +4,8 @@
 #   make disruption      the asteroid disruption (case 4; CASES='1 2 3 4' for all four)
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
+#                        (its object, and the engine of the scenes header it includes:
+#                        problems/gas.scenes.hpp -> build/obj/engines/gas.o, built once)
 #   make test            the fast tier: unit, property and short problem tests (TESTS='Sod*': a subset)
 #   make check           the whole suite: the fast tier and the long tests (what CI runs)
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
@@ -78,7 +80,21 @@ build-debug/obj/%.o: %.cpp | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(DEPFLAGS) -c $< -o $@
 
-.PRECIOUS: build/obj/%.o build-debug/obj/%.o
+# The engine (src/engine.hpp) is compiled once per scenes header, problems/NAME.scenes.hpp,
+# into build/obj/engines/NAME.o, from src/engine/scenes.cpp; a problem links the engine of
+# the scenes header it includes (found by grep, so a copied problem finds its engine too).
+build/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -Iproblems -DSCENES='"$*.scenes.hpp"' $(DEPFLAGS) -c $< -o $@
+
+build-debug/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -Iproblems -DSCENES='"$*.scenes.hpp"' $(DEPFLAGS) -c $< -o $@
+
+scenes_of = $(shell grep -ho '^\#include "[a-z_0-9]*\.scenes\.hpp"' problems/$(1).cpp | cut -d'"' -f2)
+engines_of = $(patsubst %.scenes.hpp,$(2)/obj/engines/%.o,$(call scenes_of,$(1)))
+
+.PRECIOUS: build/obj/%.o build-debug/obj/%.o build/obj/engines/%.o build-debug/obj/engines/%.o
 
 # --- the library ----------------------------------------------------------------
 $(LIB): $(patsubst src/%.cpp,build/obj/src/%.o,$(LIB_SOURCES))
@@ -90,10 +106,11 @@ $(LIB_DEBUG): $(patsubst src/%.cpp,build-debug/obj/src/%.o,$(LIB_SOURCES))
 	ar rcs $@ $^
 
 # --- problems -----------------------------------------------------------------
-build/%: build/obj/problems/%.o $(LIB)
+.SECONDEXPANSION:
+build/%: build/obj/problems/%.o $$(call engines_of,$$*,build) $(LIB)
 	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS)
 
-build-debug/%: build-debug/obj/problems/%.o $(LIB_DEBUG)
+build-debug/%: build-debug/obj/problems/%.o $$(call engines_of,$$*,build-debug) $(LIB_DEBUG)
 	$(CXX) $(STD) $(DEBUG) $^ -o $@ $(LIBS)
 
 # make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png

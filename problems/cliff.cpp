@@ -48,6 +48,7 @@
 
 #include <gsl/gsl_rng.h>
 
+#include "cliff.scenes.hpp"
 #include "eos.hpp"
 #include "friction.hpp"
 #include "simulation.hpp"
@@ -90,13 +91,7 @@ Parameters cliff_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D (or 3-D slab) damaged solid with friction, under gravity ---------------
-template <int D>
-struct CliffScene : Scene<D, Murnaghan> {
-    static constexpr bool strength = true;
-    static constexpr bool friction = true;
-    static constexpr bool external_gravity = true;
-};
+// --- 2. scene: 2-D (or 3-D slab) damaged solid with friction, under gravity (cliff.scenes.hpp)
 
 // Lube et al. (2005) and Lajeunesse et al. (2005) runout laws, and the height law.
 double runout_lube(double a) { return a < 2.3 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0); }

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "collapse.scenes.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
 
@@ -42,13 +43,7 @@ Parameters collapse_parameters() {
     return par;
 }
 
-// --- 2. scenes: 3-D gas with self-gravity, by direct summation or a tree ------------------
-struct TreeScene : Scene<3, IdealGas> {
-    static constexpr GravityModel gravity = GravityModel::tree;
-};
-struct DirectScene : Scene<3, IdealGas> {
-    static constexpr GravityModel gravity = GravityModel::direct;
-};
+// --- 2. scenes: 3-D gas with self-gravity, by direct summation or a tree (collapse.scenes.hpp)
 
 template <class S>
 int collapse(const Parameters& par) {

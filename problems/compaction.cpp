@@ -30,6 +30,7 @@
 #include <cmath>
 #include <vector>
 
+#include "compaction.scenes.hpp"
 #include "compare.hpp"
 #include "eos.hpp"
 #include "hugoniot.hpp"
@@ -57,11 +58,7 @@ Parameters compaction_parameters() {
     return par;
 }
 
-// --- 2. scene: a 1-D porous fluid, P-alpha over Tillotson (pores=off: the matrix alone)
-struct CompactionScene : Scene<1, Porous<Tillotson>> {
-    static constexpr bool porosity = true;
-};
-using MatrixScene = Scene<1, Tillotson>;
+// --- 2. scene: a 1-D porous fluid, P-alpha over Tillotson (pores=off: the matrix alone) (compaction.scenes.hpp)
 
 // pores=off: the plates of solid matrix at rho_s0, the same N, speed and end time, for the
 // cost of a step without porosity (make bench).

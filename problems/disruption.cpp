@@ -52,6 +52,7 @@
 #include <string>
 #include <vector>
 
+#include "disruption.scenes.hpp"
 #include "eos.hpp"
 #include "fragments.hpp"
 #include "porosity.hpp"
@@ -99,24 +100,7 @@ Parameters disruption_parameters() {
     return par;
 }
 
-// --- 2. scenes: 3-D, tree self-gravity, the physics of each case ------------------------
-struct HydroTarget : Scene<3, NoTension<Tillotson>> {
-    static constexpr GravityModel gravity = GravityModel::tree;
-};
-struct FrictionTarget : Scene<3, Tillotson> {
-    static constexpr bool strength = true;
-    static constexpr bool friction = true;
-    static constexpr GravityModel gravity = GravityModel::tree;
-};
-struct CrushingTarget : Scene<3, Porous<Tillotson>> {
-    static constexpr bool strength = true;
-    static constexpr bool friction = true;
-    static constexpr bool porosity = true;
-    static constexpr GravityModel gravity = GravityModel::tree;
-};
-struct CohesiveTarget : CrushingTarget {
-    static constexpr bool damage = true;
-};
+// --- 2. scenes: 3-D, tree self-gravity, the physics of each case (disruption.scenes.hpp)
 
 int case_number(const std::string& name) {
     for (int k = 0; k < 4; ++k) {

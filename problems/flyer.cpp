@@ -32,6 +32,7 @@
 
 #include "compare.hpp"
 #include "eos.hpp"
+#include "flyer.scenes.hpp"
 #include "hugoniot.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
@@ -61,13 +62,7 @@ Parameters flyer_parameters() {
     return par;
 }
 
-// --- 2. scenes: a 1-D solid with strength (or with pressure-dependent strength), Tillotson
-struct FlyerScene : Scene<1, Tillotson> {
-    static constexpr bool strength = true;
-};
-struct FlyerFrictionScene : FlyerScene {
-    static constexpr bool friction = true;
-};
+// --- 2. scenes: a 1-D solid with strength (or with pressure-dependent strength), Tillotson (flyer.scenes.hpp)
 
 // The reference's pressure-dependent strength (Collins et al. 2004; Jutzi 2015 eqs. as in
 // friction.hpp F1-F3, compression only), written out independently of friction.hpp.

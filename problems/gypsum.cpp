@@ -48,6 +48,7 @@
 
 #include "eos.hpp"
 #include "fragments.hpp"
+#include "gypsum.scenes.hpp"
 #include "porosity.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
@@ -89,16 +90,7 @@ Parameters gypsum_parameters() {
     return par;
 }
 
-// --- 2. scenes: 3-D porous solid with damage and Collins strength + friction (or von Mises)
-struct GypsumVonMisesScene : Scene<3, Materials<Porous<Tillotson>>> {
-    static constexpr bool strength = true;
-    static constexpr bool damage = true;
-    static constexpr bool multi_material = true;  // 0: the target, 1: the projectile
-    static constexpr bool porosity = true;
-};
-struct GypsumScene : GypsumVonMisesScene {
-    static constexpr bool friction = true;
-};
+// --- 2. scenes: 3-D porous solid with damage and Collins strength + friction (or von Mises) (gypsum.scenes.hpp)
 
 template <class S>
 int gypsum(const Parameters& par) {

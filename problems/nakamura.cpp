@@ -42,6 +42,7 @@
 
 #include "eos.hpp"
 #include "fragments.hpp"
+#include "nakamura.scenes.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
 
@@ -72,14 +73,7 @@ Parameters nakamura_parameters() {
     return par;
 }
 
-// --- 2. scene: 3-D solid with strength and damage, Tillotson (fracture=off: no damage) ---
-struct IntactScene : Scene<3, Materials<Tillotson>> {
-    static constexpr bool strength = true;
-    static constexpr bool multi_material = true;  // 0: the target, 1: the projectile
-};
-struct NakamuraScene : IntactScene {
-    static constexpr bool damage = true;
-};
+// --- 2. scene: 3-D solid with strength and damage, Tillotson (fracture=off: no damage) (nakamura.scenes.hpp)
 
 template <class S>
 int nakamura(const Parameters& par) {

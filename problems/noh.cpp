@@ -21,9 +21,8 @@
 //           measured region (the front must be in it, a few particles out).
 // Output:   output/noh/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
 #include "compare.hpp"
-#include "eos.hpp"
+#include "gas.scenes.hpp"
 #include "setup.hpp"
-#include "simulation.hpp"
 
 using namespace shatter;
 
@@ -37,9 +36,9 @@ Parameters noh_parameters() {
     return par;
 }
 
-// --- 2. scene: hydrodynamics only, ideal gas -------------------------------------------
+// --- 2. scene: hydrodynamics only, ideal gas (gas.scenes.hpp) ---------------------------
 template <int D>
-using NohScene = Scene<D, IdealGas>;
+using NohScene = GasScene<D>;
 
 template <int D>
 int noh(const Parameters& par) {

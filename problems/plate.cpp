@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "eos.hpp"
+#include "plate.scenes.hpp"
 #include "simulation.hpp"
 #include "strength.hpp"
 
@@ -55,10 +56,7 @@ Parameters plate_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS ---------------------
-struct PlateScene : Scene<2, Murnaghan> {
-    static constexpr bool strength = true;
-};
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (plate.scenes.hpp)
 
 // First bending mode of a clamped-free beam, normalised to 1 at the tip (x = L).
 double mode_shape(double x, double L) {

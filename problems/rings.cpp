@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "eos.hpp"
+#include "rings.scenes.hpp"
 #include "simulation.hpp"
 #include "strength.hpp"
 
@@ -51,10 +52,7 @@ Parameters rings_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS ---------------------
-struct RingsScene : Scene<2, Murnaghan> {
-    static constexpr bool strength = true;
-};
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (rings.scenes.hpp)
 
 // One ring on concentric circles of spacing dx, centred at c: positions and masses.
 struct Ring {

@@ -42,10 +42,9 @@
 #include <vector>
 
 #include "compare.hpp"
-#include "eos.hpp"
+#include "gas.scenes.hpp"
 #include "sedov.hpp"
 #include "setup.hpp"
-#include "simulation.hpp"
 
 using namespace shatter;
 
@@ -69,9 +68,9 @@ Parameters sedov_parameters() {
     return par;
 }
 
-// --- 2. scene: hydrodynamics only, ideal gas -------------------------------------------
+// --- 2. scene: hydrodynamics only, ideal gas (gas.scenes.hpp) ---------------------------
 template <int D>
-using SedovScene = Scene<D, IdealGas>;
+using SedovScene = GasScene<D>;
 
 template <int D>
 int sedov(const Parameters& par) {

@@ -27,9 +27,8 @@
 #include <vector>
 #include <string>
 
-#include "eos.hpp"
+#include "gas.scenes.hpp"
 #include "riemann.hpp"
-#include "simulation.hpp"
 
 using namespace shatter;
 
@@ -68,9 +67,9 @@ Parameters sod_parameters() {
     return par;
 }
 
-// --- 2. scene: hydrodynamics only, ideal gas ------------------------------------------
+// --- 2. scene: hydrodynamics only, ideal gas (gas.scenes.hpp) ---------------------------
 template <int D>
-using SodScene = Scene<D, IdealGas>;
+using SodScene = GasScene<D>;
 
 // The tube's two lattices: N layers of spacing dx_L on the left, N/s of spacing s dx_L on
 // the right, each layer `across` particles (nt^(D-1)) wide.

@@ -43,6 +43,7 @@
 #include "fragments.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
+#include "tension.scenes.hpp"
 
 using namespace shatter;
 
@@ -67,11 +68,7 @@ Parameters tension_parameters() {
     return par;
 }
 
-// --- 2. scene: a 1-D solid with strength and damage, Tillotson -------------------------
-struct TensionScene : Scene<1, Tillotson> {
-    static constexpr bool strength = true;
-    static constexpr bool damage = true;
-};
+// --- 2. scene: a 1-D solid with strength and damage, Tillotson (tension.scenes.hpp)
 
 struct Pull {
     double rate = 0.0, area = 0.0, volume = 0.0;

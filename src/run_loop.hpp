@@ -21,12 +21,9 @@
 #include "run_checks.hpp"
 #include "run_options.hpp"
 #include "run_output.hpp"
+#include "simulation.hpp"
 
 namespace shatter {
-
-// Called after every step with (t, particles): for a problem's time series (a plate's tip).
-template <class Scene>
-using StepObserver = std::function<void(double, const Particles<Scene>&)>;
 
 // Stage: the state the steps start from. A restart takes it whole from the snapshot's
 // state file (restart.hpp), the rates of the step that ended there included; a new run

@@ -1,11 +1,13 @@
-// simulation.hpp -- the driver: evolves a scene's particles from t = 0 to t_end and
-// writes what the run produced.
+// simulation.hpp -- what a problem calls: run() evolves a scene's particles from t = 0 to
+// t_end and writes what the run produced.
 //
 // A problem file (problems/*.cpp) declares its parameters (add_run_parameters adds the
 // common ones, run_options.hpp), builds particles and a box, calls run(), compares the final
-// state with its reference and calls print_result(). The driver is compiled once per scene;
-// only the pair loops are compiled per kernel (rates.hpp), so that they inline it. It names
-// no physics: each module brings its parameters, rates and checks, and the stages live in
+// state with its reference and calls print_result(). This header only declares the engine
+// (evolve); engine.hpp defines it, and it is compiled once per scene list
+// (problems/NAME.scenes.hpp, see engine.hpp), not in every problem file. Within it only
+// the pair loops are compiled per kernel (rates.hpp), so that they inline it. The driver
+// names no physics: each module brings its parameters, rates and checks, and the stages live in
 //   run_options.hpp   the common parameters, the run's limits, the progress and result lines
 //   run_checks.hpp    what is refused before anything is written
 //   rates.hpp         one evaluation of every rate
@@ -15,81 +17,39 @@
 // the memory, the number of steps and snapshots) comes before the first file is written.
 // Output files: params.txt (resolved parameters with units), snap_NNNN.dat (t = 0, every
 // dt_out, t_end; with vtk=true also snap_NNNN.vtk) and snap_NNNN.state (the whole state,
+// from which restart=output/NAME/snap_NNNN.dat continues; restart.hpp).
 #pragma once
+
+#include <functional>
 
 #include "errors.hpp"
 #include "parameters.hpp"
 #include "particles.hpp"
-#include "rates.hpp"
 #include "run_checks.hpp"
-#include "run_loop.hpp"
 #include "run_options.hpp"
-#include "run_output.hpp"
 #include "scene.hpp"
 
 namespace shatter {
 
+// Called after every step with (t, particles): for a problem's time series (a plate's tip).
+template <class Scene>
+using StepObserver = std::function<void(double, const Particles<Scene>&)>;
+
+// The scenes a problem runs (problems/NAME.scenes.hpp: `using Scenes = SceneList<A, B>;`):
+// the engine is compiled for each of them once (engine.hpp, CompiledEngine).
+template <class... S>
+struct SceneList {};
+
+// Evolves the particles from t = 0 (or the restart's snapshot) to t_end and writes the
+// output, without run()'s checks: defined in engine.hpp.
 template <class Scene>
 RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
-    const double cpu_start = cpu_seconds_now();
-    p.configure(run_field_options(p, box, opt));
-    Leapfrog<Scene> integrator(opt.h_factor, opt.strength, opt.friction, &eos);
-    RateEvaluation<Scene> rates(box, eos, opt);
-    RunStats stats;
-    stats.N = p.size();
-    stats.bytes_per_particle = p.bytes_per_particle();
-    const bool restarting = !opt.restart.empty();
-    const RunState resumed = starting_state(p, integrator, rates, opt, par);
-    // Every check on the input is above this line: only now is anything written.
-    RunOutput<Scene> output(opt, par, restarting ? &resumed : nullptr);
-    RunLoop<Scene> loop(p, box, opt, integrator, rates, output, resumed, observe);
-    if (restarting) {
-        stats.initial = resumed.initial;
-    } else {
-        stats.initial = output.record_initial(p);
-        output.snapshot(p, 0.0, loop.clock_at(0.0));
-    }
-    loop.run();
-    const double step_cpu = loop.step_cpu() + rates.cpu;
-    stats.steps = loop.steps();
-    stats.updates = loop.updates();  // this run's, after a restart
-    stats.cpu_seconds = cpu_seconds_now() - cpu_start;
-    stats.step_cpu_seconds = step_cpu;
-    stats.gravity_cpu_seconds = rates.gravity_cpu;
-    stats.neighbour_cpu_seconds = rates.neighbour_cpu;
-    stats.updates_per_second = step_cpu > 0.0 ? stats.updates / step_cpu : 0.0;
-    stats.final = conserved_quantities(p, loop.t(), output.gravity());
-    stats.pairs_per_particle = rates.pair_sum / rates.particle_evaluations;
-    return stats;
-}
+                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe);
 
-// Evolves the scene with the kernel named in the options (params.txt is written once the
-// input has passed every check).
+// Checks the input, then evolves the scene with the kernel named in the options (params.txt
+// is written once the input has passed every check): defined in engine.hpp.
 template <class Scene>
 RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-             const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe = {}) {
-    check_scene<Scene>();
-    check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
-    check_initial_state(p);
-    if constexpr (Scene::damage) check_flaws(p, opt.damage);
-    if constexpr (Scene::multi_material) check_materials(p, eos);
-    if constexpr (Scene::porosity) check_distention(p, eos);
-    check_snapshot_count(opt);
-    if (opt.individual_steps && Scene::gravity != GravityModel::none) {
-        throw InputError("timestep=individual is not built for self-gravity: the tree would be walked for every "
-                         "particle on every substep, which costs more than the global step saves; use "
-                         "timestep=global");
-    }
-    if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
-        throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
-                         "standard");
-    }
-    if (Scene::strength && opt.strength.artificial_stress.on() &&
-        !(opt.strength.artificial_stress.spacing > 0.0)) {
-        throw InputError("artificial stress needs the initial particle spacing (> 0)");
-    }
-    return evolve<Scene>(p, box, eos, opt, par, observe);
-}
+             const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe = {});
 
 }  // namespace shatter

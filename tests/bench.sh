@@ -223,7 +223,7 @@ EOS
     t3=$(date +%s.%N)
     {
         echo "# build (clean clone of $(git rev-parse --short HEAD), make -j2): object cpu_s peak_MB"
-        sort -k2 -n "$work/compile.log" | awk '{sub(".*/", "", $1); printf "%-22s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
+        sort -k2 -n "$work/compile.log" | awk '{sub(".*/obj/", "", $1); printf "%-28s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
             END {printf "# all compiler calls: %.0f s CPU, peak %.0f MB\n", s, m / 1024}'
         awk -v a=$t0 -v b=$t1 -v c=$t2 -v d=$t3 'BEGIN {printf "# wall: clean build %.0f s, make test %.0f s, make check %.0f s (built)\n", b - a, c - b, d - c}'
         grep -h '^tests: ' "$work/test.log" "$work/check.log" | sed 's/^/# /'

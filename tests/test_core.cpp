@@ -15,7 +15,7 @@
 #include "kernels.hpp"
 #include "compare.hpp"
 #include "setup.hpp"
-#include "simulation.hpp"
+#include "engine.hpp"  // the engine instantiated here, for the tests' own scenes
 #include "test_clouds.hpp"
 
 using namespace shatter;

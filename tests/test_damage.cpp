@@ -17,7 +17,7 @@
 #include "hydro.hpp"
 #include "integrator.hpp"
 #include "setup.hpp"
-#include "simulation.hpp"
+#include "engine.hpp"  // the engine instantiated here, for the tests' own scenes
 #include "test_drift.hpp"
 #include "test_support.hpp"
 

@@ -11,7 +11,7 @@
 #include "integrator.hpp"
 #include "porosity.hpp"
 #include "setup.hpp"
-#include "simulation.hpp"
+#include "engine.hpp"  // the engine instantiated here, for the tests' own scenes
 #include "test_drift.hpp"
 #include "test_support.hpp"
 

@@ -1,0 +1,99 @@
+// engine.hpp -- the engine itself: evolve(), the steps from t = 0 to t_end, with every
+// stage it runs (the definitions behind simulation.hpp's declaration).
+//
+// A problem file includes simulation.hpp, which only declares evolve(), and lists its
+// scenes in problems/NAME.scenes.hpp; the Makefile compiles the engine for those scenes
+// once, from src/engine/scenes.cpp, into build/obj/engines/NAME.o, which every problem
+// including that header links. So an edit of a problem file recompiles the problem, not the
+// engine, and an edit of a module recompiles the engines, not the problems' set-up.
+// A test (or a problem without a scenes header) includes this file instead, and the compiler
+// instantiates the engine for its scenes in place.
+//   rates.hpp         one evaluation of every rate
+//   run_output.hpp    params.txt, the snapshots, conserved.dat
+//   run_loop.hpp      the starting state and the steps to t_end
+#pragma once
+
+#include <tuple>
+
+#include "rates.hpp"
+#include "run_loop.hpp"
+#include "run_output.hpp"
+#include "simulation.hpp"
+
+namespace shatter {
+
+template <class Scene>
+RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
+                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
+    const double cpu_start = cpu_seconds_now();
+    p.configure(run_field_options(p, box, opt));
+    Leapfrog<Scene> integrator(opt.h_factor, opt.strength, opt.friction, &eos);
+    RateEvaluation<Scene> rates(box, eos, opt);
+    RunStats stats;
+    stats.N = p.size();
+    stats.bytes_per_particle = p.bytes_per_particle();
+    const bool restarting = !opt.restart.empty();
+    const RunState resumed = starting_state(p, integrator, rates, opt, par);
+    // Every check on the input is above this line: only now is anything written.
+    RunOutput<Scene> output(opt, par, restarting ? &resumed : nullptr);
+    RunLoop<Scene> loop(p, box, opt, integrator, rates, output, resumed, observe);
+    if (restarting) {
+        stats.initial = resumed.initial;
+    } else {
+        stats.initial = output.record_initial(p);
+        output.snapshot(p, 0.0, loop.clock_at(0.0));
+    }
+    loop.run();
+    const double step_cpu = loop.step_cpu() + rates.cpu;
+    stats.steps = loop.steps();
+    stats.updates = loop.updates();  // this run's, after a restart
+    stats.cpu_seconds = cpu_seconds_now() - cpu_start;
+    stats.step_cpu_seconds = step_cpu;
+    stats.gravity_cpu_seconds = rates.gravity_cpu;
+    stats.neighbour_cpu_seconds = rates.neighbour_cpu;
+    stats.updates_per_second = step_cpu > 0.0 ? stats.updates / step_cpu : 0.0;
+    stats.final = conserved_quantities(p, loop.t(), output.gravity());
+    stats.pairs_per_particle = rates.pair_sum / rates.particle_evaluations;
+    return stats;
+}
+
+// Evolves the scene with the kernel named in the options (params.txt is written once the
+// input has passed every check).
+template <class Scene>
+RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
+             const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
+    check_scene<Scene>();
+    check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
+    check_initial_state(p);
+    if constexpr (Scene::damage) check_flaws(p, opt.damage);
+    if constexpr (Scene::multi_material) check_materials(p, eos);
+    if constexpr (Scene::porosity) check_distention(p, eos);
+    check_snapshot_count(opt);
+    if (opt.individual_steps && Scene::gravity != GravityModel::none) {
+        throw InputError("timestep=individual is not built for self-gravity: the tree would be walked for every "
+                         "particle on every substep, which costs more than the global step saves; use "
+                         "timestep=global");
+    }
+    if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
+        throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
+                         "standard");
+    }
+    if (Scene::strength && opt.strength.artificial_stress.on() &&
+        !(opt.strength.artificial_stress.spacing > 0.0)) {
+        throw InputError("artificial stress needs the initial particle spacing (> 0)");
+    }
+    return evolve<Scene>(p, box, eos, opt, par, observe);
+}
+
+// The engine compiled for every scene of a list (src/engine/scenes.cpp): its explicit
+// instantiation, `template struct CompiledEngine<Scenes>;`, emits run() and evolve() for each
+// scene.
+template <class List>
+struct CompiledEngine;
+
+template <class... S>
+struct CompiledEngine<SceneList<S...>> {
+    static constexpr std::tuple<decltype(&run<S>)...> entry_points{&run<S>...};
+};
+
+}  // namespace shatter
