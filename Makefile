@@ -68,28 +68,45 @@ build/.deps-ok: Makefile
 
 deps: build/.deps-ok
 
+# --- the precompiled library headers ----------------------------------------------
+# src/external.hpp lists the headers of Eigen, the standard library and GSL that nearly
+# every object includes; they are compiled once per build directory (the same flags as
+# the objects) and given to every compile with -include: about 3 s and 90 MB less per
+# object. Without it (or with a stale one, -Winvalid-pch says so) the code is the same.
+PCH       := build/pch/external.hpp
+PCH_DEBUG := build-debug/pch/external.hpp
+$(PCH).gch: src/external.hpp | build/.deps-ok
+	@mkdir -p $(@D)
+	cp $< $(PCH)
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -x c++-header $(PCH) -o $@
+
+$(PCH_DEBUG).gch: src/external.hpp | build/.deps-ok
+	@mkdir -p $(@D)
+	cp $< $(PCH_DEBUG)
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(PCH_DEBUG) -o $@
+
 # --- objects: one per source file, in build/obj/ (optimised) or build-debug/obj/ ---------
 # build/obj/src/io.o from src/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
 # (The packages are an order-only prerequisite: they must be there before the first
 # compile, but an edit of this Makefile does not rebuild every object.)
-build/obj/%.o: %.cpp | build/.deps-ok
+build/obj/%.o: %.cpp $(PCH).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(DEPFLAGS) -c $< -o $@
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(OPT) $(INCLUDE) -include $(PCH) $(DEPFLAGS) -c $< -o $@
 
-build-debug/obj/%.o: %.cpp | build/.deps-ok
+build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(DEPFLAGS) -c $< -o $@
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(DEPFLAGS) -c $< -o $@
 
 # The engine (src/engine.hpp) is compiled once per scenes header, problems/NAME.scenes.hpp,
 # into build/obj/engines/NAME.o, from src/engine/scenes.cpp; a problem links the engine of
 # the scenes header it includes (found by grep, so a copied problem finds its engine too).
-build/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp | build/.deps-ok
+build/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -Iproblems -DSCENES='"$*.scenes.hpp"' $(DEPFLAGS) -c $< -o $@
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(OPT) $(INCLUDE) -include $(PCH) -Iproblems -DSCENES='"$*.scenes.hpp"' $(DEPFLAGS) -c $< -o $@
 
-build-debug/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp | build/.deps-ok
+build-debug/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -Iproblems -DSCENES='"$*.scenes.hpp"' $(DEPFLAGS) -c $< -o $@
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) -Iproblems -DSCENES='"$*.scenes.hpp"' $(DEPFLAGS) -c $< -o $@
 
 scenes_of = $(shell grep -ho '^\#include "[a-z_0-9]*\.scenes\.hpp"' problems/$(1).cpp | cut -d'"' -f2)
 engines_of = $(patsubst %.scenes.hpp,$(2)/obj/engines/%.o,$(call scenes_of,$(1)))

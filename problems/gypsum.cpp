@@ -92,6 +92,29 @@ Parameters gypsum_parameters() {
 
 // --- 2. scenes: 3-D porous solid with damage and Collins strength + friction (or von Mises) (gypsum.scenes.hpp)
 
+// The target's antipodal cap (its mass and x momentum), and its damaged (D = 1) and crushed
+// (beyond the elastic branch, alpha < alpha_e) mass. Particles are reordered during the
+// run: the cap is found by id (ids 0 .. N-1 were the initial slots).
+struct TargetBudget {
+    double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0;
+};
+
+template <class S>
+TargetBudget target_budget(const Particles<S>& p, const std::vector<std::size_t>& antipode, std::size_t n_target,
+                           double alpha_e) {
+    TargetBudget b;
+    std::vector<char> in_cap(p.size(), 0);
+    for (std::size_t i : antipode) in_cap[i] = 1;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto id = static_cast<std::size_t>(p.id[i]);
+        if (id >= n_target) continue;
+        if (in_cap[id]) b.cap_mass += p.m[i], b.cap_momentum += p.m[i] * p.v[i][0];
+        if (p.damage[i] >= 1.0) b.damaged += p.m[i];
+        if (p.distention[i] < alpha_e) b.crushed += p.m[i];
+    }
+    return b;
+}
+
 template <class S>
 int gypsum(const Parameters& par) {
     const GypsumShot& shot = gypsum_shots[par.text("run") == "2" ? 1 : 0];
@@ -152,22 +175,13 @@ int gypsum(const Parameters& par) {
                              show(par.real("bond")) + " dx, particles with D < 1); experiment m_l/M_t = " +
                              show(shot.largest));
     history.write(opt.out + "/largest.dat");
-    double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0;
-    // particles are reordered during the run: find the cap by id
-    std::vector<char> in_cap(p.size(), 0);
-    for (std::size_t i : antipode) in_cap[i] = 1;  // ids 0 .. N-1 were the initial slots
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const auto id = static_cast<std::size_t>(p.id[i]);
-        if (id < n_target && in_cap[id]) cap_mass += p.m[i], cap_momentum += p.m[i] * p.v[i][0];
-        if (id < n_target && p.damage[i] >= 1.0) damaged += p.m[i];
-        if (id < n_target && p.distention[i] < alpha_e) crushed += p.m[i];  // beyond the elastic branch
-    }
-    const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = cap_momentum / cap_mass;
+    const TargetBudget b = target_budget(p, antipode, n_target, alpha_e);
+    const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = b.cap_momentum / b.cap_mass;
     std::vector<std::pair<std::string, double>> results = {
         {"largest_fraction", largest}, {"largest_experiment", shot.largest}, {"largest_err", largest - shot.largest},
         {"v_antipode", v_antipode}, {"v_antipode_err", v_antipode / shot.v_antipode - 1.0},
-        {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", damaged / M_t},
-        {"crushed_fraction", crushed / M_t},
+        {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", b.damaged / M_t},
+        {"crushed_fraction", b.crushed / M_t},
         {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
     if (history.has_half_time()) results.push_back({"largest_fraction_half_time", history.largest_at_half_time()});
     print_result(opt, stats, results,

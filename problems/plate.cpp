@@ -19,7 +19,7 @@
 //           L, and t_end under 1.3 theoretical periods (two zero crossings are needed).
 // Output:   output/plate/{params.txt, snap_*.dat, conserved.dat, tip.dat}, `result: ...
 //           period= period_exact= period_err= ...`.
-// Numerics: corrected gradient (hydro.hpp eq. H12) and central artificial stress
+// Numerics: corrected gradient (gradients.hpp eq. H12) and central artificial stress
 //           (strength.hpp eq. S10, epsilon = 0.3) by default.
 // Correct:  the period a few to tens of per cent long, falling at about first order in dx
 //           (Richardson extrapolation lands on thin-plate theory); energy conserved to ~1e-6.

@@ -65,22 +65,12 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     check_scene<Scene>();
     check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
     check_initial_state(p);
-    if constexpr (Scene::damage) check_flaws(p, opt.damage);
-    if constexpr (Scene::multi_material) check_materials(p, eos);
-    if constexpr (Scene::porosity) check_distention(p, eos);
+    check_physics_input(p, eos, opt);  // each module's checks (physics.hpp)
     check_snapshot_count(opt);
     if (opt.individual_steps && Scene::gravity != GravityModel::none) {
         throw InputError("timestep=individual is not built for self-gravity: the tree would be walked for every "
                          "particle on every substep, which costs more than the global step saves; use "
                          "timestep=global");
-    }
-    if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
-        throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
-                         "standard");
-    }
-    if (Scene::strength && opt.strength.artificial_stress.on() &&
-        !(opt.strength.artificial_stress.spacing > 0.0)) {
-        throw InputError("artificial stress needs the initial particle spacing (> 0)");
     }
     return evolve<Scene>(p, box, eos, opt, par, observe);
 }

@@ -7,30 +7,8 @@
 //   continuity   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij                  (H1)
 //   momentum     dv_i/dt   = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij  (H2)
 //   energy       du_i/dt   =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) (v_i - v_j) . grad_i W_ij  (H3)
-//   viscosity    Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar   if v_ij . r_ij < 0,
-//                mu_ij = hbar v_ij . r_ij / (r_ij^2 + eta^2 hbar^2),  eta^2 = 0.01    (H4)
-//   Balsara      Pi_ij *= (f_i + f_j)/2, f = |div v| / (|div v| + |curl v| + 1e-4 c/h)  (H5)
-//   gradient     grad_i W_ij -> (c_i + c_j)/2 grad_i W_ij, optional ("normalised"), with
-//                c_i = D / sum_j (m_j/rho_j) r_ij |dW_ij/dr| if in [2/3, 3/2], else 1  (H6)
-//                On any regular arrangement sum_j V_j (x_j - x_i) (x) grad_i W_ij is c_i^-1 I,
-//                not I: the plain SPH divergence of a linear field is off by a factor that
-//                depends on h/dx and does NOT fall with resolution (cubic spline, 1-D:
-//                +2.2% at h = 1.2 dx, -1.2% at 1.5 dx). The continuity equation integrates
-//                that bias (rho ~ rho_true^(1+eps)): in the Sod rarefaction the star density
-//                ends 3% low at every N. The scalar c_i (the isotropic form of the CSPM
-//                normalisation, Chen, Beraun & Carney 1999) removes it; symmetrised, every
-//                pair term stays antisymmetric and along r_ij, so momentum, angular momentum
-//                and energy are still conserved to round-off. The sum is gathered in the
-//                same pair loop and used at the next evaluation (c changes on the flow time,
-//                not the step; any symmetric c keeps the conservation exact), so it costs
-//                no extra pass. At t = 0 the driver makes one warm-up evaluation (with c = 1)
-//                to gather it.
-//   conductivity du_i/dt += sum_j (m_j/rhobar) alpha_u v_u (u_i - u_j) dW_ij/dr,
-//                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (H7)
-//                A pairwise-antisymmetric diffusion of u that acts only where the pressure
-//                jumps: it removes the spurious pressure jump ("surface tension") that a
-//                contact discontinuity otherwise keeps, which with the continuity equation
-//                (density never smoothed) biases the whole Sod star state by ~3%.
+//   viscosity    Pi_ij of (H4), its Balsara factor (H5) and the conductivity (H7): viscosity.hpp
+//   gradient     grad_i W_ij, normalised (H6) or corrected (H12): gradients.hpp
 //   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (H8)
 // Self-gravity scenes with kernel softening: the softening's h-terms (softening.hpp G7),
 //   dv_i/dt += -sum_j m_j (gamma_i + gamma_j) grad_i W_ij, added in the same pair loop
@@ -44,25 +22,6 @@
 //   artificial stress (optional; strength.hpp eqs. S7-S9) in the same loop
 // (H10) uses m_j/rho_i (the continuity form), which makes (H9) and (H11) conserve total
 // energy exactly, as (H2) and (H3) do.
-// Linear gradient correction (optional, strength scenes; Randles & Libersky 1996, Bonet &
-// Lok 1999), gradient = corrected:
-//   K_i = sum_j (m_j/rho_i) grad_i W_ij (x) (x_j - x_i),   L_i = K_i^-1                   (H12)
-//   and every i-side grad_i W_ij above becomes L_i grad_i W_ij (the j-side one L_j grad_i W_ij;
-//   the viscosity keeps the plain one). Then (H10) is exact for a linear velocity field
-//   also at a free surface, where the plain sum misses up to half of the neighbours and
-//   so up to half of the strain rate: for a bending plate, whose surface fibres carry the
-//   stiffness, that is a soft plate. Momentum stays antisymmetric pair by pair, energy is
-//   conserved as before, and angular momentum is now conserved to round-off too: the
-//   torque of i's stress is eps : (sigma_i L_i K_i) = eps : sigma_i = 0 (sigma symmetric),
-//   which the plain non-central stress force does not satisfy. K is symmetric positive
-//   semi-definite; where it is ill-conditioned (smallest eigenvalue below 0.1 or a
-//   condition number above 20: a particle with very few, one-sided neighbours) L = I, the
-//   plain gradient, for that particle. K is summed in a pass of its own before the rates
-//   (not a step late, as c_i is: the torque identity needs the K of the same positions).
-// Signal speed of a solid: the longitudinal one, c_L^2 = c_EOS^2 + 4 G / (3 rho_i)
-// (c_signal), for the Courant step; the viscosity (H4) takes c_L or the bulk c_EOS
-// (ViscositySpeed; Benz & Asphaug 1994 use the bulk speed there; lecture note 04 sec. 4.3
-// has the measured difference). cs stays the EOS's speed.
 // Friction and damage scenes: the pressure of a damaged particle in tension is (1 - D) P
 // (friction.hpp); particle_pressure() is the one place any module takes P from. Porosity
 // scenes: P = P_s(alpha rho, u)/alpha and the shear modulus G/alpha (porosity.hpp). The shear
@@ -82,29 +41,13 @@
 #include <vector>
 
 #include "friction.hpp"
+#include "gradients.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
 #include "strength.hpp"
+#include "viscosity.hpp"
 
 namespace shatter {
-
-// Which kernel gradient the sums use: the plain SPH one, eq. (H6), or eq. (H12).
-enum class GradientForm { standard, normalised, corrected };
-
-// Which sound speed the artificial viscosity (H4) uses in a solid. A gas has only cs.
-//   bulk          c_EOS, as Benz & Asphaug 1994 (sec. 2.1)
-//   longitudinal  c_L = sqrt(c_EOS^2 + 4G/(3 rho)), the fastest wave
-// The Courant step uses c_L in both cases.
-enum class ViscositySpeed { bulk, longitudinal };
-
-struct ViscosityOptions {
-    double alpha = 1.0;     // linear (bulk) coefficient [1]
-    double beta = 2.0;      // quadratic (von Neumann-Richtmyer) coefficient [1]
-    double eta2 = 0.01;     // eta^2, keeps mu finite at small r [1]
-    bool balsara = false;   // Balsara (1995) shear limiter
-    double alpha_u = 0.0;   // artificial conductivity (Price 2008) [1]; 0 = off
-    ViscositySpeed speed = ViscositySpeed::longitudinal;  // solids only
-};
 
 struct HydroOptions {
     ViscosityOptions viscosity;
@@ -131,144 +74,6 @@ void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos
     if constexpr (Scene::porosity) e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
     else e.evaluate(p.rho[i], p.u[i], P, cs);
     if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);
-}
-
-// The longitudinal wave speed of a solid: c_L^2 = c^2 + 4 G / (3 rho).
-inline double longitudinal_speed(double cs, double G, double rho) {
-    return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));
-}
-
-// --- pair geometry -------------------------------------------------------------------
-
-// What every pair sum needs of the pair (i, j): the separation, the mean smoothing length
-// and the kernel gradient grad_i W_ij = dW/dr (x_i - x_j)/r. Zero-distance pairs exert no
-// kernel force (valid() is false).
-template <int D>
-struct PairGeometry {
-    Vec<D> dx;          // x_i - x_j (minimum image)
-    double r2, r, inv_r;
-    double hbar;        // (h_i + h_j)/2
-    double dW;          // dW/dr at (r, hbar)
-    bool valid() const { return r2 > 0.0; }
-    Vec<D> gradient(double scale = 1.0) const { return (scale * dW * inv_r) * dx; }
-};
-
-template <class Kernel, int D>
-PairGeometry<D> pair_geometry(const Vec<D>& x_i, const Vec<D>& x_j, double h_i, double h_j,
-                              const Box<D>& box) {
-    PairGeometry<D> g;
-    g.dx = box.separation(x_i, x_j);
-    g.r2 = g.dx.squaredNorm();
-    if (g.r2 == 0.0) return g;
-    g.r = std::sqrt(g.r2);
-    g.inv_r = 1.0 / g.r;
-    g.hbar = 0.5 * (h_i + h_j);
-    g.dW = Kernel::dW_dr_inverse_h(g.r, 1.0 / g.hbar);
-    return g;
-}
-
-// --- the linear gradient correction (H12) ------------------------------------------------
-
-// L = K^-1, or the identity (the plain gradient) where K is ill-conditioned.
-template <int D>
-Mat<D> gradient_correction(const Mat<D>& K) {
-    if constexpr (D == 1) {
-        return Mat<D>::Constant(K(0, 0) >= 0.1 ? 1.0 / K(0, 0) : 1.0);
-    } else {
-        Eigen::SelfAdjointEigenSolver<Mat<D>> eigen;
-        eigen.computeDirect(K, Eigen::EigenvaluesOnly);
-        const double lo = eigen.eigenvalues()[0], hi = eigen.eigenvalues()[D - 1];
-        if (!(lo >= 0.1 && hi <= 20.0 * lo)) return Mat<D>::Identity();
-        return K.inverse();
-    }
-}
-
-// K_i = sum_j (m_j/rho_i) grad_i W_ij (x) (x_j - x_i) and L_i = K_i^-1 for every particle,
-// in a pass over the pairs of its own.
-template <class Scene, class Kernel>
-std::vector<Mat<Scene::dim>> gradient_corrections(const Particles<Scene>& p, const PairList& pairs,
-                                                 const Box<Scene::dim>& box) {
-    constexpr int D = Scene::dim;
-    std::vector<Mat<D>> K(p.size(), Mat<D>::Zero());
-    for (const Pair& pr : pairs) {
-        const int i = pr.i, j = pr.j;
-        const auto g = pair_geometry<Kernel, D>(p.x[i], p.x[j], p.h[i], p.h[j], box);
-        if (!g.valid()) continue;
-        const Mat<D> outer = -(g.dW * g.inv_r) * g.dx * g.dx.transpose();  // grad_i W_ij (x) (x_j - x_i)
-        K[i] += (p.m[j] / p.rho[i]) * outer;
-        K[j] += (p.m[i] / p.rho[j]) * outer;
-    }
-    for (Mat<D>& k : K) k = gradient_correction<D>(k);
-    return K;
-}
-
-// --- the normalised gradient (H6) -------------------------------------------------------
-
-// c_i of eq. (H6) from its accumulated sum S_i = sum_j V_j r_ij |dW_ij/dr|: D / S_i where
-// that is well conditioned, i.e. within [2/3, 3/2]; otherwise 1, the plain gradient.
-// Inside a body c is within a few per cent of 1. Where the neighbour set is one-sided
-// or nearly empty, or a neighbour's continuity density is far from its true one (a
-// particle at the density floor counts with up to 1000x its volume), D / S_i is not a
-// correction but noise: unbounded, it trapped the Sedov blast energy as heat; clamped,
-// it still biased it.
-inline double gradient_normalisation(double sum, int D) {
-    const double c = sum > 0.0 ? D / sum : 1.0;
-    return (c > 2.0 / 3.0 && c < 1.5) ? c : 1.0;
-}
-
-// --- artificial viscosity (H4), (H5) -------------------------------------------------------
-
-// Pi_ij of (H4); mu_ij returned through mu. Written without a branch (mu = 0 for receding
-// pairs gives Pi = 0): about half the pairs approach, and the branch would mispredict.
-inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,
-                                   double rhobar, const ViscosityOptions& opt, double& mu) {
-    const double denominator = r2 + opt.eta2 * hbar * hbar;
-    const double inverse = 1.0 / (denominator * rhobar);  // one division for both
-    mu = hbar * std::min(v_dot_r, 0.0) * rhobar * inverse;
-    return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;
-}
-
-// Balsara factor f of eq. (H5) from div v and |curl v|.
-inline double balsara_factor(double div_v, double curl_v, double cs, double h) {
-    const double a = std::abs(div_v);
-    return a / (a + curl_v + 1e-4 * cs / h);
-}
-
-// div v and |curl v| by the SPH estimate -(1/rho_i) sum_j m_j v_ij (.,x) grad_i W_ij,
-// then the Balsara factor of every particle (only called when the switch is on).
-template <class Scene, class Kernel>
-void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box) {
-    constexpr int D = Scene::dim;
-    const std::size_t n = p.size();
-    std::vector<double> div(n, 0.0);
-    std::vector<Vec<D>> curl_sum;  // curl accumulated as vector; in 2-D only its z part
-    std::vector<double> curl_z(n, 0.0);
-    if constexpr (D == 3) curl_sum.assign(n, Vec<D>::Zero());
-    for (const Pair& pr : pairs) {
-        const int i = pr.i, j = pr.j;
-        const auto g = pair_geometry<Kernel, D>(p.x[i], p.x[j], p.h[i], p.h[j], box);
-        if (!g.valid()) continue;
-        const Vec<D> grad = g.gradient();
-        const Vec<D> dv = p.v[i] - p.v[j];
-        const double vg = dv.dot(grad);
-        div[i] -= p.m[j] * vg;
-        div[j] -= p.m[i] * vg;
-        if constexpr (D == 2) {
-            const double c = dv[0] * grad[1] - dv[1] * grad[0];
-            curl_z[i] -= p.m[j] * c;
-            curl_z[j] -= p.m[i] * c;
-        } else if constexpr (D == 3) {
-            const Vec<D> c = dv.cross(grad);
-            curl_sum[i] -= p.m[j] * c;
-            curl_sum[j] -= p.m[i] * c;
-        }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        double curl = 0.0;
-        if constexpr (D == 2) curl = std::abs(curl_z[i]);
-        if constexpr (D == 3) curl = curl_sum[i].norm();
-        p.balsara[i] = balsara_factor(div[i] / p.rho[i], curl / p.rho[i], p.cs[i], p.h[i]);
-    }
 }
 
 // --- the pair terms of (H1)-(H3), (H7), (H9), (H10) and the artificial stress --------------------
@@ -334,13 +139,6 @@ void artificial_stress_terms(const ArtificialStress& as, double fn, const Mat<D>
         heat_i = -dv.dot(R_i_grad);
         heat_j = -dv.dot(R_j_grad);
     }
-}
-
-// (H7): the conductive flux of u from i to j (per m_j on i; -per m_i on j).
-inline double conductivity_flux(double alpha_u, double P_i, double P_j, double u_i, double u_j,
-                                double rhobar, double dW) {
-    const double v_u = std::sqrt(std::abs(P_i - P_j) / rhobar);
-    return alpha_u * v_u * (u_i - u_j) / rhobar * dW;
 }
 
 // --- the stages of one rate evaluation ------------------------------------------------

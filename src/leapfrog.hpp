@@ -9,10 +9,11 @@
 // The evolved q are the fields particles.hpp declares with a rate; a module that evolves a
 // new quantity declares it there and the integrator carries it. After each stage the state
 // is finished in one place (finish_stage): the clamps declared with the fields (the density
-// floor; the bounds of an evolved h; D^(1/3) in [0, 1] and its cap, damage.hpp eq. W5; the
-// distention returned to its crush curve, porosity.hpp eq. P7), h
-// from the density, and the yield limit (strength.hpp eq. S5, with the strength of
-// friction.hpp in friction scenes, reduced by the damage).
+// floor; the bounds of an evolved h; D^(1/3) in [0, 1]), h from the density, then each
+// module's closure (physics.hpp close_physics_stage: the damage cap, damage.hpp eq. W5; the
+// distention returned to its crush curve, porosity.hpp eq. P7; the yield limit,
+// strength.hpp eq. S5, with the strength of friction.hpp in friction scenes, reduced by the
+// damage). The integrator names no module.
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
@@ -34,6 +35,7 @@
 
 #include "hydro.hpp"
 #include "particles.hpp"
+#include "physics.hpp"
 
 namespace shatter {
 
@@ -110,34 +112,17 @@ public:
     }
 
     // The clamps the fields declare (density floor, bounds of an evolved h), h from the
-    // density, then the yield limit (strength scenes). Also applied by the driver to the
-    // initial state.
+    // density, then each module's closure (physics.hpp: the damage cap, the crush curve, the
+    // yield limit). Also applied by the driver to the initial state.
     void finish_stage(Particles<Scene>& p) const {
         apply_field_clamps(p);
-        if constexpr (Scene::damage) apply_damage_cap(p);  // damage.hpp eq. W5, then D
-        if constexpr (Scene::porosity) {  // porosity.hpp eq. P7, before the yield limit takes P
-            return_to_crush_curves(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos_, i); });
-        }
         if (!p.options.evolve_h) {
             for (std::size_t i = 0; i < p.size(); ++i) {
                 p.h[i] = std::clamp(h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D), p.options.h_min,
                                     p.options.h_max);
             }
         }
-        if constexpr (Scene::friction) {
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                double P, cs;
-                particle_pressure(p, *eos_, i, P, cs);
-                const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
-                const double u_melt = particle_strength(p, i, *eos_, strength_).u_melt;
-                limit_to_yield_surface(p.S[i], yield_strength(particle_friction(p, i, *eos_, friction_), P,
-                                                              p.u[i], u_melt, p.damage[i], rate));
-            }
-        } else if constexpr (Scene::multi_material) {
-            limit_stresses(p, strength_, *eos_);  // each material's Y0 and u_melt
-        } else if constexpr (Scene::strength) {
-            limit_stresses(p, strength_);
-        }
+        close_physics_stage(p, eos_, strength_, friction_);
     }
 
 private:

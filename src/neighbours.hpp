@@ -1,5 +1,5 @@
-// neighbours.hpp -- the domain (open or periodic per axis) and the cell-linked-list
-// neighbour search that finds every interacting pair exactly once, in O(N).
+// neighbours.hpp -- the cell-linked-list neighbour search that finds every interacting pair
+// exactly once, in O(N), in the domain of box.hpp (open or periodic per axis).
 //
 // Pair criterion. Particles i and j interact through the kernel at the mean smoothing
 // length hbar = (h_i + h_j)/2 (hydro.hpp), whose support is 2 hbar, so
@@ -41,55 +41,10 @@
 #include <utility>
 #include <vector>
 
+#include "box.hpp"
 #include "vectors.hpp"
 
 namespace shatter {
-
-// The domain. lo and hi matter only on periodic axes: an open axis extends to infinity
-// whatever they say (a problem with open boundaries leaves the Box as constructed).
-template <int D>
-struct Box {
-    Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Ones();
-    std::array<bool, D> periodic{};  // all open unless set
-
-    Vec<D> length() const { return hi - lo; }
-
-    // Minimum-image separation x_i - x_j.
-    Vec<D> separation(const Vec<D>& xi, const Vec<D>& xj) const {
-        Vec<D> dx = xi - xj;
-        for (int d = 0; d < D; ++d) {
-            if (!periodic[d]) continue;
-            const double L = hi[d] - lo[d];
-            if (dx[d] > 0.5 * L) dx[d] -= L;
-            else if (dx[d] < -0.5 * L) dx[d] += L;
-        }
-        return dx;
-    }
-
-    // Maps a position back into [lo, hi) on the periodic axes.
-    void wrap(Vec<D>& x) const {
-        for (int d = 0; d < D; ++d) {
-            if (!periodic[d]) continue;
-            const double L = hi[d] - lo[d];
-            if (x[d] < lo[d] || x[d] >= hi[d]) x[d] -= L * std::floor((x[d] - lo[d]) / L);
-            if (x[d] >= hi[d]) x[d] = lo[d];  // rounding of the line above
-        }
-    }
-};
-
-struct Pair {
-    int i, j;
-};
-
-// A read-only view of pairs (what the physics loops iterate over).
-struct PairList {
-    const Pair* data_;
-    std::size_t size_;
-    const Pair* begin() const { return data_; }
-    const Pair* end() const { return data_ + size_; }
-    std::size_t size() const { return size_; }
-    const Pair& operator[](std::size_t k) const { return data_[k]; }
-};
 
 template <int D>
 class NeighbourSearch {
@@ -174,26 +129,7 @@ private:
             throw std::runtime_error("neighbour search: smoothing lengths must be positive and finite");
         }
         Vec<D> lo, extent;
-        for (int d = 0; d < D; ++d) {
-            if (box.periodic[d]) {
-                lo[d] = box.lo[d];
-                extent[d] = box.hi[d] - box.lo[d];
-                if (4.0 * h_max >= extent[d]) {
-                    throw std::runtime_error(
-                        "neighbour search: periodic axis " + std::to_string(d) + " of length " +
-                        std::to_string(extent[d]) + " is shorter than the kernel diameter 4h = " +
-                        std::to_string(4.0 * h_max) + "; enlarge the box or lower h");
-                }
-            } else {
-                double a = x[0][d], b = x[0][d];
-                for (const auto& xi : x) {
-                    a = std::min(a, xi[d]);
-                    b = std::max(b, xi[d]);
-                }
-                lo[d] = a;
-                extent[d] = std::max(b - a, 1e-300);
-            }
-        }
+        grid_extent(x, h_max, box, lo, extent);
         double dense_cells = 1.0;
         for (int d = 0; d < D; ++d) {
             box_periodic_[d] = box.periodic[d];
@@ -221,6 +157,32 @@ private:
             if (!box.periodic[d]) ncell_[d] = static_cast<int>(std::floor(extent[d] / side)) + 1;
             stride_[d] = total_cells_;
             total_cells_ *= ncell_[d];
+        }
+    }
+
+    // The grid's lower corner and extent per axis: the box on a periodic axis (which must
+    // hold the kernel diameter 4 h_max), the particles' bounding box on an open one.
+    static void grid_extent(const std::vector<Vec<D>>& x, double h_max, const Box<D>& box, Vec<D>& lo,
+                            Vec<D>& extent) {
+        for (int d = 0; d < D; ++d) {
+            if (box.periodic[d]) {
+                lo[d] = box.lo[d];
+                extent[d] = box.hi[d] - box.lo[d];
+                if (4.0 * h_max >= extent[d]) {
+                    throw std::runtime_error(
+                        "neighbour search: periodic axis " + std::to_string(d) + " of length " +
+                        std::to_string(extent[d]) + " is shorter than the kernel diameter 4h = " +
+                        std::to_string(4.0 * h_max) + "; enlarge the box or lower h");
+                }
+            } else {
+                double a = x[0][d], b = x[0][d];
+                for (const auto& xi : x) {
+                    a = std::min(a, xi[d]);
+                    b = std::max(b, xi[d]);
+                }
+                lo[d] = a;
+                extent[d] = std::max(b - a, 1e-300);
+            }
         }
     }
 

@@ -29,7 +29,7 @@
 //   c_neighbours [m/s] max_j of the neighbours' signal speeds, for the Courant step of
 //                     individual time steps only (block_steps.hpp)
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
-//   grad_norm [-]     kernel-gradient normalisation c_i (hydro.hpp eq. H6), when it is on;
+//   grad_norm [-]     kernel-gradient normalisation c_i (gradients.hpp eq. H6), when it is on;
 //                     lagged by one evaluation, so it is part of the state
 //   material [-]      the material index into the scene's Materials set (strength.hpp):
 //                     multi_material scenes only
@@ -129,7 +129,7 @@ inline FieldSpec derived_field(const char* name, const char* unit, Sizing sizing
 // The run options that size fields, and the bounds the integrator applies to them.
 struct FieldOptions {
     bool balsara = false;        // the Balsara factor
-    bool grad_norm = false;      // c_i of the normalised gradient (hydro.hpp eq. H6)
+    bool grad_norm = false;      // c_i of the normalised gradient (gradients.hpp eq. H6)
     bool shear_rate = false;     // |gamma_dot| for mu(I)
     bool crack_moments = false;  // A1, A2 of the volume growth law (damage.hpp eq. W4')
     bool evolve_h = false;       // h by dh/dt (else from the density)
@@ -152,7 +152,7 @@ struct Particles {
     std::vector<double> P, cs, c_signal, mu_max;
     std::vector<double> c_neighbours;  // individual time steps only
     std::vector<double> balsara;    // the Balsara switch only
-    std::vector<double> grad_norm;  // c_i of hydro.hpp eq. H6; the normalised gradient only
+    std::vector<double> grad_norm;  // c_i of gradients.hpp eq. H6; the normalised gradient only
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
     std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
     std::vector<unsigned char> material;  // material index: multi_material scenes only

@@ -1,6 +1,7 @@
 // rates.hpp -- one evaluation of every rate at the current state: the neighbour search,
-// self-gravity, hydrodynamics and strength (hydro.hpp), damage and distention growth, the
-// external field and the clamp; and the run options that size the particles' fields.
+// self-gravity, hydrodynamics and strength (hydro.hpp), the other modules' rates (damage and
+// distention growth, the external field: physics.hpp) and the clamp; and the run options
+// that size the particles' fields.
 #pragma once
 
 #include <algorithm>
@@ -9,22 +10,15 @@
 #include <optional>
 #include <vector>
 
-#include "damage.hpp"
 #include "gravity.hpp"
 #include "hydro.hpp"
 #include "kernels.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
-#include "porosity.hpp"
+#include "physics.hpp"
 #include "run_options.hpp"
 
 namespace shatter {
-
-// A uniform external field: g along -y in 2-D, -z in 3-D.
-template <class Scene>
-void add_uniform_gravity(Particles<Scene>& p, double g) {
-    for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i][Scene::dim - 1] -= g;
-}
 
 // A clamp: fixed particles keep v = 0 and so their position (they start at rest).
 template <class Scene>
@@ -123,11 +117,7 @@ struct RateEvaluation {
             gravity_cpu += cpu_seconds_now() - g0;
         }
         hydro_rates(p, last_pairs, box, eos, opt.hydro, opt.strength, h_terms, subset ? &*subset : nullptr);
-        if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos, active);
-        if constexpr (Scene::porosity) {
-            distention_rates(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, eos, i); }, active);
-        }
-        if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.external_g);
+        physics_rates(p, eos, opt, active);  // damage, distention, external field (physics.hpp)
         if constexpr (Scene::gravity != GravityModel::none) {
             for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += self_acceleration[i];
         }

@@ -94,33 +94,6 @@ void check_particle_count(double count, double h_factor, const std::string& what
     throw InputError(s.str());
 }
 
-// Refuses a particle whose material index is not in the scene's set of materials.
-template <class Scene>
-void check_materials(const Particles<Scene>& p, const typename Scene::Eos& materials) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.material[i] >= materials.size()) {
-            throw InputError("particle " + show(p.id[i]) + " has material " + show(static_cast<long>(p.material[i])) +
-                             ", but the scene has " + show(static_cast<long>(materials.size())) + " materials");
-        }
-    }
-}
-
-// Refuses a porous particle whose state lies beyond its crush curve (more distended than
-// the curve allows at its pressure; porosity.hpp), or beyond alpha_0.
-template <class Scene>
-void check_distention(const Particles<Scene>& p, const typename Scene::Eos& eos) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const auto& e = particle_eos<Scene>(p, eos, i);
-        double P, cs;
-        e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
-        const double allowed = e.porous() ? e.crush().distention(P) : 1.0;
-        if (p.distention[i] <= allowed * (1.0 + 1e-12)) continue;
-        throw InputError("particle " + show(p.id[i]) + " starts with distention alpha = " + show(p.distention[i]) +
-                         " at P = " + show(P) + " Pa, beyond its crush curve (alpha <= " + show(allowed) +
-                         "): a porous solid starts at rho = rho_s0 / alpha_0 and P <= 0, or on the curve");
-    }
-}
-
 // The state of the particle that set a time step, for the messages below.
 template <class Scene>
 std::string limiting_particle(const Particles<Scene>& p, const TimeStep& ts) {

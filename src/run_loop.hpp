@@ -28,7 +28,7 @@ namespace shatter {
 // Stage: the state the steps start from. A restart takes it whole from the snapshot's
 // state file (restart.hpp), the rates of the step that ended there included; a new run
 // finishes its initial state (the same floor, yield and h bounds) and evaluates the first
-// rates, after a warm-up evaluation that gathers c_i of eq. H6 (hydro.hpp) for the first
+// rates, after a warm-up evaluation that gathers c_i of eq. H6 (gradients.hpp) for the first
 // real one.
 template <class Scene>
 RunState starting_state(Particles<Scene>& p, const Leapfrog<Scene>& integrator, RateEvaluation<Scene>& rates,

@@ -28,7 +28,7 @@ void add_run_parameters(Parameters& par, const RunDefaults& d) {
                    "bulk c of the EOS (Benz & Asphaug 1994); gases: c");
     par.add_bool("balsara", d.balsara, "Balsara switch on the artificial viscosity");
     par.add_choice("gradient", d.gradient, {"normalised", "standard", "corrected"},
-                   "kernel gradient: normalised (hydro.hpp eq. H6), the plain SPH one, or "
+                   "kernel gradient: normalised (gradients.hpp eq. H6), the plain SPH one, or "
                    "corrected (eq. H12, solids only)");
     // (not in the time-step limit: at alpha_u = 5 the 2-D blast is unstable at once)
     par.add_real("alpha_u", d.alpha_u, "1", "artificial conductivity (Price 2008), 0 = off", between(0.0, 2.0));

@@ -13,8 +13,8 @@
 //                                (h_max also below a quarter of the shortest periodic axis)
 //   rho_min_ratio [1]            density floor (vacuum) relative to the smallest initial rho
 //   alpha_visc, beta_visc [1], balsara   artificial viscosity (hydro.hpp)
-//   alpha_u [1]                  artificial conductivity (hydro.hpp eq. H7), 0 = off
-//   gradient                     normalised (hydro.hpp eq. H6, default) | standard |
+//   alpha_u [1]                  artificial conductivity (viscosity.hpp eq. H7), 0 = off
+//   gradient                     normalised (gradients.hpp eq. H6, default) | standard |
 //                                corrected (eq. H12; strength scenes only)
 //   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (timestep.hpp)
 //   timestep                     global (every particle on the smallest step) | individual

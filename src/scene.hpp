@@ -1,12 +1,13 @@
 // scene.hpp -- how a problem declares the physics it uses.
 //
-// A scene is a small compile-time description at the top of a problem file:
-//     using SodScene = shatter::Scene<1, shatter::IdealGas>;
-// and, once the solid-body modules exist, e.g.
+// A scene is a small compile-time description, in the problem's scenes header
+// (problems/NAME.scenes.hpp), e.g.
+//     template <int D> using GasScene = shatter::Scene<D, shatter::IdealGas>;
 //     struct PlateScene : shatter::Scene<2, Murnaghan> { static constexpr bool strength = true; };
 // The driver tests these constants with `if constexpr`, so physics that a scene leaves
 // off is still compiled and type-checked but costs no time, and the particle container
-// (particles.hpp) allocates no memory for its fields.
+// (particles.hpp) allocates no memory for its fields. The engine is compiled once for
+// each scene of the header's list (simulation.hpp SceneList, engine.hpp).
 //
 // The physics a scene can switch on, each off in the base scene. check_scene() refuses at
 // compile time a combination that makes no sense (friction without strength, ...).

@@ -5,7 +5,7 @@
 // Lattice points are the centres of the cubes of side dx that tile the region, so a
 // lattice of n^D points in a box of side n dx touches no wall and a periodic box closes
 // on itself. A particle on a lattice of spacing dx and density rho carries m = rho dx^D.
-// Box (neighbours.hpp): lo and hi matter only on periodic axes; an open axis extends to
+// Box (box.hpp): lo and hi matter only on periodic axes; an open axis extends to
 // infinity whatever lo and hi say, so a problem with open boundaries leaves the Box as it
 // is constructed.
 // Random numbers: GSL mt19937 with the seed given, and the seed is printed.

@@ -46,7 +46,7 @@
 //   Clumping is a radial attraction of a pair, which (S10) opposes just as (S8) does; the
 //   tangential rest of (S8) exerts a torque, so (S8) does not conserve angular momentum
 //   (a glancing ring collision: 4e-4 of its scale) and (S10) does (3e-16, with the
-//   corrected gradient of hydro.hpp eq. H12).
+//   corrected gradient of gradients.hpp eq. H12).
 // Parameters: epsilon [1] (0.3 in 2-D), n [1] (4), dp [m], central (bool).
 #pragma once
 

@@ -16,7 +16,7 @@ root=$(pwd)
 
 # name | file | text | replacement   (python string literals, one mutant a line)
 read -r -d '' MUTANTS <<'EOF'
-signal_speed_no_shear|src/hydro.hpp|"return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));"|"return std::sqrt(cs * cs);"
+signal_speed_no_shear|src/viscosity.hpp|"return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));"|"return std::sqrt(cs * cs);"
 jaumann_sign|src/strength.hpp|"return 2.0 * G * deviator + omega * S + S * omega.transpose();"|"return 2.0 * G * deviator - omega * S - S * omega.transpose();"
 tillotson_alpha_beta_swapped|src/eos.hpp|"const double decay_alpha = std::exp(-m_.alpha * z * z);\n        const double decay_beta = std::exp(-m_.beta * z);"|"const double decay_alpha = std::exp(-m_.beta * z * z);\n        const double decay_beta = std::exp(-m_.alpha * z);"
 shear_modulus_scaled|src/strength.hpp|"return 2.0 * G * deviator"|"return 2.0 * (0.8 * G) * deviator"
@@ -28,10 +28,10 @@ work_term_sign|src/strength.hpp|"return (S.array() * strain_rate(grad_v).array()
 tree_monopole_only|src/gravity_tree.hpp|"if (!o.quadrupole) return;"|"return;"
 continuity_sign|src/hydro.hpp|"out.drho_i = v_dot_grad;                                          // (H1), per m_j"|"out.drho_i = -v_dot_grad;"
 viscous_heat_doubled|src/hydro.hpp|"out.du_i = (pr2_i + 0.5 * Pi) * v_dot_grad;"|"out.du_i = (pr2_i + Pi) * v_dot_grad;"
-viscosity_no_quadratic|src/hydro.hpp|"return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;"|"return (-opt.alpha * cbar * mu) * denominator * inverse;"
-normalisation_inverted|src/hydro.hpp|"const double c = sum > 0.0 ? D / sum : 1.0;"|"const double c = sum > 0.0 ? sum / D : 1.0;"
-conductivity_sign|src/hydro.hpp|"return alpha_u * v_u * (u_i - u_j) / rhobar * dW;"|"return -alpha_u * v_u * (u_i - u_j) / rhobar * dW;"
-balsara_curl_dropped|src/hydro.hpp|"return a / (a + curl_v + 1e-4 * cs / h);"|"return a / (a + 1e-4 * cs / h);"
+viscosity_no_quadratic|src/viscosity.hpp|"return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;"|"return (-opt.alpha * cbar * mu) * denominator * inverse;"
+normalisation_inverted|src/gradients.hpp|"const double c = sum > 0.0 ? D / sum : 1.0;"|"const double c = sum > 0.0 ? sum / D : 1.0;"
+conductivity_sign|src/viscosity.hpp|"return alpha_u * v_u * (u_i - u_j) / rhobar * dW;"|"return -alpha_u * v_u * (u_i - u_j) / rhobar * dW;"
+balsara_curl_dropped|src/viscosity.hpp|"return a / (a + curl_v + 1e-4 * cs / h);"|"return a / (a + 1e-4 * cs / h);"
 smoothing_length_sign|src/hydro.hpp|"p.dh_dt[i] = -p.h[i] / (D * p.rho[i]) * p.drho_dt[i];"|"p.dh_dt[i] = p.h[i] / (D * p.rho[i]) * p.drho_dt[i];"
 corrected_gradient_j_side|src/hydro.hpp|"g.j = w.L[j] * g.plain;"|"g.j = own.L * g.plain;"
 artificial_stress_compression|src/strength.hpp|"tension[a] = tension[a] > 0.0 ? -epsilon * tension[a] / (rho * rho) : 0.0;"|"tension[a] = -epsilon * tension[a] / (rho * rho);"

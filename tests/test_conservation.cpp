@@ -40,7 +40,7 @@ Drift run_cloud(double dt, int steps, bool normalised) {
         search.build(p.x, p.h, box);
         compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, hydro);
     };
-    if (normalised) rates();  // warm-up: gathers c_i of hydro.hpp eq. H6 for the first evaluation
+    if (normalised) rates();  // warm-up: gathers c_i of gradients.hpp eq. H6 for the first evaluation
     return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::total);
 }
 
@@ -85,7 +85,7 @@ struct SolidScene : Scene<D, Murnaghan> {
 };
 
 struct SolidOptions {
-    bool corrected = false;           // hydro.hpp eq. H12
+    bool corrected = false;           // gradients.hpp eq. H12
     double stress_epsilon = 0.0;      // artificial stress (strength.hpp eqs. S7-S10)
     bool central = true;
     bool lattice = false;  // perturbed lattice (every K well-conditioned) instead of random points
@@ -157,7 +157,7 @@ void check_solid_conservation() {
 TEST(Conservation, SolidCloud2DWithStrength) { check_solid_conservation<2>(); }
 TEST(Conservation, SolidCloud3DWithStrength) { check_solid_conservation<3>(); }
 
-// With the corrected gradient (hydro.hpp eq. H12) the torque of every particle's stress
+// With the corrected gradient (gradients.hpp eq. H12) the torque of every particle's stress
 // vanishes (eps : sigma_i L_i K_i = eps : sigma_i = 0), so angular momentum is conserved
 // to round-off, as momentum is; so it is with the central artificial stress (strength.hpp eq. S10),
 // and not with Gray's form (eq. S8), which is the negative control. On a perturbed lattice:

@@ -159,7 +159,7 @@ TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
     EXPECT_LT(worst, 1e-11);
 }
 
-// The Balsara factor (hydro.hpp H5) on a 2-D lattice, for v = spin (-y, x) - squeeze (x, y):
+// The Balsara factor (viscosity.hpp H5) on a 2-D lattice, for v = spin (-y, x) - squeeze (x, y):
 // div v = -2 squeeze, |curl v| = 2 spin, so f = |div| / (|div| + |curl| + 1e-4 c/h). Pure
 // compression gives ~1, a rotation with a little compression ~ squeeze / (squeeze + spin).
 TEST(Fields, BalsaraFactorTellsShearFromCompression) {

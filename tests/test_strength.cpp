@@ -133,7 +133,7 @@ TEST(Strength, ArtificialStressActsOnTensilePrincipalDirectionsOnly) {
     EXPECT_NEAR(artificial_stress<3>(sigma3, 1.0, eps).trace(), -eps * 3.0, 1e-14);
 }
 
-// The corrected gradient (hydro.hpp eq. H12) is exact for a linear velocity field at every
+// The corrected gradient (gradients.hpp eq. H12) is exact for a linear velocity field at every
 // particle of a block, edges and corners included: drho/dt = -rho tr(A) and, with S = 0,
 // dS/dt = 2 G dev(sym A). The plain gradient misses up to half of it at the surface.
 struct BlockScene : Scene<2, Murnaghan> {

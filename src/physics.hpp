@@ -1,0 +1,123 @@
+// physics.hpp -- what the physics modules do at the three points of a run where the driver
+// calls them without naming them:
+//   check_physics_input   before anything is written: each module's checks of the initial
+//                         state and of the options it needs (run() in engine.hpp)
+//   physics_rates         after the hydrodynamic (and strength) rates: the rates a module
+//                         adds of its own (RateEvaluation in rates.hpp)
+//   close_physics_stage   after each integration stage, once the fields' own clamps are
+//                         applied: what brings a module's state back to where it is allowed
+//                         (Leapfrog::finish_stage in leapfrog.hpp)
+// Each is a list of `if constexpr (Scene::module)` lines, in the order the physics needs;
+// a scene pays only for the modules it switches on. A new module adds its lines here (and
+// its fields in particles.hpp); rates.hpp, leapfrog.hpp and engine.hpp stay as they are.
+// Hydrodynamics itself (hydro.hpp) and self-gravity (gravity.hpp, whose h-terms join the
+// hydrodynamic pair loop) are called by RateEvaluation directly. `RunOptions` is the run's
+// options (run_options.hpp), a template parameter here only because run_options.hpp
+// includes the integrator, which includes this header.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "damage.hpp"
+#include "errors.hpp"
+#include "friction.hpp"
+#include "hydro.hpp"
+#include "particles.hpp"
+#include "porosity.hpp"
+#include "strength.hpp"
+
+namespace shatter {
+
+// Refuses a particle whose material index is not in the scene's set of materials.
+template <class Scene>
+void check_materials(const Particles<Scene>& p, const typename Scene::Eos& materials) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.material[i] >= materials.size()) {
+            throw InputError("particle " + show(p.id[i]) + " has material " + show(static_cast<long>(p.material[i])) +
+                             ", but the scene has " + show(static_cast<long>(materials.size())) + " materials");
+        }
+    }
+}
+
+// Refuses a porous particle whose state lies beyond its crush curve (more distended than
+// the curve allows at its pressure; porosity.hpp), or beyond alpha_0.
+template <class Scene>
+void check_distention(const Particles<Scene>& p, const typename Scene::Eos& eos) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto& e = particle_eos<Scene>(p, eos, i);
+        double P, cs;
+        e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
+        const double allowed = e.porous() ? e.crush().distention(P) : 1.0;
+        if (p.distention[i] <= allowed * (1.0 + 1e-12)) continue;
+        throw InputError("particle " + show(p.id[i]) + " starts with distention alpha = " + show(p.distention[i]) +
+                         " at P = " + show(P) + " Pa, beyond its crush curve (alpha <= " + show(allowed) +
+                         "): a porous solid starts at rho = rho_s0 / alpha_0 and P <= 0, or on the curve");
+    }
+}
+
+// Before the run: the flaws (damage.hpp), the material indices, the distention against its
+// crush curve, and the options that only a solid can use.
+template <class Scene, class RunOptions>
+void check_physics_input(const Particles<Scene>& p, const typename Scene::Eos& eos, const RunOptions& opt) {
+    if constexpr (Scene::damage) check_flaws(p, opt.damage);
+    if constexpr (Scene::multi_material) check_materials(p, eos);
+    if constexpr (Scene::porosity) check_distention(p, eos);
+    if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
+        throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
+                         "standard");
+    }
+    if (Scene::strength && opt.strength.artificial_stress.on() &&
+        !(opt.strength.artificial_stress.spacing > 0.0)) {
+        throw InputError("artificial stress needs the initial particle spacing (> 0)");
+    }
+}
+
+// A uniform external field: g along -y in 2-D, -z in 3-D.
+template <class Scene>
+void add_uniform_gravity(Particles<Scene>& p, double g) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i][Scene::dim - 1] -= g;
+}
+
+// After the hydrodynamic rates: damage growth (damage.hpp), the distention's rate
+// (porosity.hpp), the external field. With `active` (individual time steps) only the
+// active particles' rates.
+template <class Scene, class RunOptions>
+void physics_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const RunOptions& opt,
+                   const std::vector<char>* active) {
+    if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos, active);
+    if constexpr (Scene::porosity) {
+        distention_rates(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, eos, i); }, active);
+    }
+    if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.external_g);
+}
+
+// After a stage: the damage cap (damage.hpp eq. W5), the distention returned to its crush
+// curve (porosity.hpp eq. P7; before the yield limit, which takes P), then the yield limit
+// (strength.hpp eq. S5; with friction.hpp's strength in friction scenes, reduced by the
+// damage; each material's Y0 and u_melt in a scene of several). `eos` may be null only in
+// a scene without friction, porosity or materials (Leapfrog refuses that).
+template <class Scene>
+void close_physics_stage(Particles<Scene>& p, const typename Scene::Eos* eos, const StrengthParameters& strength,
+                         const FrictionParameters& friction) {
+    if constexpr (Scene::damage) apply_damage_cap(p);
+    if constexpr (Scene::porosity) {
+        return_to_crush_curves(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos, i); });
+    }
+    if constexpr (Scene::friction) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            double P, cs;
+            particle_pressure(p, *eos, i, P, cs);
+            const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
+            const double u_melt = particle_strength(p, i, *eos, strength).u_melt;
+            limit_to_yield_surface(p.S[i], yield_strength(particle_friction(p, i, *eos, friction), P, p.u[i],
+                                                          u_melt, p.damage[i], rate));
+        }
+    } else if constexpr (Scene::multi_material) {
+        limit_stresses(p, strength, *eos);
+    } else if constexpr (Scene::strength) {
+        limit_stresses(p, strength);
+    }
+}
+
+}  // namespace shatter
