@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "elastic.scenes.hpp"
 #include "eos.hpp"
-#include "plate.scenes.hpp"
 #include "simulation.hpp"
 #include "strength.hpp"
 
@@ -56,7 +56,8 @@ Parameters plate_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (plate.scenes.hpp)
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (elastic.scenes.hpp)
+using PlateScene = ElasticScene;
 
 // First bending mode of a clamped-free beam, normalised to 1 at the tip (x = L).
 double mode_shape(double x, double L) {

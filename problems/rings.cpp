@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "elastic.scenes.hpp"
 #include "eos.hpp"
-#include "rings.scenes.hpp"
 #include "simulation.hpp"
 #include "strength.hpp"
 
@@ -52,7 +52,8 @@ Parameters rings_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (rings.scenes.hpp)
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (elastic.scenes.hpp)
+using RingsScene = ElasticScene;
 
 // One ring on concentric circles of spacing dx, centred at c: positions and masses.
 struct Ring {

@@ -3,7 +3,7 @@
 // A scene is a small compile-time description, in the problem's scenes header
 // (problems/NAME.scenes.hpp), e.g.
 //     template <int D> using GasScene = shatter::Scene<D, shatter::IdealGas>;
-//     struct PlateScene : shatter::Scene<2, Murnaghan> { static constexpr bool strength = true; };
+//     struct ElasticScene : shatter::Scene<2, Murnaghan> { static constexpr bool strength = true; };
 // The driver tests these constants with `if constexpr`, so physics that a scene leaves
 // off is still compiled and type-checked but costs no time, and the particle container
 // (particles.hpp) allocates no memory for its fields. The engine is compiled once for
