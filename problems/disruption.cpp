@@ -55,6 +55,7 @@
 #include "disruption.scenes.hpp"
 #include "eos.hpp"
 #include "fragments.hpp"
+#include "friction.hpp"
 #include "porosity.hpp"
 #include "remnant.hpp"
 #include "setup.hpp"
@@ -85,6 +86,7 @@ Parameters disruption_parameters() {
     par.add_real("mu_d", 0.8, "1", "friction of damaged rock", between(0.0, 10.0));
     par.add_real("mu_i", 1.5, "1", "internal friction of intact rock (cases 2-3: the cap of Y_d)", between(0.0, 10.0));
     par.add_real("cohesion", 1e8, "Pa", "case 4: Collins Y_0", between(0.0, 1e10));
+    add_intact_tension_parameter(par);
     add_crush_curve_parameters(par, {.form = CrushForm::steep, .P_e = 1e6, .P_s = 2.13e8, .c_solid = 3145.0,
                                      .c_elastic = 1500.0, .P_t = 6.8e7, .alpha_E = 4.64, .alpha_t = 1.90,
                                      .n1 = 12.0, .n2 = 3.0});
@@ -247,7 +249,7 @@ RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos) {
     opt.strength.Y0 = par.real("Y_M");
     opt.strength.u_melt = par.real("u_melt");
     opt.friction = {.cohesion = S::damage ? par.real("cohesion") : 0.0, .Y_M = par.real("Y_M"),
-                    .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+                    .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
     if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("disruption: Y_M must exceed the cohesion");
     opt.damage = read_damage_parameters(par);
     opt.alpha_step = par.real("alpha_step");

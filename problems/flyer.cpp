@@ -33,6 +33,7 @@
 #include "compare.hpp"
 #include "eos.hpp"
 #include "flyer.scenes.hpp"
+#include "friction.hpp"
 #include "hugoniot.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
@@ -52,6 +53,7 @@ Parameters flyer_parameters() {
     par.add_choice("strength", "von_mises", {"von_mises", "collins"},
                    "von Mises (strength.hpp), or pressure dependent (friction.hpp: Collins, damage)");
     par.add_real("cohesion", 1e7, "Pa", "collins: cohesion Y0 of intact rock", between(0.0, 1e10));
+    add_intact_tension_parameter(par);
     par.add_real("mu_i", 1.5, "1", "collins: internal friction of intact rock", between(0.0, 10.0));
     par.add_real("Y_M", 3.5e9, "Pa", "collins: limiting strength (von Mises stress, as Y)", between(1e5, 1e11));
     par.add_real("mu_d", 0.6, "1", "collins: friction of damaged rock", between(0.0, 10.0));
@@ -83,7 +85,7 @@ int flyer(const Parameters& par) {
     // The published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3).
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.friction = {.cohesion = par.real("cohesion") / std::sqrt(3.0), .Y_M = par.real("Y_M") / std::sqrt(3.0),
-                    .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+                    .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
     if (S::friction && !(par.real("Y_M") > par.real("cohesion"))) {
         throw InputError("flyer: the limiting strength Y_M must exceed the cohesion");
     }

@@ -29,7 +29,8 @@
 //           = 5.3e10 Pa in the local strain (damage.hpp W2), as the seed's statement of its
 //           strain threshold uses it; k fitted on run 1, as the seed did: 8e50 m^-3 (8e44 cm^-3;
 //           the seed's 8e37 cm^-3 leaves the target nearly whole in this model: lecture note
-//           08 sec. 8.7), kept for run 2.
+//           08 sec. 8.7), kept for run 2. Intact gypsum keeps Y0 in tension
+//           (intact_tension=constant, miluphcuda's rule; `cone`: the rule the fit was made with).
 //           Projectile: nylon as Lucite (Tillotson `lucite`, G = 73 MPa, Y = 10 MPa; as in
 //           nakamura.cpp), no flaws, not porous (r_p = 1.12 mm), on a lattice of spacing
 //           min(dx, r_p/2).
@@ -48,6 +49,7 @@
 
 #include "eos.hpp"
 #include "fragments.hpp"
+#include "friction.hpp"
 #include "gypsum.scenes.hpp"
 #include "porosity.hpp"
 #include "setup.hpp"
@@ -73,6 +75,7 @@ Parameters gypsum_parameters() {
     par.add_choice("strength", "collins", {"collins", "von_mises"},
                    "Collins with friction of damaged rock (friction.hpp), or von Mises at Y = Y_M");
     par.add_real("cohesion", 2.5e6, "Pa", "Collins Y0 (sqrt(J2) measure; not in the seed)", between(0.0, 1e10));
+    add_intact_tension_parameter(par);
     par.add_real("mu_i", 1.5, "1", "internal friction of intact rock", between(0.0, 10.0));
     par.add_real("mu_d", 0.55, "1", "friction of damaged rock", between(0.0, 10.0));
     par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
@@ -127,7 +130,8 @@ int gypsum(const Parameters& par) {
     if (!(c_l > c_e)) throw InputError("gypsum: the longitudinal speed c_l must exceed the bulk elastic speed c_e");
     const double G = alpha_0 * 0.75 * rho_bulk * (c_l * c_l - c_e * c_e);  // G/alpha_0 of the porous solid
     const FrictionParameters collins{.cohesion = par.real("cohesion"), .Y_M = par.real("Y_M"),
-                                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d")};
+                                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"),
+                                     .tension = read_intact_tension(par)};
     if (!(collins.Y_M > collins.cohesion)) throw InputError("gypsum: Y_M must exceed the cohesion");
     // von Mises at Y = Y_M (sqrt(J2)); the projectile's published Y caps sqrt(3 J2): Y/sqrt(3)
     const double Y_p = par.real("Y_projectile") / std::sqrt(3.0);

@@ -5,14 +5,15 @@
 // The stress measure is sqrt(J2), as for von Mises (strength.hpp eq. S5): where it exceeds
 // the yield strength Y below, S is scaled by Y/sqrt(J2) onto the surface.
 //   intact     Y_i = Y0 + mu_i P / (1 + mu_i P / (Y_M - Y0))           for P >= 0      (F1)
-//              In tension (P < 0), a choice (IntactTension):
-//              cone      Y_i = max(0, Y0 + mu_i P)  (default)
+//              In tension (P < 0), a choice (IntactTension; parameter intact_tension):
+//              constant  Y_i = Y0 (default), as miluphcuda, the seed's code lineage, does:
+//                        tension does not weaken intact rock (it fails in tension by
+//                        damage, Grady-Kipp, instead).
+//              cone      Y_i = max(0, Y0 + mu_i P)
 //                        The Collins form would fall towards its pole at P = -(Y_M - Y0)/mu_i;
 //                        the Drucker-Prager cone instead meets zero strength at its apex
 //                        P = -Y0/mu_i. Its slope at P = 0 is mu_i, the same as the slope of
 //                        (F1), so the two join smoothly.
-//              constant  Y_i = Y0, as miluphcuda does: tension does not weaken intact rock
-//                        (it fails in tension by damage, Grady-Kipp, instead).
 //              Y_i -> Y_i (1 - u/u_melt)   (melt softening; 0 above u_melt)
 //   damaged    Y_d = mu_d max(P, 0),   Y_d <= Y_i                                        (F2)
 //              (no pressure, no friction: at P <= 0 a granular material has no strength)
@@ -41,6 +42,14 @@ namespace shatter {
 
 // FrictionParameters (the parameters above) is declared in strength.hpp, so that each
 // material of a scene of several carries its own.
+
+class Parameters;
+
+// The parameter intact_tension (constant | cone), for a problem's friction materials; its
+// reader (friction.cpp).
+void add_intact_tension_parameter(Parameters& par);
+
+IntactTension read_intact_tension(const Parameters& par);
 
 // (F1) with melt softening.
 inline double intact_yield_strength(const FrictionParameters& f, double P, double u, double u_melt) {

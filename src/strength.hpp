@@ -87,7 +87,7 @@ struct FrictionParameters {
     double mu_i = 0.0;                                     // internal friction, intact [1]
     double mu_d = 0.0;                                     // friction, damaged [1]
     FrictionLaw law = FrictionLaw::constant;
-    IntactTension tension = IntactTension::cone;
+    IntactTension tension = IntactTension::constant;  // Y_i for P < 0 (miluphcuda's)
     double mu_s = 0.0, mu_2 = 0.0, I0 = 1.0;               // mu(I) [1]
     double grain_size = 0.0;                               // d [m]
     double grain_density = 0.0;                            // rho_s [kg/m^3]

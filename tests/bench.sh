@@ -102,10 +102,13 @@ porosity() {
         line=$(./build/compaction N=1600 pores=$pores out=$out/compaction | grep '^result:')
         echo "compaction pores=$pores updates_per_s=$(echo "$line" | get updates_per_s) steps=$(echo "$line" | get steps) bytes_per_particle=$(echo "$line" | get bytes_per_particle)" | tee -a $f
     done
-    echo "# gypsum (Okamoto & Arakawa 2009): run resolution strength N steps cpu_s largest_fraction largest_experiment v_antipode fragments damaged_fraction crushed_fraction energy_drift" | tee -a $f
-    for rs in "1 10 collins" "1 15 collins" "1 20 collins" "2 15 collins" "2 20 collins" "1 15 von_mises"; do set -- $rs
-        line=$(./build/gypsum run=$1 resolution=$2 strength=$3 out=$out/gypsum$1-$2-$3 | grep '^result:')
-        echo "gypsum $1 $2 $3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
+    echo "# gypsum (Okamoto & Arakawa 2009): run resolution strength intact_tension N steps cpu_s largest_fraction largest_experiment v_antipode fragments damaged_fraction crushed_fraction energy_drift" | tee -a $f
+    for rs in "1 10 collins constant" "1 15 collins constant" "1 20 collins constant" "2 10 collins constant" \
+              "2 15 collins constant" "2 20 collins constant" "1 10 collins cone" "1 15 collins cone" "1 20 collins cone" \
+              "2 15 collins cone" "1 15 von_mises constant"; do set -- $rs
+        local dir=$out/gypsum$1-$2-$3; [ "$4" = cone ] && dir=$dir-cone
+        line=$(./build/gypsum run=$1 resolution=$2 strength=$3 intact_tension=$4 out=$dir | grep '^result:')
+        echo "gypsum $1 $2 $3 $4 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done
     gnuplot -e "dir='$out'" plots/bench_gypsum.gp
 }

@@ -23,6 +23,7 @@ shear_modulus_scaled|src/strength.hpp|"return 2.0 * G * deviator"|"return 2.0 * 
 von_mises_no_melt|src/strength.hpp|"return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);"|"return m.Y0;"
 collins_no_melt|src/friction.hpp|"return Y * std::max(0.0, 1.0 - u / u_melt);"|"return Y;"
 collins_no_internal_friction|src/friction.hpp|"Y = std::isinf(f.Y_M) ? f.cohesion + f.mu_i * P"|"Y = std::isinf(f.Y_M) ? f.cohesion + 0.0 * P"
+intact_tension_always_cone|src/friction.hpp|"? std::max(0.0, f.cohesion + f.mu_i * P) : f.cohesion;"|"? std::max(0.0, f.cohesion + f.mu_i * P) : std::max(0.0, f.cohesion + f.mu_i * P);"
 damaged_tension_kept|src/friction.hpp|"return P < 0.0 ? (1.0 - damage) * P : P;"|"return P;"
 work_term_sign|src/strength.hpp|"return (S.array() * strain_rate(grad_v).array()).sum() / rho;"|"return -(S.array() * strain_rate(grad_v).array()).sum() / rho;"
 tree_monopole_only|src/gravity_tree.hpp|"if (!o.quadrupole) return;"|"return;"

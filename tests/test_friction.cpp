@@ -30,11 +30,13 @@ TEST(Friction, IntactStrengthByHand) {
     // P = 1e8: 1e7 + 1.5e8 / (1 + 1.5e8/3.49e9) = 1e7 + 1.438297e8
     EXPECT_NEAR(intact_yield_strength(f, 1e8, 0.0, inf), 1e7 + 1.5e8 / (1.0 + 1.5e8 / 3.49e9), 1e-3);
     EXPECT_NEAR(intact_yield_strength(f, 1e15, 0.0, inf), 3.5e9, 1e4);  // -> Y_M
-    // tension: linear down to zero at P = -Y0/mu_i, then zero
-    EXPECT_DOUBLE_EQ(intact_yield_strength(f, -4e6, 0.0, inf), 1e7 - 6e6);
-    EXPECT_DOUBLE_EQ(intact_yield_strength(f, -1e7, 0.0, inf), 0.0);
-    FrictionParameters constant = f;  // miluphcuda's choice: Y_i = Y0 in tension
-    constant.tension = IntactTension::constant;
+    // tension, the cone: linear down to zero at P = -Y0/mu_i, then zero
+    FrictionParameters cone = f;
+    cone.tension = IntactTension::cone;
+    EXPECT_DOUBLE_EQ(intact_yield_strength(cone, -4e6, 0.0, inf), 1e7 - 6e6);
+    EXPECT_DOUBLE_EQ(intact_yield_strength(cone, -1e7, 0.0, inf), 0.0);
+    const FrictionParameters& constant = f;  // the default, miluphcuda's: Y_i = Y0 in tension
+    EXPECT_EQ(f.tension, IntactTension::constant);
     EXPECT_DOUBLE_EQ(intact_yield_strength(constant, -4e6, 0.0, inf), 1e7);
     EXPECT_DOUBLE_EQ(intact_yield_strength(constant, -1e9, 0.0, inf), 1e7);
     EXPECT_DOUBLE_EQ(intact_yield_strength(constant, -1e9, 2.5e5, 1e6), 0.75e7);
@@ -52,7 +54,10 @@ TEST(Friction, DamagedStrengthBlendAndCap) {
     EXPECT_DOUBLE_EQ(yield_strength(f, P, 0.0, inf, 1.0, 0.0), 6e7);
     EXPECT_DOUBLE_EQ(yield_strength(f, P, 0.0, inf, 0.5, 0.0), 0.5 * Y_i + 0.5 * 6e7);
     EXPECT_DOUBLE_EQ(yield_strength(f, -1e6, 0.0, inf, 1.0, 0.0), 0.0);
-    EXPECT_DOUBLE_EQ(yield_strength(f, -1e6, 0.0, inf, 0.5, 0.0), 0.5 * (1e7 - 1.5e6));
+    EXPECT_DOUBLE_EQ(yield_strength(f, -1e6, 0.0, inf, 0.5, 0.0), 0.5 * 1e7);  // intact: Y0 in tension
+    FrictionParameters cone = f;
+    cone.tension = IntactTension::cone;
+    EXPECT_DOUBLE_EQ(yield_strength(cone, -1e6, 0.0, inf, 0.5, 0.0), 0.5 * (1e7 - 1.5e6));
     // the cap Y_d <= Y_i: a damaged friction larger than the intact strength
     FrictionParameters weak = f;
     weak.mu_d = 100.0;
