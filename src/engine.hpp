@@ -1,7 +1,7 @@
-// engine.hpp -- the engine itself: evolve(), the steps from t = 0 to t_end, with every
-// stage it runs (the definitions behind simulation.hpp's declaration).
+// engine.hpp -- the engine itself: run() (the checks) and evolve() (the steps from t = 0 to
+// t_end, with every stage it runs): the definitions behind simulation.hpp's declarations.
 //
-// A problem file includes simulation.hpp, which only declares evolve(), and lists its
+// A problem file includes simulation.hpp, which only declares run() and evolve(), and lists its
 // scenes in problems/NAME.scenes.hpp; the Makefile compiles the engine for those scenes
 // once, from src/engine/scenes.cpp, into build/obj/engines/NAME.o, which every problem
 // including that header links. So an edit of a problem file recompiles the problem, not the
