@@ -74,6 +74,10 @@ int main(int argc, char** argv) {
     return guarded_main("compaction", [&] {
         Parameters par = compaction_parameters();
         if (!par.parse(argc, argv)) return;
+        if (par.text("pores") == "on" && !(par.real("alpha_0") > 1.0)) {
+            throw InputError("compaction: alpha_0 = 1 has no pores to crush, so there is no compaction wave to "
+                             "measure (pores=off runs the solid matrix alone)");
+        }
         using S = CompactionScene;
         const Tillotson matrix(tillotson_material(par.text("material")));
         const double rho_s0 = matrix.material().rho0;

@@ -18,8 +18,10 @@
 //           4 cohesion  intact (D = 0) porous rock: Collins mu_i = 1.5, Y_0 = 100 MPa (1e9
 //                       dyn/cm^2), Weibull flaws (damage.hpp).
 // Choices the seed does not state (lecture note 09 sec. 9.4):
-//           matrix: basalt_BA99 Tillotson (rho_s0 = 2700, so alpha_0 = 2.08 in cases 3-4), G =
-//           22.7 GPa, u_melt = 3.4 MJ/kg; cases 1-2 ("alpha_0 = 1 at the same density"): the
+//           matrix: basalt_BA99 Tillotson (rho_s0 = 2700, so alpha_0 = 2.08 in cases 3-4), G from
+//           K = rho_bulk c_e^2 and nu = 0.25 (matrix_shear_modulus): 1.76 GPa for the bulk (case
+//           2, and G/alpha_0 of cases 3-4), alpha_0 times it, 3.65 GPa, for the porous matrix;
+//           u_melt = 3.4 MJ/kg; cases 1-2 ("alpha_0 = 1 at the same density"): the
 //           basalt form at rho0 = 1300 kg/m^3; intact friction mu_i = 1.5 (Y_i caps Y_d) and
 //           Y_0 = 0 in cases 2-3; the crush curve's elastic speed c_e = 1500 m/s (half the
 //           matrix's 3145 m/s) and its pumice shape (P_e = 1 MPa, P_t = 68 MPa, P_s = 213 MPa,

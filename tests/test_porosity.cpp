@@ -354,6 +354,7 @@ TEST(Problems, CompactionWithoutElasticBranch) {
 
 TEST(Hostile, PorousProblemsRefuseImpossibleCurves) {
     expect_rejected("compaction", "alpha_0=0.9", "alpha_0");
+    expect_rejected("compaction", "alpha_0=1", "no pores to crush");  // it exited 0 with U_c_err = -0.92
     expect_rejected("compaction", "P_e=8e8", "P_e < P_s");
     expect_rejected("compaction", "c_e=6000", "c_e <= c_s");
     expect_rejected("compaction", "c_s=-5350", "c_s");
