@@ -4,7 +4,7 @@
 // A problem file (problems/*.cpp) declares its parameters (add_run_parameters adds the
 // common ones, run_options.hpp), builds particles and a box, calls run(), compares the final
 // state with its reference and calls print_result(). This header only declares the engine
-// (evolve); engine.hpp defines it, and it is compiled once per scene list
+// (run() and evolve()); engine.hpp defines them, compiled once per scene list
 // (problems/NAME.scenes.hpp, see engine.hpp), not in every problem file. Within it only
 // the pair loops are compiled per kernel (rates.hpp), so that they inline it. The driver
 // names no physics: each module brings its parameters, rates and checks, and the stages live in
