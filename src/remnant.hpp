@@ -14,7 +14,8 @@
 // fragment of all particles, or the particle at the potential minimum), compute V and
 // phi_R of the set, take the bound particles as the next set, and repeat until the mass
 // changes by less than `tolerance` (1e-4) relative. A particle leaves the set again if it
-// is no longer bound (the seed can hold unbound particles).
+// is no longer bound (the seed can hold unbound particles), except the seed's most bound
+// particle (seed_anchor), which the remnant keeps: it is never empty.
 // The iteration is accurate where the remnant is a sizeable part of the mass
 // (M_lr/M_tot >~ 0.1-0.2, Jutzi 2010): the bound set of a small remnant depends on the seed,
 // and from a small seed in a hot remnant (particles moving faster than the seed's escape
@@ -91,6 +92,18 @@ void remnant_moments(const std::vector<Vec<D>>& x, const std::vector<Vec<D>>& v,
     if (r.mass > 0.0) r.centre /= r.mass, r.velocity /= r.mass;
 }
 
+// The particle of the seed set at the deepest potential of the set: the remnant is built
+// around it and keeps it (Benz & Asphaug 1999 sec. 3 start from one particle and add the
+// bound ones). Without it a one-particle seed would drop itself at once: its phi_R excludes
+// its own mass, so its e = |v - V|^2 / 2 = 0 fails (R1)'s strict test.
+inline std::size_t seed_anchor(const std::vector<char>& member, const std::vector<double>& phi) {
+    std::size_t anchor = member.size();
+    for (std::size_t j = 0; j < member.size(); ++j) {
+        if (member[j] && (anchor == member.size() || phi[j] < phi[anchor])) anchor = j;
+    }
+    return anchor;
+}
+
 // (R2): the bound set, iterated from `seed` (1 for each particle of the starting set).
 template <int D>
 Remnant<D> largest_remnant(const std::vector<Vec<D>>& x, const std::vector<Vec<D>>& v, const std::vector<double>& m,
@@ -102,11 +115,14 @@ Remnant<D> largest_remnant(const std::vector<Vec<D>>& x, const std::vector<Vec<D
     std::vector<double> remnant_mass(x.size()), phi;
     std::vector<Vec<D>> a;
     GravityTree<D> tree;
+    std::size_t anchor = x.size();  // the seed's most bound particle: it stays in the set
     while (r.mass > 0.0 && r.iterations < max_iterations) {
         ++r.iterations;
         for (std::size_t j = 0; j < x.size(); ++j) remnant_mass[j] = r.member[j] ? m[j] : 0.0;
         tree_gravity<D>(x, remnant_mass, h, o, a, phi, tree);  // phi_R at every particle
+        if (anchor == x.size()) anchor = seed_anchor(r.member, phi);
         for (std::size_t j = 0; j < x.size(); ++j) r.member[j] = specific_binding_energy(v[j], r.velocity, phi[j]) < 0.0;
+        r.member[anchor] = 1;
         const double previous = r.mass;
         remnant_moments(x, v, m, r);
         if (std::abs(r.mass - previous) <= tolerance * previous) {

@@ -77,6 +77,7 @@ lattice_offset|src/setup.hpp|"x[k][d] = lo[d] + (static_cast<double>(rest % n[d]
 remnant_binding_no_half|src/remnant.hpp|"return 0.5 * (v - V).squaredNorm() + phi;"|"return (v - V).squaredNorm() + phi;"
 remnant_lab_frame|src/remnant.hpp|"specific_binding_energy(v[j], r.velocity, phi[j])"|"specific_binding_energy(v[j], Vec<D>(Vec<D>::Zero()), phi[j])"
 remnant_test_particles_skipped|src/gravity_tree.hpp|"if (child.end > child.begin) c.child_mask"|"if (child.mass > 0.0) c.child_mask"
+remnant_seed_dropped|src/remnant.hpp|"        r.member[anchor] = 1;\n"|"        (void)anchor;\n"
 reduced_mass_dropped|src/remnant.hpp|"return 0.5 * mu * v * v / M_tot;"|"return 0.5 * m_p * v * v / M_tot;"
 no_tension_kept|src/eos.hpp|"P = std::max(P, 0.0);"|"P = P + 0.0;"
 limiter_gap_wider|src/block_steps.hpp|"inline constexpr int limiter_levels = 2;"|"inline constexpr int limiter_levels = 3;"

@@ -4,6 +4,7 @@
 // bad input is refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -99,6 +100,28 @@ TEST(Remnant, TwoBallsFlyingApartFasterThanEscapeAreTwoRemnants) {
             for (std::size_t j = 0; j < n_1; ++j) ASSERT_TRUE(r.member[j]);
         }
     }
+}
+
+// A ball flying apart homologously at 3 escape speeds (v = 3 sqrt(2 G M / R) r / R): no
+// particle is bound to another, and the remnant grown from the particle at the potential
+// minimum is that particle alone (Benz & Asphaug 1999 keep their seed), not nothing: a
+// one-particle seed's own phi_R excludes its mass, so (R1) alone would drop it at once.
+TEST(Remnant, TheSeedParticleKeepsItselfWhenNothingIsBound) {
+    const double R = 1.0, M = 1.0, dx = 0.2, expansion = 3.0 * std::sqrt(2.0 * M / R) / R;
+    Cloud c;
+    c.add_ball(R, M, dx, Vec<3>::Zero(), Vec<3>::Zero());
+    for (std::size_t j = 0; j < c.x.size(); ++j) c.v[j] = expansion * c.x[j];
+    std::vector<double> phi_all;
+    std::vector<Vec<3>> a;
+    GravityTree<3> tree;
+    tree_gravity<3>(c.x, c.m, c.h, unit_gravity(), a, phi_all, tree);
+    const std::vector<char> seed = potential_minimum_seed(phi_all);
+    const std::size_t seed_particle = static_cast<std::size_t>(std::find(seed.begin(), seed.end(), 1) - seed.begin());
+    const Remnant<3> r = largest_remnant<3>(c.x, c.v, c.m, c.h, unit_gravity(), seed);
+    EXPECT_TRUE(r.converged);
+    EXPECT_TRUE(r.member[seed_particle]);
+    EXPECT_EQ(r.particles, 1);
+    EXPECT_DOUBLE_EQ(r.mass, c.m[seed_particle]);
 }
 
 // (R3)-(R6) on numbers worked by hand: m_p = 1, M_t = 3, v = 2: Q = 2/3, mu = 3/4,
