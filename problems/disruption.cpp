@@ -26,8 +26,10 @@
 //           Y_0 = 0 in cases 2-3; the crush curve's elastic speed c_e = 1500 m/s (half the
 //           matrix's 3145 m/s) and its pumice shape (P_e = 1 MPa, P_t = 68 MPa, P_s = 213 MPa,
 //           a_E = 4.64, a_t = 1.90, n1 = 12, n2 = 3); Weibull k = 4e35 m^-3, m = 9 (basalt,
-//           Benz & Asphaug 1999); the projectile of the target's material and spacing, with
-//           flaws of its own (case 4).
+//           Benz & Asphaug 1999), with the matrix's Young modulus 9 A G / (3 A + G) = 10.5 GPa in
+//           the local strain (damage.hpp W2, strain_modulus=matrix) and damage from compaction
+//           (porosity.hpp P8, compaction_damage=on), both miluphcuda's; the projectile of the
+//           target's material and spacing, with flaws of its own (case 4).
 // Set-up:   both bodies lattice balls of spacing dx = R_t / resolution, each in hydrostatic
 //           equilibrium under its own gravity: the lithostatic pressure (setup.hpp L1) at u = 0
 //           from the compression of the EOS (and, porous, the distention on the crush curve at
@@ -96,6 +98,7 @@ Parameters disruption_parameters() {
                  "cases 1-2: bulk sound speed sqrt(A/rho0) of the matrix form at rho_bulk (0: c_e, as the porous "
                  "targets)", between(0.0, 1e4));
     add_damage_parameters(par, 4e35, 9.0);  // basalt, Benz & Asphaug 1999
+    add_compaction_damage_parameter(par);   // case 4 (the one with damage)
     par.add_real("G_newton", 6.674e-11, "m^3/(kg s^2)", "gravitational constant", between(0.0, 1.0));
     par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond of the remnant's seed and the fragments",
@@ -254,7 +257,12 @@ RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos) {
                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
     if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("disruption: Y_M must exceed the cohesion");
     opt.damage = read_damage_parameters(par);
+    // the matrix's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
+    if constexpr (S::porosity) {
+        opt.damage.young_modulus = young_modulus(eos.matrix().material().A, opt.strength.shear_modulus);
+    }
     opt.alpha_step = par.real("alpha_step");
+    opt.compaction_damage = read_compaction_damage(par);
     return opt;
 }
 

@@ -33,12 +33,14 @@
 //           (intact_tension=constant, miluphcuda's rule; `cone`: the rule the fit was made with).
 //           Projectile: nylon as Lucite (Tillotson `lucite`, G = 73 MPa, Y = 10 MPa; as in
 //           nakamura.cpp), no flaws, not porous (r_p = 1.12 mm), on a lattice of spacing
-//           min(dx, r_p/2).
+//           min(dx, r_p / projectile_resolution), 2 by default.
 // Measured: fragments (friends-of-friends, bond 1.5 dx, particles with D < 1) at every snapshot:
 //           the largest m_l / M_t against the experiment's 0.377 / 0.281; at t_end the fragment
-//           table N(>= m) (the seed's figure 2); the antipodal speed: the mass-weighted mean
-//           velocity along the impact axis of the target's particles that start within 2 dx of
-//           the antipode, against ~5 m/s (5.08 / 5.00).
+//           table N(>= m) (the seed's figure 2); the antipodal speed against ~5 m/s (5.08 /
+//           5.00), two ways: the mass-weighted mean velocity along the impact axis of the
+//           target's particles that start within 2 dx of the antipode (v_antipode), and, as the
+//           experiment films it, the speed of the antipodal fragment (fragments.hpp
+//           antipodal_fragment, of >= 8 particles: v_antipodal_fragment).
 // Output:   output/gypsum/{params.txt, snap_*.dat, conserved.dat, fragments.dat, largest.dat},
 //           `result: ... largest_fraction= largest_err= v_antipode= v_antipode_err= ...`.
 #include <cmath>
@@ -81,13 +83,16 @@ Parameters gypsum_parameters() {
     par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
     par.add_real("u_melt", 1e7, "J/kg", "target: melt energy", between(1e3, 1e9));
     add_damage_parameters(par, 8e50, 9.5);  // k fitted on run 1 (lecture note 08 sec. 8.7)
+    add_compaction_damage_parameter(par);
     par.add_real("young_modulus", 5.3e10, "Pa",
-                 "E of the local strain (damage.hpp W2; the seed's); 0: from the porous solid's K and G (W3)",
-                 between(0.0, 1e13));
+                 "the matrix's E of the local strain (damage.hpp W2, strain_modulus=matrix; the seed's)",
+                 between(1e5, 1e13));
     par.add_choice("projectile", "lucite", tillotson_material_names(), "Tillotson material of the projectile (nylon)");
     par.add_real("G_projectile", 7.3e7, "Pa", "projectile: shear modulus", between(1e6, 1e12));
     par.add_real("Y_projectile", 1e7, "Pa", "projectile: von Mises yield stress sqrt(3 J2) as published", between(0.0, 1e11));
     par.add_real("u_melt_projectile", 2e6, "J/kg", "projectile: melt energy", between(1e3, 1e9));
+    par.add_real("projectile_resolution", 2.0, "-", "projectile spacing r_p / this when that is below dx",
+                 between(1.0, 8.0));
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
     add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = "output/gypsum", .gradient = "corrected"});
     return par;
@@ -149,11 +154,13 @@ int gypsum(const Parameters& par) {
     opt.damage = read_damage_parameters(par);
     opt.damage.young_modulus = par.real("young_modulus");
     opt.alpha_step = par.real("alpha_step");
+    opt.compaction_damage = read_compaction_damage(par);
 
     // the target at the origin, at rest, alpha_0 and P = 0; the projectile moves along +x
     // towards its centre, one spacing short of contact
+    const double dx_p = std::min(dx, r_p / par.real("projectile_resolution"));
     auto [p, n_target, body] = impact_particles<S>(R, dx, rho_bulk, r_p, m_p, rho_p, Vec<3>(-(R + r_p + dx), 0.0, 0.0),
-                                                   Vec<3>(shot.v_impact, 0.0, 0.0));
+                                                   Vec<3>(shot.v_impact, 0.0, 0.0), dx_p);
     std::vector<std::size_t> antipode;  // the target's particles within 2 dx of the antipode
     for (std::size_t i = 0; i < n_target; ++i) {
         p.distention[i] = alpha_0;
@@ -181,9 +188,12 @@ int gypsum(const Parameters& par) {
     history.write(opt.out + "/largest.dat");
     const TargetBudget b = target_budget(p, antipode, n_target, alpha_e);
     const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = b.cap_momentum / b.cap_mass;
+    const Fragment<3>* far = antipodal_fragment(pieces, Vec<3>(1.0, 0.0, 0.0), 8);
+    const double v_fragment = far ? far->velocity[0] : 0.0;
     std::vector<std::pair<std::string, double>> results = {
         {"largest_fraction", largest}, {"largest_experiment", shot.largest}, {"largest_err", largest - shot.largest},
         {"v_antipode", v_antipode}, {"v_antipode_err", v_antipode / shot.v_antipode - 1.0},
+        {"v_antipodal_fragment", v_fragment}, {"v_antipodal_fragment_err", v_fragment / shot.v_antipode - 1.0},
         {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", b.damaged / M_t},
         {"crushed_fraction", b.crushed / M_t},
         {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};

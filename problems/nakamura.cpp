@@ -91,6 +91,8 @@ int nakamura(const Parameters& par) {
                             "resolution = " + show(par.integer("resolution")));
     RunOptions opt = read_run_options(par, "nakamura");
     opt.damage = read_damage_parameters(par);
+    // the target's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
+    opt.damage.young_modulus = young_modulus(materials[0].eos.material().A, par.real("G"));
 
     // target at the origin; the projectile moves along +x, its path b = R sin(angle) above
     // the target's centre, starting one spacing short of contact; 0.2 g at its rho0

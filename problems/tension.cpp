@@ -19,13 +19,16 @@
 //           Each run lasts until the strain reaches strain_end times the weakest flaw's
 //           strain, with at least `steps` steps (dt_max), in out/run_NN/.
 // Measured: sigma(t) = the mean sigma_xx = -P + S_xx of the flawed particles; the first
-//           cracking stress (when the first flaw activates) and the peak stress.
+//           cracking stress (where the first flaw activates: the largest local strain over
+//           its particle's weakest threshold reaches 1, interpolated within the step that
+//           crosses it) and the peak stress.
 // Reference: first cracking at sigma_1 = E eps_1, eps_1 = (k V)^(-1/m) (damage.hpp eqs. W1-W3,
-//           E at rho0); sigma_1 ~ V^(-1/m); Grady & Kipp (1980): sigma_peak ~ eps_dot^(3/(m+3)).
+//           E of the basalt at rho0, the matrix's: strain_modulus=matrix); sigma_1 ~ V^(-1/m);
+//           Grady & Kipp (1980): sigma_peak ~ eps_dot^(3/(m+3)).
 // Output:   out/tension.dat (one row per run), out/run_NN/{stress.dat, fragments.dat, ...},
 //           `result: ... slope= slope_grady_kipp= first_crack_err= size_exponent= ...`.
-// Correct:  the first cracking stress to the step's stress increment; the size exponent
-//           -1/m to the same; the slope and the resolution spread are what the model gives
+// Correct:  the first cracking stress and the size exponent -1/m to round-off (the
+//           stress is the bar's mean, the crack the weakest particle's); the slope and the resolution spread are what the model gives
 //           (lecture note 07 sec. 7.5 says why they are not 3/(m+3); the values: README table).
 // Refused:  rate_max below rate_min, and (by damage.hpp) k, m outside their ranges; a run
 //           refused after the study began (its step count) takes back what the study wrote
@@ -79,6 +82,18 @@ struct Pull {
     long steps = 0;
 };
 
+// How close the bar is to its first crack: the largest local strain (damage.hpp W2) over
+// a flawed particle's weakest threshold, max_i eps_i / eps_i,1 (>= 1: a flaw is active).
+double crack_ratio(const Particles<TensionScene>& p, const DamageParameters& d, const StrengthParameters& strength,
+                   const Tillotson& eos) {
+    double g = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.fixed[i] || p.flaws.count(p.id[i]) == 0) continue;
+        g = std::max(g, particle_local_strain(p, i, d, strength, eos) / p.flaws.of(p.id[i])[0]);
+    }
+    return g;
+}
+
 // The mean sigma_xx and D of the flawed (not held) particles.
 void bar_state(const Particles<TensionScene>& p, double& sigma, double& damage, int& cracked) {
     double s = 0.0, d = 0.0;
@@ -111,25 +126,33 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
     RunOptions opt = read_run_options(par, "tension");
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.damage = read_damage_parameters(par);
+    const double K0 = rho0 * std::pow(eos.sound_speed(rho0, 0.0), 2);
+    opt.damage.young_modulus = young_modulus(K0, opt.strength.shear_modulus);  // the bar's at rest (W2)
     assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "tension", area);
 
     Pull r;
     r.rate = rate, r.N = N, r.area = area;
     r.volume = area * dx * static_cast<double>(N - 2 * grip);
-    const double K0 = rho0 * std::pow(eos.sound_speed(rho0, 0.0), 2);
     r.eps_1 = activation_threshold(1.0, opt.damage.weibull_k * r.volume, opt.damage.weibull_m);
-    r.sigma_1_exact = young_modulus(K0, opt.strength.shear_modulus) * r.eps_1;
+    r.sigma_1_exact = opt.damage.young_modulus * r.eps_1;
     opt.out = out;
     opt.t_end = opt.dt_out = par.real("strain_end") * r.eps_1 / rate;
     opt.step.dt_max = opt.t_end / static_cast<double>(par.integer("steps"));
     opt.verbose = false;
 
     std::string rows;  // the stress history, written whole after the run
+    double sigma_before = 0.0, ratio_before = 0.0;  // the step before: stress and crack ratio
     const auto observe = [&](double t, const Particles<S>& q) {
         double sigma, damage;
         int cracked;
         bar_state(q, sigma, damage, cracked);
-        if (cracked > 0 && std::isnan(r.sigma_first)) r.sigma_first = sigma;
+        // the first crack: the stress where the crack ratio reaches 1, interpolated within the
+        // step that crosses it (both rise linearly with t before any damage)
+        const double ratio = crack_ratio(q, opt.damage, opt.strength, eos);
+        if (ratio >= 1.0 && std::isnan(r.sigma_first)) {
+            r.sigma_first = sigma_before + (1.0 - ratio_before) / (ratio - ratio_before) * (sigma - sigma_before);
+        }
+        sigma_before = sigma, ratio_before = ratio;
         if (sigma > r.sigma_peak) r.sigma_peak = sigma, r.strain_peak = rate * t;
         r.sigma_end = sigma;
         char line[160];

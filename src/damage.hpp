@@ -14,9 +14,15 @@
 //   local strain   eps = sigma_t / ((1 - D) E)                                      (W2)
 //                  sigma_t the largest principal value of the stress sigma = -P I + S
 //                  a particle carries (P with the damaged-tension rule below), and
-//   Young modulus  E = 9 K G / (3 K + G),  K = rho c^2 from the EOS                  (W3)
-//                  (G / alpha in a porous solid, porosity.hpp; or a fixed E that a problem
-//                  gives, as the seed does for its gypsum)
+//   Young modulus  E = 9 K G / (3 K + G)                                            (W3)
+//                  by default the matrix's constant E (strain_modulus=matrix: miluphcuda's
+//                  material constant, and the seed's statement of its gypsum threshold,
+//                  5.3e11 dyn/cm^2): each problem gives it, from its matrix's K_0 = rho_0 c_0^2
+//                  and G or as measured; or (strain_modulus=state) from the particle's
+//                  current state, K = rho c^2 from the EOS and G (G / alpha in a porous
+//                  solid, porosity.hpp), which in a porous solid is several times smaller
+//   tensile damage D_t = (D^(1/3))^3 in (W2); D of (W6)-(W7) adds the damage from
+//                  compaction in a porous solid where that option is on (porosity.hpp P8)
 //   active flaws   n = the number of the particle's thresholds <= eps (0 in compression)
 //   growth         d D^(1/3) / dt = g(n) c_g / R_s,  c_g = 0.4 c_l,  R_s = 2h       (W4)
 //                  c_l the longitudinal sound speed, R_s the kernel's support radius, and
@@ -25,6 +31,10 @@
 //                            1995; miluphcuda). The default (lecture note 07).
 //                    single  g = 1 once n >= 1: one crack per particle (Benz & Asphaug
 //                            1994, Grady-Kipp's single crack).
+//                    cube_root  g = n^(1/3): the cracks of n flaws relax a volume n times
+//                            one crack's, so its radius grows n^(1/3) times as fast
+//                            (OpenSPH's scalar Grady-Kipp model, core/physics/Damage.cpp,
+//                            with the particle's own flaws counted as here).
 //                  or, as Grady & Kipp (1980) count it, by the volume the cracks have
 //                  relaxed: each active flaw's crack radius a_j grows at c_g, and
 //                    volume  D = (4 pi / 3) sum_j a_j^3 / V_p                        (W4')
@@ -68,9 +78,9 @@ namespace shatter {
 
 // The growth laws of eq. (W4), and their names in the order of the enum (one list: a new
 // law is one enumerator and one name).
-enum class GrowthLaw { count, single, volume };
+enum class GrowthLaw { count, single, volume, cube_root };
 inline const std::vector<std::string>& growth_law_names() {
-    static const std::vector<std::string> names{"count", "single", "volume"};
+    static const std::vector<std::string> names{"count", "single", "volume", "cube_root"};
     return names;
 }
 
@@ -89,7 +99,8 @@ struct DamageParameters {
     double weibull_m = 0.0;             // m [1]
     double crack_speed_fraction = 0.4;  // c_g / c_l [1]
     GrowthLaw law = GrowthLaw::count;
-    double young_modulus = 0.0;         // E [Pa] of (W2) if > 0 (a problem's measured value), else (W3)
+    bool matrix_modulus = true;         // E of (W2): the matrix's constant `young_modulus`, else (W3) of the state
+    double young_modulus = 0.0;         // the matrix's E [Pa] (the problem's), for matrix_modulus
 };
 
 // The parameters this module owns: their registration and reading (damage.cpp).
@@ -201,10 +212,26 @@ inline double largest_principal_stress(const Tensor3& sigma) {
 // (W2): the local tensile strain of a particle carrying sigma_t with damage D (D < 1).
 inline double local_strain(double sigma_t, double damage, double E) { return sigma_t / ((1.0 - damage) * E); }
 
+// (W2) of particle i: the tensile local strain it carries (0 in compression), with the E
+// the options choose (W3: the matrix's constant, or its state's) and its tensile damage D_t.
+template <class Particles, class Eos = void*>
+double particle_local_strain(const Particles& p, std::size_t i, const DamageParameters& d,
+                             const StrengthParameters& strength, const Eos& eos = nullptr) {
+    const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
+    if (!(sigma_t > 0.0)) return 0.0;  // compression: no crack grows
+    const double E = d.matrix_modulus ? d.young_modulus
+                                      : young_modulus(p.rho[i] * p.cs[i] * p.cs[i],
+                                                      particle_shear_modulus(p, i, eos, strength));
+    const double s = p.damage_cbrt[i];
+    return local_strain(sigma_t, s * s * s, E);
+}
+
 // (W4): d D^(1/3)/dt for n active flaws.
 inline double damage_growth_rate(GrowthLaw law, int n_active, double crack_speed, double support_radius) {
     if (n_active <= 0) return 0.0;
-    const double g = law == GrowthLaw::count ? static_cast<double>(n_active) : 1.0;
+    const double g = law == GrowthLaw::count       ? static_cast<double>(n_active)
+                     : law == GrowthLaw::cube_root ? std::cbrt(static_cast<double>(n_active))
+                                                   : 1.0;
     return g * crack_speed / support_radius;
 }
 
@@ -236,12 +263,8 @@ void damage_rates(Particles& p, const DamageParameters& d, const StrengthParamet
         const long id = p.id[i];
         const int n_tot = p.flaws.count(id);
         if (n_tot == 0 || p.damage_cbrt[i] >= 1.0) continue;
-        const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
-        if (!(sigma_t > 0.0)) continue;  // compression: no crack grows
-        const double K = p.rho[i] * p.cs[i] * p.cs[i];
-        const double G = particle_shear_modulus(p, i, eos, strength);
-        const double E = d.young_modulus > 0.0 ? d.young_modulus : young_modulus(K, G);
-        const double eps = local_strain(sigma_t, p.damage[i], E);
+        const double eps = particle_local_strain(p, i, d, strength, eos);
+        if (!(eps > 0.0)) continue;  // compression: no crack grows
         const int n = p.flaws.active(id, eps);
         p.flaws_active[i] = std::max(p.flaws_active[i], n);
         if (n == 0 || p.damage_cbrt[i] >= damage_cap_cbrt(p.flaws_active[i], n_tot)) continue;
@@ -273,6 +296,10 @@ void check_flaws(const Particles& p, const DamageParameters& d) {
     if (!(d.weibull_k > 0.0) || !(d.weibull_m > 0.0)) {
         throw InputError("damage: the Weibull k and m must be > 0 (k = " + show(d.weibull_k) + " m^-3, m = " +
                          show(d.weibull_m) + ")");
+    }
+    if (d.matrix_modulus && !(d.young_modulus > 0.0)) {
+        throw InputError("damage: strain_modulus=matrix needs the matrix's Young modulus E > 0 (the problem sets "
+                         "DamageParameters::young_modulus; E = " + show(d.young_modulus) + " Pa)");
     }
     if (!(d.crack_speed_fraction > 0.0 && d.crack_speed_fraction <= 1.0)) {
         throw InputError("damage: the crack speed must be in (0, 1] c_l");

@@ -70,6 +70,21 @@ double largest_fragment_fraction(const std::vector<Fragment<D>>& pieces, double 
     return pieces.empty() ? 0.0 : pieces.front().mass / target_mass;
 }
 
+// The antipodal fragment of an impact along `direction` (a unit vector): of the fragments of
+// at least `min_particles` particles (resolved pieces, not a crumb), the one whose centre lies
+// farthest along the impact direction, i.e. at the antipode, the piece whose speed the
+// laboratory films (Okamoto & Arakawa 2009); nullptr if there is none.
+template <int D>
+const Fragment<D>* antipodal_fragment(const std::vector<Fragment<D>>& pieces, const Vec<D>& direction,
+                                      int min_particles) {
+    const Fragment<D>* far = nullptr;
+    for (const Fragment<D>& f : pieces) {
+        if (f.particles < min_particles) continue;
+        if (!far || f.centre.dot(direction) > far->centre.dot(direction)) far = &f;
+    }
+    return far;
+}
+
 // The fragment table, one row per fragment, largest first: rank N(>= m) (the cumulative
 // distribution), m / M_t, m, particles, centre, velocity. Written whole (AtomicFile).
 template <int D>

@@ -47,6 +47,8 @@
 //                     the volume growth law only (damage.hpp eq. W4')
 //   distention [-]    alpha = rho_s / rho >= 1 of a porous solid (porosity.hpp), evolved with
 //                     ddistention_dt (eq. P4); porosity scenes only
+//   distention_start [-]  alpha at t = 0, from which compaction damage counts (porosity.hpp
+//                     eq. P8): porosity scenes with damage and that option only
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
 // Not a field: `flaws`, the activation thresholds of every particle by id (damage.hpp
@@ -132,6 +134,7 @@ struct FieldOptions {
     bool grad_norm = false;      // c_i of the normalised gradient (gradients.hpp eq. H6)
     bool shear_rate = false;     // |gamma_dot| for mu(I)
     bool crack_moments = false;  // A1, A2 of the volume growth law (damage.hpp eq. W4')
+    bool compaction_damage = false;  // alpha_start of the damage from compaction (porosity.hpp eq. P8)
     bool evolve_h = false;       // h by dh/dt (else from the density)
     bool individual_steps = false;  // c_neighbours, for the Courant step of individual steps
     double rho_floor = 0.0;      // the density floor rho_min [kg/m^3], also the limiter's floor
@@ -161,6 +164,7 @@ struct Particles {
     std::vector<int> flaws_active;   // n_max of damage.hpp eq. W5: damage scenes only
     std::vector<double> crack_a1, dcrack_a1_dt, crack_a2, dcrack_a2_dt;  // eq. W4' moments: volume law only
     std::vector<double> distention, ddistention_dt;  // alpha = rho_s/rho and its rate: porosity scenes only
+    std::vector<double> distention_start;  // alpha at t = 0: compaction damage only (porosity.hpp P8)
     FlawTable flaws;                 // thresholds by particle id: damage scenes only
     std::vector<double> shear_rate;  // |gamma_dot| [1/s] for mu(I); empty unless that law is used
     std::vector<double> phi;         // gravitational potential [J/kg]: self-gravity scenes only
@@ -223,6 +227,8 @@ private:
         f(evolved_field("distention", "1", "ddistention_dt", Sizing::scene, Scene::porosity)
               .allowed(1.0, inf).clamped(1.0, inf).limited_change("rate:alpha", o.delta_alpha),
           p.distention, p.ddistention_dt);
+        f(state_field("distention_start", "1", Sizing::option, o.compaction_damage, false).allowed(1.0, inf),
+          p.distention_start);
         f(evolved_field("S", "Pa", "dS_dt", Sizing::scene, strength), p.S, p.dS_dt);
         f(derived_field("c_signal", "m/s", Sizing::scene, strength), p.c_signal);
         f(derived_field("mu_max", "m/s"), p.mu_max);
@@ -312,7 +318,9 @@ private:
     static T initial_value(const FieldSpec& s, const std::vector<T>& field) {
         if constexpr (std::is_same_v<T, double>) {
             const std::string name = s.name;
-            if (name == "balsara" || name == "grad_norm" || name == "distention") return 1.0;
+            if (name == "balsara" || name == "grad_norm" || name == "distention" || name == "distention_start") {
+                return 1.0;
+            }
         }
         return zero_of(field);
     }

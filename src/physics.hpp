@@ -2,6 +2,8 @@
 // calls them without naming them:
 //   check_physics_input   before anything is written: each module's checks of the initial
 //                         state and of the options it needs (run() in engine.hpp)
+//   start_physics         once, before the first stage of a new run (not a restart): what
+//                         a module records of the starting state (run_loop.hpp)
 //   physics_rates         after the hydrodynamic (and strength) rates: the rates a module
 //                         adds of its own (RateEvaluation in rates.hpp)
 //   close_physics_stage   after each integration stage, once the fields' own clamps are
@@ -73,6 +75,15 @@ void check_physics_input(const Particles<Scene>& p, const typename Scene::Eos& e
     }
 }
 
+// Before the first stage of a new run: the distention that compaction damage counts from
+// (porosity.hpp eq. P8).
+template <class Scene>
+void start_physics(Particles<Scene>& p) {
+    if constexpr (Scene::porosity) {
+        if (!p.distention_start.empty()) p.distention_start = p.distention;
+    }
+}
+
 // A uniform external field: g along -y in 2-D, -z in 3-D.
 template <class Scene>
 void add_uniform_gravity(Particles<Scene>& p, double g) {
@@ -93,7 +104,8 @@ void physics_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const Ru
 }
 
 // After a stage: the damage cap (damage.hpp eq. W5), the distention returned to its crush
-// curve (porosity.hpp eq. P7; before the yield limit, which takes P), then the yield limit
+// curve (porosity.hpp eq. P7; before the yield limit, which takes P), the damage from
+// compaction added (eq. P8, where that option is on), then the yield limit
 // (strength.hpp eq. S5; with friction.hpp's strength in friction scenes, reduced by the
 // damage; each material's Y0 and u_melt in a scene of several). `eos` may be null only in
 // a scene without friction, porosity or materials (Leapfrog refuses that).
@@ -102,7 +114,9 @@ void close_physics_stage(Particles<Scene>& p, const typename Scene::Eos* eos, co
                          const FrictionParameters& friction) {
     if constexpr (Scene::damage) apply_damage_cap(p);
     if constexpr (Scene::porosity) {
-        return_to_crush_curves(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos, i); });
+        const auto eos_of = [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos, i); };
+        return_to_crush_curves(p, eos_of);
+        if constexpr (Scene::damage) add_compaction_damage(p, eos_of);
     }
     if constexpr (Scene::friction) {
         for (std::size_t i = 0; i < p.size(); ++i) {

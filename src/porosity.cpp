@@ -21,6 +21,13 @@ void add_crush_curve_parameters(Parameters& par, const PorosityParameters& d) {
                  between(1e-5, 1.0));
 }
 
+void add_compaction_damage_parameter(Parameters& par) {
+    par.add_choice("compaction_damage", "on", {"on", "off"},
+                   "damage from crushing the pores, D = min(1, D_t + D_c) (porosity.hpp eq. P8; JBM08, miluphcuda)");
+}
+
+bool read_compaction_damage(const Parameters& par) { return par.text("compaction_damage") == "on"; }
+
 PorosityParameters read_crush_curve(const Parameters& par, double alpha_0, double rho_solid) {
     PorosityParameters q;
     q.form = par.text("crush_curve") == "steep" ? CrushForm::steep : CrushForm::quadratic;

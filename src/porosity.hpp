@@ -38,15 +38,29 @@
 //   deviator shared over the bulk (JBM08 sec. 3.3). With Hooke's law for S_s,
 //   dS/dt = 2 (G/alpha) (eps_dot - tr eps_dot/3 I) + Jaumann terms - (dalpha/dt / alpha) S (P6)
 //   so the bulk shear modulus is G/alpha; the yield strength takes the bulk pressure P
-//   (the seed, Jutzi 2015 sec. 2.3.2). Damage from compaction, used by some codes, is off:
-//   crushing does not damage the solid here (lecture note 08 sec. 8.4).
+//   (the seed, Jutzi 2015 sec. 2.3.2); its cohesion is the matrix's, not divided by alpha
+//   (miluphcuda's plasticity.cu; JBM08 share the stress, not the strength).
+// Damage from compaction (JBM08; miluphcuda's internal_forces.cu and damage.cu; option
+//   compaction_damage, on by default in scenes with damage): crushing the pores breaks the
+//   matrix's bonds, so a particle's damage counts the pores it has lost,
+//   D_c^(1/3) = s(alpha) - s(alpha_start)                                            (P8)
+//   s(alpha) = [(f + delta)^(1/3) - delta^(1/3)] / [(1 + delta)^(1/3) - delta^(1/3)],
+//   f = (alpha_0 - alpha) / (alpha_0 - 1),  delta = 0.01,
+//   from 0 at alpha_0 to 1 at alpha = 1 (for delta -> 0, D_c = f: a fully compacted solid is
+//   fully damaged); delta keeps ds/dalpha finite at alpha_0. alpha_start is the particle's
+//   distention at t = 0: a core that starts crushed by its own weight starts intact, as in
+//   miluphcuda, which integrates dD_c^(1/3)/dt = (ds/dalpha) dalpha/dt from 0. (P8) is that
+//   integral, exact, the return (P7) included. The particle's damage is then
+//   D = min(1, D_t + D_c), D_t the tensile damage of damage.hpp; D_t grows from the tensile
+//   local strain as before (damage.hpp W2 takes D_t, as miluphcuda's does).
 // Return to the curve (after every integrator stage): where a step has left alpha above the
 //   curve at its own pressure, alpha' = alpha(P(alpha')) with rho and u fixed              (P7)
 //   (u fixed: total energy is untouched; the pressure is that of the crushed state).
 // Time step: dt <= delta_alpha / |dalpha/dt| ("rate:alpha"), a change of at most
 //   delta_alpha per step (default 0.01, the peers' value).
 // Parameters: alpha_0 [1], P_e, P_s [Pa], c_s (matrix) and c_e (elastic, uncrushed) [m/s],
-// the matrix reference density rho_s0 [kg/m^3]; steep: P_t [Pa], a_E, a_t, n1, n2 [1].
+// the matrix reference density rho_s0 [kg/m^3]; steep: P_t [Pa], a_E, a_t, n1, n2 [1];
+// compaction damage on/off (delta = 0.01 [1], miluphcuda's).
 #pragma once
 
 #include <gsl/gsl_errno.h>
@@ -87,6 +101,10 @@ class Parameters;
 void add_crush_curve_parameters(Parameters& par, const PorosityParameters& d);
 
 PorosityParameters read_crush_curve(const Parameters& par, double alpha_0, double rho_solid);
+
+// Damage from compaction (P8) on or off, for a porous problem with damage.
+void add_compaction_damage_parameter(Parameters& par);
+bool read_compaction_damage(const Parameters& par);
 
 // The crush curve of one porous material, with alpha_e found once from (P2).
 class CrushCurve {
@@ -235,6 +253,31 @@ inline double distention_rate(double alpha, double slope, double P, double rho, 
 // (P5): the sound speed of the porous solid from the matrix speed.
 inline double porous_sound_speed(const CrushCurve& curve, double alpha, double c_matrix) {
     return curve.speed_ratio(alpha) * c_matrix;
+}
+
+// s(alpha) of (P8): the cube root of the compaction damage of a solid crushed from alpha_0
+// to alpha (alpha_0 > 1).
+inline double compaction_damage_cbrt(double alpha, double alpha_0) {
+    constexpr double delta = 0.01;
+    const double f = std::clamp((alpha_0 - alpha) / (alpha_0 - 1.0), 0.0, 1.0);
+    return (std::cbrt(f + delta) - std::cbrt(delta)) / (std::cbrt(1.0 + delta) - std::cbrt(delta));
+}
+
+// (P8): D = min(1, D_t + D_c) for every porous particle, after each integrator stage (once
+// alpha is on its curve, P7), D_t = (D^(1/3))^3 of damage.hpp. Only where the option has
+// sized alpha_start (p.distention_start).
+template <class Particles, class EosOf>
+void add_compaction_damage(Particles& p, EosOf&& eos_of) {
+    if (p.distention_start.empty()) return;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const auto& eos = eos_of(i);
+        if (!eos.porous()) continue;
+        const double alpha_0 = eos.crush().parameters().alpha_0;
+        const double s = std::max(0.0, compaction_damage_cbrt(p.distention[i], alpha_0) -
+                                           compaction_damage_cbrt(p.distention_start[i], alpha_0));
+        const double t = p.damage_cbrt[i];
+        p.damage[i] = std::min(1.0, t * t * t + s * s * s);
+    }
 }
 
 // (P7) for every particle (eos_of(i) as below), after each integrator stage.

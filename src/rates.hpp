@@ -58,6 +58,7 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
     f.grad_norm = opt.hydro.gradient == GradientForm::normalised;
     f.shear_rate = Scene::friction && opt.friction.law == FrictionLaw::inertial;
     f.crack_moments = Scene::damage && opt.damage.law == GrowthLaw::volume;
+    f.compaction_damage = Scene::damage && Scene::porosity && opt.compaction_damage;
     f.evolve_h = opt.evolve_h;
     f.individual_steps = opt.individual_steps;
     f.rho_floor = opt.rho_min_ratio * rho_lo;

@@ -59,7 +59,7 @@ double bytes_per_particle_needed(double h_factor) {
     Particles<Scene> q;
     q.resize(1);
     FieldOptions all;
-    all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = all.crack_moments = true;
+    all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = all.crack_moments = all.compaction_damage = true;
     q.configure(all);
     const double r = 2.0 * h_factor;  // kernel support in particle spacings
     const double within = D == 1 ? 2.0 * r : (D == 2 ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r);

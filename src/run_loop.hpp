@@ -42,6 +42,7 @@ RunState starting_state(Particles<Scene>& p, const Leapfrog<Scene>& integrator, 
         }
         return s;
     }
+    start_physics(p);
     integrator.finish_stage(p);
     if (opt.hydro.gradient == GradientForm::normalised) rates(p);
     rates(p);

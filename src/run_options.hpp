@@ -68,6 +68,7 @@ struct RunOptions {
     FrictionParameters friction;  // friction scenes: set by the problem (friction.hpp)
     DamageParameters damage;      // damage scenes: read_damage_parameters (damage.hpp)
     double alpha_step = 0.01;     // porosity scenes: the largest change of alpha in a step
+    bool compaction_damage = false;  // porosity scenes with damage: damage from crushing (porosity.hpp P8)
     double external_g = 0.0;      // external_gravity scenes: g [m/s^2] along -y (2-D), -z (3-D)
     GravityOptions self_gravity;  // self-gravity scenes (gravity.hpp): G, softening, theta
     StepControl step;

@@ -94,7 +94,8 @@ Particles<Scene> uniform_particles(const std::vector<Vec<Scene::dim>>& x, double
 
 // A target and a projectile, both lattice balls: the target of radius R and spacing dx at
 // the origin, at rest, density rho (flaw body 0); the projectile of radius r_p on a lattice
-// of spacing min(dx, r_p/2) (at least two spacings to its radius) centred at `start`, its
+// of spacing projectile_dx if given, else min(dx, r_p/2) (at least two spacings to its
+// radius), centred at `start`, its
 // particles sharing the mass m_p at density rho_p, moving at v (flaw body -1: no flaws;
 // material 1 in a scene of several). The projectile's particles follow the target's.
 template <class Scene>
@@ -106,11 +107,12 @@ struct ImpactSetup {
 
 template <class Scene>
 ImpactSetup<Scene> impact_particles(double R, double dx, double rho, double r_p, double m_p, double rho_p,
-                                    const Vec<Scene::dim>& start, const Vec<Scene::dim>& v) {
+                                    const Vec<Scene::dim>& start, const Vec<Scene::dim>& v,
+                                    double projectile_dx = 0.0) {
     ImpactSetup<Scene> s;
     std::vector<Vec<Scene::dim>> x = lattice_ball<Scene::dim>(R, dx);
     s.n_target = x.size();
-    const std::vector<Vec<Scene::dim>> projectile = lattice_ball<Scene::dim>(r_p, std::min(dx, 0.5 * r_p), 0.0, start);
+    const std::vector<Vec<Scene::dim>> projectile = lattice_ball<Scene::dim>(r_p, projectile_dx > 0.0 ? projectile_dx : std::min(dx, 0.5 * r_p), 0.0, start);
     x.insert(x.end(), projectile.begin(), projectile.end());
     s.p = uniform_particles<Scene>(x, dx, rho, 0.0);
     s.body.assign(s.p.size(), 0);

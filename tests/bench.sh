@@ -61,7 +61,11 @@ shocks() {
 fracture() {
     local f=$out/fracture.txt
     echo "# tension (1-D bar, rates 1e2-1e4 1/s): law N m slope slope_grady_kipp resolution_spread first_crack_err size_exponent cpu_s" | tee $f
-    for law in count volume single; do for N in 200 400; do
+    for law in count volume single cube_root; do for N in 200 400; do
+        line=$(./build/tension growth_law=$law N=$N out=$out/tension | grep '^result:')
+        echo "tension $law N=$N m=9 $(echo "$line" | get slope) $(echo "$line" | get slope_grady_kipp) $(echo "$line" | get resolution_spread) $(echo "$line" | get first_crack_err) $(echo "$line" | get size_exponent) $(echo "$line" | get cpu_s)" | tee -a $f
+    done; done
+    for law in count cube_root; do for N in 800 1600; do  # where the slope goes with N
         line=$(./build/tension growth_law=$law N=$N out=$out/tension | grep '^result:')
         echo "tension $law N=$N m=9 $(echo "$line" | get slope) $(echo "$line" | get slope_grady_kipp) $(echo "$line" | get resolution_spread) $(echo "$line" | get first_crack_err) $(echo "$line" | get size_exponent) $(echo "$line" | get cpu_s)" | tee -a $f
     done; done
@@ -102,13 +106,17 @@ porosity() {
         line=$(./build/compaction N=1600 pores=$pores out=$out/compaction | grep '^result:')
         echo "compaction pores=$pores updates_per_s=$(echo "$line" | get updates_per_s) steps=$(echo "$line" | get steps) bytes_per_particle=$(echo "$line" | get bytes_per_particle)" | tee -a $f
     done
-    echo "# gypsum (Okamoto & Arakawa 2009): run resolution strength intact_tension N steps cpu_s largest_fraction largest_experiment v_antipode fragments damaged_fraction crushed_fraction energy_drift" | tee -a $f
+    echo "# gypsum (Okamoto & Arakawa 2009): run resolution strength intact_tension extra N steps cpu_s largest_fraction largest_experiment v_antipode v_antipodal_fragment fragments damaged_fraction crushed_fraction energy_drift" | tee -a $f
     for rs in "1 10 collins constant" "1 15 collins constant" "1 20 collins constant" "2 10 collins constant" \
               "2 15 collins constant" "2 20 collins constant" "1 10 collins cone" "1 15 collins cone" "1 20 collins cone" \
-              "2 15 collins cone" "1 15 von_mises constant"; do set -- $rs
+              "2 15 collins cone" "1 15 von_mises constant" \
+              "1 10 collins constant compaction_damage=off" "1 15 collins constant compaction_damage=off" \
+              "1 10 collins constant flaw_seed=2" "1 10 collins constant flaw_seed=3" \
+              "1 10 collins constant projectile_resolution=4 timestep=individual"; do set -- $rs
         local dir=$out/gypsum$1-$2-$3; [ "$4" = cone ] && dir=$dir-cone
-        line=$(./build/gypsum run=$1 resolution=$2 strength=$3 intact_tension=$4 out=$dir | grep '^result:')
-        echo "gypsum $1 $2 $3 $4 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
+        local extra="${*:5}"; [ -n "$extra" ] && dir=$dir-${extra//[= ]/-}
+        line=$(./build/gypsum run=$1 resolution=$2 strength=$3 intact_tension=$4 ${*:5} out=$dir | grep '^result:')
+        echo "gypsum $1 $2 $3 $4 ${extra:--} $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get v_antipodal_fragment) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done
     gnuplot -e "dir='$out'" plots/bench_gypsum.gp
 }
@@ -159,6 +167,9 @@ disruption() {
     for ce in 750 3000; do
         drow 1 8 c_e=$ce > $f.a & drow 3 8 c_e=$ce > $f.b; wait; cat $f.a $f.b | tee -a $f
     done
+    echo "# case 4's choices (resolution 8): compaction damage off, the state's Young modulus, Y0/alpha_0, the cone" | tee -a $f
+    drow 4 8 compaction_damage=off > $f.a & drow 4 8 strain_modulus=state > $f.b; wait; cat $f.a $f.b | tee -a $f
+    drow 4 8 cohesion=4.815e7 > $f.a & drow 4 8 intact_tension=cone > $f.b; wait; cat $f.a $f.b | tee -a $f
     rm -f $f.a $f.b
 }
 # Individual time steps (integrator.hpp) against the global step, one after the other in

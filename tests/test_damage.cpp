@@ -123,6 +123,7 @@ struct OneParticle {
         eos.evaluate(p.rho[0], 0.0, p.P[0], p.cs[0]);
         p.c_signal[0] = longitudinal_speed(p.cs[0], G, p.rho[0]);
         E = young_modulus(p.rho[0] * p.cs[0] * p.cs[0], G);
+        d.young_modulus = E;  // the matrix's E (strain_modulus=matrix): the state's at rest
     }
     // strain eps carried by a damaged particle: sigma_t = (1 - D) E eps, as pressure
     void strain(double eps) { p.P[0] = -(1.0 - p.damage[0]) * E * eps; }
@@ -167,6 +168,29 @@ TEST(Damage, OneParticleFollowsTheGrowthLaw) {
     EXPECT_DOUBLE_EQ(one.p.damage[0], 1.0);
 }
 
+// (W2) with either Young modulus: a stress sigma_t = E_state x 1.5e-4 (E_state of W3 at rest)
+// is a strain of 1.5e-4 with strain_modulus=state (1 of the flaws 1e-4, 2e-4, 4e-4 active),
+// of 3e-4 with a matrix E of E_state / 2 (2 active), of 0.75e-4 with 2 E_state (none);
+// strain_modulus=matrix without a matrix E is refused.
+TEST(Damage, LocalStrainTakesTheMatrixOrTheStateModulus) {
+    const auto active = [](bool matrix, double E_ratio) {
+        OneParticle one;
+        one.d.matrix_modulus = matrix;
+        one.d.young_modulus = E_ratio * one.E;
+        one.strain(1.5e-4);
+        damage_rates(one.p, one.d, StrengthParameters{one.G, 1e300, 1e300, {}});
+        return one.p.flaws_active[0];
+    };
+    EXPECT_EQ(active(false, 0.5), 1);
+    EXPECT_EQ(active(true, 0.5), 2);
+    EXPECT_EQ(active(true, 2.0), 0);
+    OneParticle one;
+    one.d.young_modulus = 0.0;
+    EXPECT_THROW(check_flaws(one.p, one.d), InputError);
+    one.d.matrix_modulus = false;
+    EXPECT_NO_THROW(check_flaws(one.p, one.d));
+}
+
 // The volume law: D = (4 pi/3) sum_j a_j^3 / V_p with every active crack radius a_j growing
 // at c_g (eq. W4'), here for flaws activated at 0.1, 0.2 and 0.4 us, below the cap.
 TEST(Damage, VolumeLawAddsCrackVolumes) {
@@ -194,7 +218,8 @@ TEST(Damage, VolumeLawAddsCrackVolumes) {
     std::printf("volume law: D = %.6e, exact %.6e\n", one.p.damage[0], exact);
 }
 
-// The single law grows at c_g / R_s whatever the count; nothing grows in compression or
+// The single law grows at c_g / R_s whatever the count, the cube_root law at n^(1/3) times
+// that; nothing grows in compression or
 // below the weakest flaw; the cap holds D at n_max / n_tot when the strain stops rising.
 TEST(Damage, NoGrowthInCompressionOrBelowTheWeakestFlaw) {
     OneParticle one;
@@ -210,6 +235,9 @@ TEST(Damage, NoGrowthInCompressionOrBelowTheWeakestFlaw) {
     one.d.law = GrowthLaw::single;
     damage_rates(one.p, one.d, StrengthParameters{one.G, 1e300, 1e300, {}});
     EXPECT_DOUBLE_EQ(one.p.ddamage_cbrt_dt[0], one.growth_speed());
+    one.d.law = GrowthLaw::cube_root;  // 2^(1/3) = 1.259921 times one crack's
+    damage_rates(one.p, one.d, StrengthParameters{one.G, 1e300, 1e300, {}});
+    EXPECT_NEAR(one.p.ddamage_cbrt_dt[0], 1.259921 * one.growth_speed(), 1e-6 * one.growth_speed());
     one.p.damage_cbrt[0] = 0.95;  // above the cap (2/3)^(1/3) = 0.874
     apply_damage_cap(one.p);
     EXPECT_NEAR(one.p.damage[0], 2.0 / 3.0, 1e-12);
@@ -262,6 +290,7 @@ TEST(Damage, ConservationWhileCracking) {
     RunOptions opt;
     opt.strength = {2.27e10, 3.5e9 / std::sqrt(3.0), 3.4e6, {}};
     opt.damage = {4e35, 9.0, 0.4, GrowthLaw::count};
+    opt.damage.matrix_modulus = false;  // E of the stretched state (eq. W3)
     opt.hydro.gradient = GradientForm::corrected;
     assign_weibull_flaws(p, std::vector<int>(p.size(), 0), opt.damage, 5, "test", 0.01);
     const Tillotson eos(tillotson_material("basalt"));
@@ -322,8 +351,8 @@ TEST(Damage, FragmentsSeparateByCracksAndByDistance) {
 // (lecture note 07 sec. 7.5): a law that ignores the flaw count (single) gives ~0.4.
 TEST(Problems, TensionFirstCrackSizeLawAndRateScaling) {
     const auto r = run_ok("tension", "out=" + fresh_dir("tension"));
-    EXPECT_LT(r.value("first_crack_err"), 1e-3);
-    EXPECT_NEAR(r.value("size_exponent"), r.value("size_exponent_exact"), 3e-4);
+    EXPECT_LT(r.value("first_crack_err"), 2e-6);  // strain_modulus=state: 4e-4
+    EXPECT_NEAR(r.value("size_exponent"), r.value("size_exponent_exact"), 1e-6);
     EXPECT_GT(r.value("slope"), 0.16);
     EXPECT_LT(r.value("slope"), 0.22);
     EXPECT_LT(r.value("resolution_spread"), 0.08);

@@ -219,6 +219,49 @@ TEST(Porosity, BlockAtRestStaysAtRest) {
     EXPECT_DOUBLE_EQ(p.bytes_per_particle() - solid.bytes_per_particle(), 2.0 * sizeof(double));
 }
 
+namespace {
+struct PorousBrittle : PorousSolid<1> {
+    static constexpr bool damage = true;
+};
+}  // namespace
+
+// (P8) on numbers worked by hand, delta = 0.01, alpha_0 = 2: at alpha = 1.5 (f = 1/2)
+// s = (0.51^(1/3) - 0.01^(1/3)) / (1.01^(1/3) - 0.01^(1/3)) = 0.740613, D_c = 0.406232;
+// s = 0 at alpha_0, 1 at alpha = 1. Per particle: crushed from alpha_0 to 1.5, D = 0.406232;
+// from a start at 1.5 (crushed by its own weight) to 1.2, D = (s(1.2) - s(1.5))^3 = 0.0048335;
+// at its start, none; with D_t = 0.9^3 = 0.729 as well, the total is capped at 1; with the
+// option off the scene does not size alpha_start and D is D_t.
+TEST(Porosity, CompactionDamageCountsThePoresLost) {
+    EXPECT_NEAR(compaction_damage_cbrt(1.5, 2.0), 0.7406133, 1e-7);
+    EXPECT_DOUBLE_EQ(compaction_damage_cbrt(2.0, 2.0), 0.0);
+    EXPECT_NEAR(compaction_damage_cbrt(1.0, 2.0), 1.0, 1e-15);
+    PorosityParameters q = aluminium_pores();
+    q.alpha_0 = 2.0;
+    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), q);
+    const auto eos_of = [&](std::size_t) -> const Porous<Tillotson>& { return eos; };
+    Particles<PorousBrittle> p;
+    p.resize(4);
+    p.configure({.compaction_damage = true});
+    p.distention = {2.0, 1.5, 1.5, 1.5};
+    start_physics(p);  // alpha_start = alpha at t = 0
+    EXPECT_EQ(p.distention_start, p.distention);
+    p.distention_start[1] = p.distention_start[3] = 2.0;
+    p.distention = {2.0, 1.5, 1.2, 1.5};
+    p.damage_cbrt = {0.0, 0.0, 0.0, 0.9};
+    add_compaction_damage(p, eos_of);
+    EXPECT_DOUBLE_EQ(p.damage[0], 0.0);
+    EXPECT_NEAR(p.damage[1], 0.4062323, 1e-7);
+    EXPECT_NEAR(p.damage[2], 0.0048335, 1e-7);
+    EXPECT_DOUBLE_EQ(p.damage[3], 1.0);
+    Particles<PorousBrittle> off;
+    off.resize(4);
+    off.configure({});
+    EXPECT_TRUE(off.distention_start.empty());
+    off.damage_cbrt[0] = 0.5, off.damage[0] = 0.125;
+    add_compaction_damage(off, eos_of);
+    EXPECT_DOUBLE_EQ(off.damage[0], 0.125);
+}
+
 // A porous solid on its crush curve, compressed isotropically (v = -eps x: no deviatoric
 // strain, no rotation): its bulk shear modulus is G/alpha (the longitudinal speed), and its
 // deviator changes only by the crushing term of (P6), dS/dt = -(dalpha/dt / alpha) S.
