@@ -27,10 +27,12 @@
 //           damaged rock mu_d = 0.55; the cohesion Y0 is not stated: we take 2.5 MPa, the
 //           measured tensile strength. Damage: Weibull m = 9.5 (the seed), E = 5.3e11 dyn/cm^2
 //           = 5.3e10 Pa in the local strain (damage.hpp W2), as the seed's statement of its
-//           strain threshold uses it; k fitted on run 1, as the seed did: 8e50 m^-3 (8e44 cm^-3;
-//           the seed's 8e37 cm^-3 leaves the target nearly whole in this model: lecture note
-//           08 sec. 8.7), kept for run 2. Intact gypsum keeps Y0 in tension
-//           (intact_tension=constant, miluphcuda's rule; `cone`: the rule the fit was made with).
+//           strain threshold uses it; k = 8e50 m^-3 (8e44 cm^-3), fitted on run 1 with the cone
+//           rule at R/dx = 15 (the seed's 8e37 cm^-3 leaves the target nearly whole in this
+//           model), kept for run 2; with today's defaults run 1 does not converge at any k
+//           tried, so it is not refitted (lecture note 08 sec. 8.7). Intact gypsum keeps Y0 in
+//           tension (intact_tension=constant, miluphcuda's rule; `cone`: the rule the fit was
+//           made with); crushing damages (compaction_damage=on, porosity.hpp P8).
 //           Projectile: nylon as Lucite (Tillotson `lucite`, G = 73 MPa, Y = 10 MPa; as in
 //           nakamura.cpp), no flaws, not porous (r_p = 1.12 mm), on a lattice of spacing
 //           min(dx, r_p / projectile_resolution), 2 by default.

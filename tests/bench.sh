@@ -11,7 +11,7 @@
 # standard) and the flyer plate (output/bench/shocks.txt); tensile fracture (the tension
 # study per growth law, the basalt sphere at three resolutions and without damage;
 # output/bench/fracture.txt, plots/bench_{tension,nakamura}.png); porosity (compaction
-# errors against CPU, the gypsum impacts at two resolutions; output/bench/porosity.txt,
+# errors against CPU, the gypsum impacts at three resolutions; output/bench/porosity.txt,
 # plots/bench_gypsum.png); long 3-D runs (the group walk against the walk per particle at
 # N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
 # h-terms and its share of gravity; output/bench/long.txt); the asteroid disruption (four
@@ -55,9 +55,10 @@ shocks() {
     line=$(./build/flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000 out=$out/run | grep '^result:')
     echo "flyer iron 3 km/s rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err)" | tee -a $f
 }
-# Tensile fracture (damage.hpp): the tension study for each growth law at two resolutions and
-# two more Weibull exponents; the basalt sphere at three resolutions, and without damage for
-# its cost. Alone: bash tests/bench.sh fracture (about 12 minutes).
+# Tensile fracture (damage.hpp): the tension study for each growth law at two resolutions
+# (count and cube_root at two more), and two more Weibull exponents; the basalt sphere at
+# three resolutions, and without damage for its cost. Alone: bash tests/bench.sh fracture
+# (about 18 minutes).
 fracture() {
     local f=$out/fracture.txt
     echo "# tension (1-D bar, rates 1e2-1e4 1/s): law N m slope slope_grady_kipp resolution_spread first_crack_err size_exponent cpu_s" | tee $f
@@ -87,8 +88,9 @@ set title 'Basalt sphere at 3.2 km/s: fragments at 50 us (D < 1, bond 1.5 dx)';
 plot for [r in '10 15 20'] '$out/nakamura'.r.'on/fragments.dat' u 2:1 w steps lw 2 t 'R/dx = '.r"
 }
 # Porosity (porosity.hpp): compaction errors against CPU at 5 resolutions (work-precision),
-# the cost of a porous step against a solid one, and the gypsum impacts (runs 1 and 2 at two
-# resolutions, von Mises at run 1). Alone: bash tests/bench.sh porosity (about 25 minutes).
+# the cost of a porous step against a solid one, and the gypsum impacts (runs 1 and 2 at three
+# resolutions, both tension rules, von Mises at run 1, without compaction damage, two more
+# flaw seeds, a finer projectile). Alone: bash tests/bench.sh porosity (about 35 minutes).
 porosity() {
     local f=$out/porosity.txt
     echo "# compaction (porous aluminium, u_p = 458 m/s): N U_e_err U_c_err rho_err P_err u_err P_e_err energy_drift steps cpu_s updates_per_s" | tee $f
@@ -145,7 +147,7 @@ long_runs() {
 # The asteroid disruption (problems/disruption.cpp): the resolution study of the four cases
 # (the honest error bar of M_lr/M_tot), its cost and shares; the sensitivity of the
 # hydrodynamic and the porous target to the elastic wave speed c_e the seed does not give.
-# Alone: bash tests/bench.sh disruption (about 20 minutes; two runs at a time).
+# Alone: bash tests/bench.sh disruption (about 22 minutes; two runs at a time).
 disruption() {
     local f=$out/disruption.txt
     echo "# disruption: case resolution N | M_lr/M_tot (seed) | largest at t_end/2 | momentum energy drift | cpu_s steps | gravity neighbour hydro shares" | tee $f
