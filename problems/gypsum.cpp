@@ -42,7 +42,9 @@
 //           5.00), two ways: the mass-weighted mean velocity along the impact axis of the
 //           target's particles that start within 2 dx of the antipode (v_antipode), and, as the
 //           experiment films it, the speed of the antipodal fragment (fragments.hpp
-//           antipodal_fragment, of >= 8 particles: v_antipodal_fragment).
+//           antipodal_fragment, of >= 8 particles: v_antipodal_fragment); where the momentum
+//           went: the antipodal fragment's and that of everything thrown back (v_x < 0), in
+//           units of the projectile's (antipodal_fragment_momentum, back_momentum).
 // Output:   output/gypsum/{params.txt, snap_*.dat, conserved.dat, fragments.dat, largest.dat},
 //           `result: ... largest_fraction= largest_err= v_antipode= v_antipode_err= ...`.
 #include <cmath>
@@ -102,11 +104,13 @@ Parameters gypsum_parameters() {
 
 // --- 2. scenes: 3-D porous solid with damage and Collins strength + friction (or von Mises) (gypsum.scenes.hpp)
 
-// The target's antipodal cap (its mass and x momentum), and its damaged (D = 1) and crushed
-// (beyond the elastic branch, alpha < alpha_e) mass. Particles are reordered during the
-// run: the cap is found by id (ids 0 .. N-1 were the initial slots).
+// The target's antipodal cap (its mass and x momentum), its damaged (D = 1) and crushed
+// (beyond the elastic branch, alpha < alpha_e) mass, and the x momentum of all the material
+// thrown back against the impact (v_x < 0, projectile included): where the momentum went.
+// Particles are reordered during the run: the cap is found by id (ids 0 .. N-1 were the
+// initial slots).
 struct TargetBudget {
-    double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0;
+    double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0, back_momentum = 0.0;
 };
 
 template <class S>
@@ -117,6 +121,7 @@ TargetBudget target_budget(const Particles<S>& p, const std::vector<std::size_t>
     for (std::size_t i : antipode) in_cap[i] = 1;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const auto id = static_cast<std::size_t>(p.id[i]);
+        if (p.v[i][0] < 0.0) b.back_momentum += p.m[i] * p.v[i][0];
         if (id >= n_target) continue;
         if (in_cap[id]) b.cap_mass += p.m[i], b.cap_momentum += p.m[i] * p.v[i][0];
         if (p.damage[i] >= 1.0) b.damaged += p.m[i];
@@ -191,11 +196,13 @@ int gypsum(const Parameters& par) {
     const TargetBudget b = target_budget(p, antipode, n_target, alpha_e);
     const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = b.cap_momentum / b.cap_mass;
     const Fragment<3>* far = antipodal_fragment(pieces, Vec<3>(1.0, 0.0, 0.0), 8);
-    const double v_fragment = far ? far->velocity[0] : 0.0;
+    const double v_fragment = far ? far->velocity[0] : 0.0, p_impact = m_p * shot.v_impact;
     std::vector<std::pair<std::string, double>> results = {
         {"largest_fraction", largest}, {"largest_experiment", shot.largest}, {"largest_err", largest - shot.largest},
         {"v_antipode", v_antipode}, {"v_antipode_err", v_antipode / shot.v_antipode - 1.0},
         {"v_antipodal_fragment", v_fragment}, {"v_antipodal_fragment_err", v_fragment / shot.v_antipode - 1.0},
+        {"antipodal_fragment_momentum", far ? far->mass * v_fragment / p_impact : 0.0},
+        {"back_momentum", b.back_momentum / p_impact},
         {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", b.damaged / M_t},
         {"crushed_fraction", b.crushed / M_t},
         {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
