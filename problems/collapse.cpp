@@ -39,6 +39,7 @@ Parameters collapse_parameters() {
                    "kernel-consistent (eps_ij = (h_i + h_j)/2) or Plummer with a fixed eps");
     par.add_real("epsilon", 0.05, "R", "Plummer softening length", between(1e-4, 1.0));
     par.add_bool("h_terms", true, "kernel softening: the h-terms that make adaptive softening conservative");
+    add_gravity_split_parameters(par, 0.0);
     add_run_parameters(par, {.t_end = 3.0, .dt_out = 0.5, .out = "output/collapse", .h_factor = 1.2});
     return par;
 }
@@ -81,6 +82,7 @@ int collapse(const Parameters& par) {
     opt.self_gravity.theta = par.real("theta");
     opt.self_gravity.quadrupole = par.flag("quadrupole");
     opt.self_gravity.h_terms = par.flag("h_terms");
+    opt.gravity_split = read_gravity_split(par);
     double W_min = 0.0, E_kin_max = 0.0, drift_max = 0.0;
     double E0 = std::nan(""), W0 = 0.0;
     const auto watch = [&](double t, const Particles<S>& q) {
@@ -100,7 +102,8 @@ int collapse(const Parameters& par) {
                   {"E_int0", c0.internal}, {"W_min", W_min}, {"E_kin_max", E_kin_max},
                   {"energy_drift", (stats.final.total() - c0.total()) / std::abs(c0.potential)},
                   {"energy_drift_max", drift_max},
-                  {"gravity_share", stats.gravity_cpu_seconds / stats.step_cpu_seconds}},
+                  {"gravity_share", stats.gravity_cpu_seconds / stats.step_cpu_seconds},
+                  {"gravity_evaluations", static_cast<double>(stats.gravity_evaluations)}},
                  {{"dim", "3"}, {"gravity", par.text("gravity")}});
     return 0;
 }

@@ -36,8 +36,10 @@
 //           that pressure), masses rho dx^3. The projectile (R_p = 27 km) moves at v along +x at
 //           45 degrees from the normal at contact (setup.hpp oblique_impact_start), one spacing
 //           short of it; on the target's lattice, or on one of spacing R_p/2 if that is finer
-//           (a small projectile of the Q*_RD campaign, tests/qstar.sh). Self-gravity by the tree (theta 0.5, quadrupoles, kernel softening
-//           with its h-terms). `impact=off`: the target alone, to check that it stays at rest.
+//           (a small projectile of the Q*_RD campaign, tests/qstar.sh). Self-gravity by the tree
+//           (theta 0.5, quadrupoles, kernel softening with its h-terms), on its own time step
+//           (gravity_split.hpp: gravity_step = 0.0025 of (G rho_max)^(-1/2), ~8 s; 0 = every
+//           step). `impact=off`: the target alone, to check that it stays at rest.
 // Measured: the largest remnant M_lr/M_tot (remnant.hpp R1-R2, seeded by the largest
 //           friends-of-friends body of all particles, bond 1.5 dx) at every dt_out and at t_end,
 //           against the seed's 0.10, 0.67, 0.82, 0.82; Q, Q_R, R_C1 (remnant.hpp R3-R5) and the
@@ -101,6 +103,7 @@ Parameters disruption_parameters() {
     add_compaction_damage_parameter(par);   // case 4 (the one with damage)
     par.add_real("G_newton", 6.674e-11, "m^3/(kg s^2)", "gravitational constant", between(0.0, 1.0));
     par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
+    add_gravity_split_parameters(par, 0.0025);  // README table: M_lr as at every step, 1/20 of the evaluations
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond of the remnant's seed and the fragments",
                  between(1.0, 3.0));
     add_run_parameters(par, {.t_end = 800.0, .dt_out = 100.0, .out = "output/disruption", .gradient = "normalised"});
@@ -248,6 +251,7 @@ template <class S>
 RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos) {
     RunOptions opt = read_run_options(par, "disruption");
     opt.self_gravity = {.G = par.real("G_newton"), .softening = Softening::kernel, .theta = par.real("theta")};
+    opt.gravity_split = read_gravity_split(par);
     double alpha_0 = 1.0;
     if constexpr (S::porosity) alpha_0 = eos.initial_distention();
     opt.strength.shear_modulus = matrix_shear_modulus(par, alpha_0);
@@ -350,6 +354,7 @@ int disruption(const Parameters& par, int number) {
     results.push_back({"momentum_drift", (c1.momentum - c0.momentum).norm() / p_scale});
     results.push_back({"energy_drift", (c1.total() - c0.total()) / (impact ? c0.kinetic : std::abs(c0.potential))});
     results.push_back({"gravity_share", stats.gravity_cpu_seconds / step});
+    results.push_back({"gravity_evaluations", static_cast<double>(stats.gravity_evaluations)});
     results.push_back({"neighbour_share", stats.neighbour_cpu_seconds / step});
     results.push_back({"hydro_share", 1.0 - (stats.gravity_cpu_seconds + stats.neighbour_cpu_seconds) / step});
     print_result(opt, stats, results,

@@ -50,6 +50,7 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
     stats.cpu_seconds = cpu_seconds_now() - cpu_start;
     stats.step_cpu_seconds = step_cpu;
     stats.gravity_cpu_seconds = rates.gravity_cpu;
+    stats.gravity_evaluations = rates.gravity_evaluations;
     stats.neighbour_cpu_seconds = rates.neighbour_cpu;
     stats.updates_per_second = step_cpu > 0.0 ? stats.updates / step_cpu : 0.0;
     stats.final = conserved_quantities(p, loop.t(), output.gravity());
@@ -67,10 +68,10 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     check_initial_state(p);
     check_physics_input(p, eos, opt);  // each module's checks (physics.hpp)
     check_snapshot_count(opt);
-    if (opt.individual_steps && Scene::gravity != GravityModel::none) {
-        throw InputError("timestep=individual is not built for self-gravity: the tree would be walked for every "
-                         "particle on every substep, which costs more than the global step saves; use "
-                         "timestep=global");
+    if (opt.individual_steps && Scene::gravity != GravityModel::none && !opt.gravity_split.on()) {
+        throw InputError("timestep=individual with self-gravity needs gravity on its own step (gravity_step > 0, "
+                         "gravity_split.hpp): the tree would be walked for every particle on every substep; "
+                         "or use timestep=global");
     }
     return evolve<Scene>(p, box, eos, opt, par, observe);
 }

@@ -33,6 +33,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "gravity_split.hpp"
 #include "hydro.hpp"
 #include "particles.hpp"
 #include "physics.hpp"
@@ -86,10 +87,14 @@ public:
         }
     }
 
-    // First half kick, drift, and prediction of the end-of-step state.
-    void kick_drift_predict(Particles<Scene>& p, double dt, const Box<D>& box) {
+    // First half kick, drift, and prediction of the end-of-step state. With `slow` (gravity
+    // on its own step, gravity_split.hpp) the velocity's rate is dv_dt + w a_grav, w the
+    // weight of the opening kick and of the prediction.
+    void kick_drift_predict(Particles<Scene>& p, double dt, const Box<D>& box,
+                            const GravityKickWeights* slow = nullptr) {
         for_each_evolved(p, [&](auto& q, const auto& rate, auto& half) {
             half.resize(q.size());
+            if (kick_velocity_with_gravity(p, q, rate, q, half, dt, slow ? slow->open : 0.0, slow != nullptr)) return;
             for (std::size_t i = 0; i < q.size(); ++i) half[i] = q[i] + 0.5 * dt * rate[i];
         });
         const std::vector<Vec<D>>& v_half = halves_.template next<Vec<D>>();  // v: the first
@@ -97,18 +102,12 @@ public:
             p.x[i] += dt * v_half[i];
             box.wrap(p.x[i]);
         }
-        for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
-            for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
-        });
-        finish_stage(p);
+        half_kick(p, dt, slow ? slow->predict : 0.0, slow != nullptr);
     }
 
-    // Second half kick with the rates at the new positions.
-    void kick(Particles<Scene>& p, double dt) {
-        for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
-            for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
-        });
-        finish_stage(p);
+    // Second half kick with the rates at the new positions (with `slow`: its closing weight).
+    void kick(Particles<Scene>& p, double dt, const GravityKickWeights* slow = nullptr) {
+        half_kick(p, dt, slow ? slow->close : 0.0, slow != nullptr);
     }
 
     // The clamps the fields declare (density floor, bounds of an evolved h), h from the
@@ -126,6 +125,30 @@ public:
     }
 
 private:
+    // q = q_half + dt/2 dq/dt for every evolved field (with the split, w a_grav added to the
+    // velocity's rate), then the stage is finished.
+    void half_kick(Particles<Scene>& p, double dt, double w, bool split) {
+        for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
+            if (kick_velocity_with_gravity(p, q, rate, half, q, dt, w, split)) return;
+            for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
+        });
+        finish_stage(p);
+    }
+
+    // With gravity on its own step, the velocity's kick: out = from + dt/2 (dv/dt + w a_grav).
+    // Returns whether q was the velocity and so kicked (the other fields: false, untouched).
+    template <class Q, class R, class From, class Out>
+    static bool kick_velocity_with_gravity(const Particles<Scene>& p, const Q& q, const R& rate, const From& from,
+                                           Out& out, double dt, double w, bool split) {
+        if constexpr (std::is_same_v<Q, std::vector<Vec<D>>> && Scene::gravity != GravityModel::none) {
+            if (!split || &q != &p.v) return false;
+            for (std::size_t i = 0; i < q.size(); ++i) out[i] = from[i] + 0.5 * dt * (rate[i] + w * p.a_grav[i]);
+            return true;
+        } else {
+            return false;
+        }
+    }
+
     static void apply_field_clamps(Particles<Scene>& p) {
         p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
             using T = typename std::decay_t<decltype(q)>::value_type;

@@ -51,6 +51,11 @@
 //                     eq. P8): porosity scenes with damage and that option only
 //   shear_rate [1/s]  |gamma_dot| of the last rate evaluation, for mu(I) (friction.hpp)
 //   phi     [J/kg]    gravitational potential (gravity.hpp), self-gravity scenes only
+//   a_grav  [m/s^2]   self-gravity's acceleration of the last evaluation (self-gravity
+//                     scenes); part of the state when gravity has its own step
+//                     (gravity_split.hpp: the next gravity step opens with it)
+//   zeta    [m/s^2]   (1/m) dW/dh of the h-terms (softening.hpp G6): kernel softening with
+//                     its h-terms only
 // Not a field: `flaws`, the activation thresholds of every particle by id (damage.hpp
 // FlawTable), set by the problem in damage scenes and empty otherwise.
 // Fields of physics a scene does not use are never sized, so a hydro-only scene carries
@@ -137,6 +142,8 @@ struct FieldOptions {
     bool compaction_damage = false;  // alpha_start of the damage from compaction (porosity.hpp eq. P8)
     bool evolve_h = false;       // h by dh/dt (else from the density)
     bool individual_steps = false;  // c_neighbours, for the Courant step of individual steps
+    bool gravity_split = false;  // gravity on its own step: a_grav is part of the state (gravity_split.hpp)
+    bool gravity_h_terms = false;  // zeta of the h-terms (softening.hpp G6)
     double rho_floor = 0.0;      // the density floor rho_min [kg/m^3], also the limiter's floor
     double h_min = 0.0;          // bounds of h [m]
     double h_max = std::numeric_limits<double>::infinity();
@@ -168,6 +175,8 @@ struct Particles {
     FlawTable flaws;                 // thresholds by particle id: damage scenes only
     std::vector<double> shear_rate;  // |gamma_dot| [1/s] for mu(I); empty unless that law is used
     std::vector<double> phi;         // gravitational potential [J/kg]: self-gravity scenes only
+    std::vector<V> a_grav;           // self-gravity's acceleration [m/s^2]: self-gravity scenes only
+    std::vector<double> zeta;        // (1/m) dW/dh [m/s^2]: kernel softening with h-terms only
 
     FieldOptions options;  // set by configure(); the driver's run options
 
@@ -240,6 +249,8 @@ private:
         f(state_field("material", "1", Sizing::scene, Scene::multi_material), p.material);
         f(state_field("shear_rate", "1/s", Sizing::option, o.shear_rate, false), p.shear_rate);
         f(derived_field("phi", "J/kg", Sizing::scene, self_gravity), p.phi);
+        f(FieldSpec{"a_grav", "m/s^2", Sizing::scene, self_gravity, o.gravity_split}, p.a_grav);
+        f(FieldSpec{"zeta", "m/s^2", Sizing::option, self_gravity && o.gravity_h_terms, o.gravity_split}, p.zeta);
     }
 
 

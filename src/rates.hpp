@@ -61,6 +61,8 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
     f.compaction_damage = Scene::damage && Scene::porosity && opt.compaction_damage;
     f.evolve_h = opt.evolve_h;
     f.individual_steps = opt.individual_steps;
+    f.gravity_split = Scene::gravity != GravityModel::none && opt.gravity_split.on();
+    f.gravity_h_terms = opt.self_gravity.softening == Softening::kernel && opt.self_gravity.h_terms;
     f.rho_floor = opt.rho_min_ratio * rho_lo;
     f.h_min = opt.h_min_ratio * h_lo;
     f.h_max = h_max;
@@ -88,10 +90,13 @@ struct RateEvaluation {
     const RunOptions& opt;
     HydroRates hydro_rates;  // compute_hydro_rates with the run's kernel
     NeighbourSearch<D> search;
-    std::vector<Vec<D>> self_acceleration;  // self-gravity scenes only
-    std::vector<double> zeta, h_terms;      // self-gravity with kernel softening: (G6), (G7)
+    std::vector<double> h_terms;  // self-gravity with kernel softening: gamma of (G7)
+    // Gravity on its own step (gravity_split.hpp): whether the next evaluation includes the
+    // field; without the split every evaluation does.
+    bool gravity_due = true;
     GravityTree<D> tree;
     double cpu = 0.0, gravity_cpu = 0.0, neighbour_cpu = 0.0, pair_sum = 0.0, particle_evaluations = 0.0;
+    long gravity_evaluations = 0;
     PairList last_pairs{nullptr, 0};
     std::vector<Pair> active_pairs;  // individual time steps only
     std::vector<char> near_active;
@@ -114,13 +119,17 @@ struct RateEvaluation {
         // self-gravity first: its h-terms (G7) join the hydrodynamic pair loop
         if constexpr (Scene::gravity != GravityModel::none) {
             const double g0 = cpu_seconds_now();
-            self_gravity(p);
+            if (gravity_due || !opt.gravity_split.on()) self_gravity(p);
+            gravity_h_terms(p);
             gravity_cpu += cpu_seconds_now() - g0;
         }
         hydro_rates(p, last_pairs, box, eos, opt.hydro, opt.strength, h_terms, subset ? &*subset : nullptr);
         physics_rates(p, eos, opt, active);  // damage, distention, external field (physics.hpp)
         if constexpr (Scene::gravity != GravityModel::none) {
-            for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += self_acceleration[i];
+            // with the split the integrator kicks with a_grav itself (gravity_split.hpp)
+            if (!opt.gravity_split.on()) {
+                for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += p.a_grav[i];
+            }
         }
         hold_fixed_particles(p);
         cpu += cpu_seconds_now() - t0;
@@ -145,21 +154,30 @@ struct RateEvaluation {
         return search.pairs();
     }
 
-    // a, phi and, with kernel softening and h-terms on, gamma (G6-G7) of every particle.
+    // a, phi and, with kernel softening and h-terms on, zeta (G6) of every particle (fixed
+    // ones: a = 0, their clamp).
     void self_gravity(Particles<Scene>& p) {
         const GravityOptions& g = opt.self_gravity;
-        const bool with_h_terms = g.softening == Softening::kernel && g.h_terms;
-        std::vector<double>* z = with_h_terms ? &zeta : nullptr;
+        std::vector<double>* z = p.options.gravity_h_terms ? &p.zeta : nullptr;
+        ++gravity_evaluations;
         if constexpr (Scene::gravity == GravityModel::direct) {
-            direct_gravity<D>(p.x, p.m, p.h, g, self_acceleration, p.phi, z);
+            direct_gravity<D>(p.x, p.m, p.h, g, p.a_grav, p.phi, z);
         } else {
-            tree_gravity<D>(p.x, p.m, p.h, g, self_acceleration, p.phi, tree, z);
+            tree_gravity<D>(p.x, p.m, p.h, g, p.a_grav, p.phi, tree, z);
         }
+        for (std::size_t i = 0; i < p.fixed.size(); ++i) {
+            if (p.fixed[i]) p.a_grav[i].setZero();
+        }
+    }
+
+    // gamma of (G7) from zeta at the current h and rho (with the split: zeta of the last
+    // evaluation of the field).
+    void gravity_h_terms(const Particles<Scene>& p) {
         h_terms.clear();
-        if (!with_h_terms) return;
+        if (!p.options.gravity_h_terms) return;
         h_terms.resize(p.size());
         for (std::size_t i = 0; i < p.size(); ++i) {
-            h_terms[i] = softening_h_term(zeta[i], p.h[i], p.rho[i], D, p.options.h_min, p.options.h_max);
+            h_terms[i] = softening_h_term(p.zeta[i], p.h[i], p.rho[i], D, p.options.h_min, p.options.h_max);
         }
     }
 };

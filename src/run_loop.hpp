@@ -91,22 +91,66 @@ public:
     double step_cpu() const { return step_cpu_; }
 
 private:
-    // One step of every particle: kick, drift, predict; rates at the new state; kick.
+    // One step of every particle: kick, drift, predict; rates at the new state; kick. With
+    // gravity on its own step (gravity_split.hpp) the step is a substep of the gravity step:
+    // the first opens it, the last closes it with a new field.
     void global_step() {
         TimeStep ts = choose_time_step(p_, opt_.step, opt_.hydro.viscosity);
         check_collapse(ts);
-        if (t_ + ts.dt > next_out_ - t_tiny_) ts.dt = next_out_ - t_;
+        GravityKickWeights weights;
+        if (opt_.gravity_split.on()) {
+            weights = split_substep(ts);
+        } else if (t_ + ts.dt > next_out_ - t_tiny_) {
+            ts.dt = next_out_ - t_;
+        }
+        const GravityKickWeights* slow = opt_.gravity_split.on() ? &weights : nullptr;
         check_run_limits(opt_, ++step_, t_, ts.dt, cpu_seconds_now());  // CPU time of the process
         const double t0 = cpu_seconds_now();
         reorder();
-        integrator_.kick_drift_predict(p_, ts.dt, box_);
+        integrator_.kick_drift_predict(p_, ts.dt, box_, slow);
         step_cpu_ += cpu_seconds_now() - t0;
+        rates_.gravity_due = gravity_left_ == 0.0;
         rates_(p_);
         const double t1 = cpu_seconds_now();
-        integrator_.kick(p_, ts.dt);
+        integrator_.kick(p_, ts.dt, slow);
         step_cpu_ += cpu_seconds_now() - t1;
         t_ += ts.dt;
+        if (gravity_left_ == 0.0) ++gravity_steps_;
         after_step(ts, p_.size());
+    }
+
+    // Stage: with individual steps, a gravity step opens at a block's start (every particle
+    // synchronised): its length (G8: 2^k times the smallest particle step, cut to end at the
+    // next snapshot), the opening kick and the fast rates after it.
+    void open_gravity_step(double dt_smallest) {
+        const double limit = gravity_step_limit(p_, opt_.gravity_split.eta, opt_.self_gravity.G);
+        gravity_dt_ = gravity_step_length(dt_smallest, limit);
+        if (t_ + gravity_dt_ > next_out_ - t_tiny_) gravity_dt_ = next_out_ - t_;
+        gravity_left_ = gravity_dt_;
+        gravity_kick(p_, gravity_dt_);
+        // the rates every particle's first half kick holds, of the kicked state (measured: the
+        // target at rest keeps its energy 30-70x better so; gravity_split.hpp). Their search's
+        // order is the next reordering's (a restart's stored order is that of the one before).
+        rates_.gravity_due = false;
+        rates_(p_);
+        pending_order_.clear();
+    }
+
+    // Stage: a substep of the gravity step (gravity_split.hpp): a new gravity step where the
+    // last one ended (G8: 2^k times the Courant step, cut to end at the next snapshot), the
+    // substep's length (what is left, shared evenly) and its kick weights.
+    GravityKickWeights split_substep(TimeStep& ts) {
+        const bool opens = gravity_left_ == 0.0;
+        if (opens) {
+            const double limit = gravity_step_limit(p_, opt_.gravity_split.eta, opt_.self_gravity.G);
+            gravity_dt_ = gravity_step_length(ts.dt, limit);
+            if (t_ + gravity_dt_ > next_out_ - t_tiny_) gravity_dt_ = next_out_ - t_;
+            gravity_left_ = gravity_dt_;
+        }
+        ts.dt = gravity_substep(gravity_left_, ts.dt);
+        const bool closes = ts.dt == gravity_left_;
+        gravity_left_ = closes ? 0.0 : gravity_left_ - ts.dt;
+        return gravity_kick_weights(opt_.gravity_split.kick, gravity_dt_, ts.dt, opens, closes);
     }
 
     // One block of individual steps, from a synchronisation point to the next
@@ -124,14 +168,23 @@ private:
     // every particle's first half kick.
     void begin_block() {
         particle_time_steps(p_, opt_.step, opt_.hydro.viscosity, dt_, [](std::size_t) { return true; });
-        check_collapse(*std::min_element(dt_.begin(), dt_.end(),
-                                         [](const TimeStep& a, const TimeStep& b) { return a.dt < b.dt; }));
+        const TimeStep smallest = *std::min_element(dt_.begin(), dt_.end(),
+                                                    [](const TimeStep& a, const TimeStep& b) { return a.dt < b.dt; });
+        check_collapse(smallest);
         const double t0 = cpu_seconds_now();
         if (restarted_) rates_.search.build(p_.x, p_.h, box_);  // the limiter's pairs (a restart has none)
         restarted_ = false;
+        if (opt_.gravity_split.on() && gravity_left_ == 0.0) open_gravity_step(smallest.dt);
         // the global rule: a step that would end within t_tiny of the next snapshot ends at it
-        blocks_.plan_block(dt_, [&](double T) { return t_ + T > next_out_ - t_tiny_ ? next_out_ - t_ : T; },
-                           rates_.search.pairs());
+        // (and, with gravity on its own step, a block ends at the gravity step's end at the latest)
+        const double T = blocks_.plan_block(dt_, [&](double T) {
+            T = t_ + T > next_out_ - t_tiny_ ? next_out_ - t_ : T;
+            return opt_.gravity_split.on() ? std::min(T, gravity_left_) : T;
+        }, rates_.search.pairs());
+        if (opt_.gravity_split.on()) {
+            block_closes_gravity_ = T == gravity_left_;
+            gravity_left_ = block_closes_gravity_ ? 0.0 : gravity_left_ - T;
+        }
         const std::vector<int> order = pending_order_.empty() ? rates_.search.cell_order() : pending_order_;
         reorder();
         blocks_.reorder(order);
@@ -148,10 +201,15 @@ private:
         blocks_.drift_predict(p_, blocks_.next_end(), box_);
         const bool all = blocks_.active_count() == p_.size();
         step_cpu_ += cpu_seconds_now() - t1;
+        rates_.gravity_due = block_closes_gravity_ && blocks_.block_ended();
         if (all) rates_(p_);
         else rates_(p_, &blocks_.active());
         const double t2 = cpu_seconds_now();
         blocks_.end_kick(p_);
+        if (opt_.gravity_split.on() && rates_.gravity_due) {  // the closing kick, with the new field
+            gravity_kick(p_, gravity_dt_);
+            ++gravity_steps_;
+        }
         t_ = blocks_.block_ended() ? t_block + blocks_.block_length() : t_block + blocks_.elapsed();
         TimeStep ts{blocks_.block_length(), "block", 0};
         if (!blocks_.block_ended()) {
@@ -197,10 +255,17 @@ private:
         const bool injected = step_ == opt_.inject_nan_step;
         if (injected) p_.v[p_.size() / 2][0] = std::nan("");
         check_finite(p_, t_, step_, injected ? nullptr : updated);
-        if (observe_) observe_(t_, p_);
+        // with gravity on its own step the state is whole at the step's boundaries only
+        const bool synchronised = !opt_.gravity_split.on() ||
+                                  (gravity_left_ == 0.0 && (!opt_.individual_steps || blocks_.block_ended()));
+        if (observe_ && synchronised) observe_(t_, p_);
         progress_.update(opt_, t_, step_, ts, updates_);
         const bool snapshot_due = t_ >= next_out_ - t_tiny_;
-        if (step_ % opt_.conserved_every == 0 || snapshot_due) output_.record(p_, t_);
+        // with gravity on its own step: at its boundaries only, where phi is the current one
+        const bool record_due = opt_.gravity_split.on()
+                                    ? synchronised && gravity_steps_ % opt_.conserved_every == 0
+                                    : step_ % opt_.conserved_every == 0;
+        if (record_due || snapshot_due) output_.record(p_, t_);
         if (snapshot_due) {
             output_.snapshot(p_, t_, clock_at(next_out_));
             if (opt_.verbose) {
@@ -228,6 +293,10 @@ private:
     ProgressLine progress_;
     std::vector<TimeStep> dt_;  // individual steps: each particle's own
     double updates_ = 0.0, step_cpu_ = 0.0;
+    // gravity on its own step: the one under way, what is left of it, how many have ended
+    double gravity_dt_ = 0.0, gravity_left_ = 0.0;
+    long gravity_steps_ = 0;
+    bool block_closes_gravity_ = false;  // individual steps: the block under way ends the gravity step
 };
 
 }  // namespace shatter

@@ -50,6 +50,7 @@
 #include "diagnostics.hpp"
 #include "friction.hpp"
 #include "gravity.hpp"
+#include "gravity_split.hpp"
 #include "hydro.hpp"
 #include "integrator.hpp"
 #include "parameters.hpp"
@@ -71,6 +72,7 @@ struct RunOptions {
     bool compaction_damage = false;  // porosity scenes with damage: damage from crushing (porosity.hpp P8)
     double external_g = 0.0;      // external_gravity scenes: g [m/s^2] along -y (2-D), -z (3-D)
     GravityOptions self_gravity;  // self-gravity scenes (gravity.hpp): G, softening, theta
+    GravitySplit gravity_split;   // self-gravity scenes: gravity on its own step (gravity_split.hpp)
     StepControl step;
     bool individual_steps = false;  // timestep=individual: block steps (block_steps.hpp)
     BlockOptions blocks;            // their limiter and the levels of a block
@@ -115,6 +117,7 @@ struct RunStats {
     double cpu_seconds = 0.0;       // whole evolution, output included
     double step_cpu_seconds = 0.0;  // steps only (neighbours, rates, integration)
     double gravity_cpu_seconds = 0.0;  // of which self-gravity (self-gravity scenes)
+    long gravity_evaluations = 0;      // evaluations of the field (fewer than steps with gravity_step > 0)
     double neighbour_cpu_seconds = 0.0;  // of which the neighbour search
     double updates_per_second = 0.0;
     double bytes_per_particle = 0.0;

@@ -4,7 +4,8 @@
 // Time step (Monaghan 1992 sec. 10.3; Benz & Asphaug 1994 sec. 2.5):
 //   courant       dt_c = C_cour  min_i h_i / (c_i + 1.2 (alpha c_i + beta max_j|mu_ij|)),
 //                 c_i the fastest wave: the longitudinal speed of a solid, cs of a gas
-//   acceleration  dt_a = C_acc   min_i sqrt(h_i / |a_i|)
+//   acceleration  dt_a = C_acc   min_i sqrt(h_i / |a_i|), a_i the whole acceleration (with
+//                 gravity on its own step, gravity_split.hpp: the fast part and a_grav)
 //   (individual steps take each particle's own limit, its Courant speed the fastest wave
 //   of the particle and its neighbours, max(c_i, max_j c_j): c_neighbours)
 //   rate limiter  dt_q = C_rate  min_i (|q_i| + q_floor) / |dq_i/dt|  for every evolved
@@ -51,7 +52,8 @@ void for_each_step_limit(const Particles<Scene>& p, const StepControl& ctl, cons
         const double c = p.c_neighbours.empty() ? p.signal_speed(i) : std::max(p.signal_speed(i), p.c_neighbours[i]);
         const double signal = c + 1.2 * (visc.alpha * c + visc.beta * p.mu_max[i]);
         take(ctl.courant * p.h[i] / signal, "courant", i);
-        const double a = p.dv_dt[i].norm();
+        // with gravity on its own step (gravity_split.hpp) the rate is the fast part: add a_grav
+        const double a = p.options.gravity_split ? (p.dv_dt[i] + p.a_grav[i]).norm() : p.dv_dt[i].norm();
         if (a > 0.0) take(ctl.acceleration * std::sqrt(p.h[i] / a), "acceleration", i);
     }
     p.for_each_field([&](const FieldSpec& s, const auto& q, const auto&... rate) {

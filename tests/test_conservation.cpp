@@ -257,6 +257,74 @@ Drift run_gravitating_solid(double dt, int steps) {
     return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::gravitational);
 }
 
+// The same ball with gravity on its own step (gravity_split.hpp), stepped as the run loop
+// does (run_loop.hpp): hydrodynamic substeps of a fixed dt inside gravity steps of Delta =
+// 2^levels dt, the field evaluated once per gravity step. The energy drift, at the gravity
+// steps' ends, relative to |W|.
+Drift run_gravitating_solid_split(double dt, int levels, int gravity_steps, GravityKick kick) {
+    const double dx = 0.25, rho0 = 1.0;
+    auto lattice = lattice_ball<3>(1.0, dx);
+    perturb_lattice(lattice, 0.2, dx, 5, "test");
+    Particles<SelfGravitatingSolid> p = uniform_particles<SelfGravitatingSolid>(lattice, dx, rho0, 0.1);
+    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 9);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        for (int d = 0; d < 3; ++d) p.v[i][d] = 0.3 * (gsl_rng_uniform(rng) - 0.5);
+        const Tensor3 A = Tensor3::Random() * 0.05;
+        const Tensor3 sym = 0.5 * (A + A.transpose());
+        p.S[i] = sym - sym.trace() / 3.0 * Tensor3::Identity();
+        p.h[i] = 1.3 * dx;
+    }
+    gsl_rng_free(rng);
+    const Murnaghan eos(rho0, 2.0);
+    const StrengthParameters strength{1.0, 1e300, 1e300, {}};
+    const GravityOptions gravity{.G = 1.0, .softening = Softening::plummer, .epsilon = 0.2};
+    HydroOptions hydro;
+    hydro.gradient = GradientForm::standard;
+    p.configure({.evolve_h = true, .gravity_split = true, .h_min = 1e-6, .h_max = 1e6});
+    Leapfrog<SelfGravitatingSolid> leapfrog(1.3);
+    NeighbourSearch<3> search;
+    const Box<3> box;
+    const auto fast_rates = [&] {
+        search.build(p.x, p.h, box);
+        compute_hydro_rates<SelfGravitatingSolid, CubicSpline<3>>(p, search.pairs(), box, eos, hydro, strength);
+    };
+    const auto field = [&] { direct_gravity<3>(p.x, p.m, p.h, gravity, p.a_grav, p.phi); };
+    fast_rates();
+    field();
+    const Conserved c0 = conserved_quantities(p, 0.0);
+    const double Delta = std::ldexp(dt, levels);
+    Drift drift{0, 0, 0};
+    for (int g = 0; g < gravity_steps; ++g) {
+        for (double left = Delta, step = 0.0; left > 0.0; left = step == left ? 0.0 : left - step) {
+            step = gravity_substep(left, dt);
+            const GravityKickWeights w = gravity_kick_weights(kick, Delta, step, left == Delta, step == left);
+            leapfrog.kick_drift_predict(p, step, box, &w);
+            fast_rates();
+            if (step == left) field();
+            leapfrog.kick(p, step, &w);
+        }
+        const Conserved c = conserved_quantities(p, (g + 1) * Delta);
+        drift.energy = std::max(drift.energy, std::abs(c.total() - c0.total()) / std::abs(c0.potential));
+        drift.momentum = std::max(drift.momentum, (c.momentum - c0.momentum).norm());
+    }
+    return drift;
+}
+
+// The split is second order in the gravity step: halving Delta (at the same hydrodynamic
+// substep) cuts the energy error ~4x; the stale field (OpenSPH's) is first order.
+TEST(Conservation, GravityOnItsOwnStepIsSecondOrderInItsStep) {
+    const double T = 0.4, dt = T / 320;
+    const Drift coarse = run_gravitating_solid_split(dt, 3, 40, GravityKick::impulse);  // Delta = T / 40
+    const Drift fine = run_gravitating_solid_split(dt, 2, 80, GravityKick::impulse);    // Delta = T / 80
+    const Drift stale = run_gravitating_solid_split(dt, 3, 40, GravityKick::stale);
+    const Drift stale_fine = run_gravitating_solid_split(dt, 2, 80, GravityKick::stale);
+    std::printf("gravity split: energy %.3e -> %.3e (impulse), %.3e -> %.3e (stale), momentum %.2e\n", coarse.energy,
+                fine.energy, stale.energy, stale_fine.energy, coarse.momentum);
+    EXPECT_LT(coarse.momentum, 1e-13);
+    EXPECT_GT(coarse.energy / fine.energy, 3.0);
+}
+
 TEST(Conservation, SelfGravitatingSolidBall) {
     const double T = 0.4;  // a fraction of the free-fall time sqrt(R^3/(G M)) ~ 0.5
     const Drift coarse = run_gravitating_solid(T / 40, 40);

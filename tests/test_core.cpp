@@ -56,9 +56,13 @@ TEST(Fields, AScenePaysOnlyForWhatItUses) {
     Particles<Granular2> granular;  // + damage
     granular.resize(10);
     EXPECT_EQ(granular.bytes_per_particle(), 288.0);
-    Particles<Gravitating3> self_gravitating;  // + phi
+    Particles<Gravitating3> self_gravitating;  // + phi (8) and a_grav (24)
     self_gravitating.resize(10);
-    EXPECT_EQ(self_gravitating.bytes_per_particle(), 160.0);
+    EXPECT_EQ(self_gravitating.bytes_per_particle(), 184.0);
+    self_gravitating.configure({.gravity_h_terms = true});  // + zeta of the h-terms
+    EXPECT_EQ(self_gravitating.bytes_per_particle(), 192.0);
+    gas.configure({.gravity_h_terms = true});  // a scene without gravity has none
+    EXPECT_EQ(gas.bytes_per_particle(), 152.0);
 }
 
 TEST(Fields, SnapshotColumnsFollowTheDeclarations) {

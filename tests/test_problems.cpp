@@ -419,6 +419,29 @@ TEST(Problems, RestartContinuesBitForBit) {
     expect_restart_bitwise("nakamura", "resolution=6", 1.9073486328125e-06);  // 2^-19 s
     // individual steps: a snapshot ends a block, where every particle is synchronised
     expect_restart_bitwise("sedov", "dim=2 N=48 timestep=individual", 0.01);
+    // gravity on its own step: a snapshot ends a gravity step; a_grav is in the state
+    expect_restart_bitwise("collapse", "n=10 gravity_step=0.2", 0.0625);
+    expect_restart_bitwise("collapse", "n=10 gravity_step=0.2 timestep=individual", 0.0625);
+}
+
+// Gravity on its own step (gravity_split.hpp) whose step equals the hydrodynamic one (a tiny
+// eta_g: Delta = dt at every step, kick weights 1) is the single-step leapfrog, bit for bit: the
+// same snapshots and conserved.dat, the kernel-softened collapse with its h-terms on the tree.
+TEST(Problems, GravitySplitWithItsStepEqualToTheHydrodynamicOneIsTheSingleStep) {
+    const std::string args = "n=10 t_end=0.5 dt_out=0.25 quiet=true out=";
+    const std::string single = fresh_dir("collapse-single"), split = fresh_dir("collapse-split");
+    const auto a = run_ok("collapse", args + single + " gravity_step=0");
+    const auto b = run_ok("collapse", args + split + " gravity_step=1e-9");
+    EXPECT_EQ(b.value("gravity_evaluations"), a.value("gravity_evaluations"));
+    for (const char* name : {"/snap_0002.dat", "/conserved.dat"}) {
+        EXPECT_TRUE(file_text(single + name) == file_text(split + name)) << name << " differs";
+    }
+    // a split with two substeps per field (eta_g = 0.2) differs, and keeps the energy to the
+    // split's accuracy (measured: README table; a field never refreshed would not)
+    const auto c = run_ok("collapse", args + fresh_dir("collapse-split2") + " gravity_step=0.2");
+    EXPECT_LT(c.value("gravity_evaluations"), 0.6 * a.value("gravity_evaluations"));
+    EXPECT_NE(c.value("energy_drift"), a.value("energy_drift"));
+    EXPECT_LT(c.value("energy_drift_max"), 4e-3);
 }
 
 // vtk=true: each snapshot also as a VTK legacy polydata file (ParaView). It follows the

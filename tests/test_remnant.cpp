@@ -150,16 +150,26 @@ TEST(Remnant, LithostaticPressureAndObliqueStart) {
 // The target alone (impact=off) under its own gravity, in the lithostatic state it starts in
 // (setup.hpp L1): it stays at rest over 400 s (10 sound crossings), radius and central density
 // far inside the 1%: the fluid (case 1) and the porous solid on its crush curve
-// (case 3). Bands a few times the measured (README table); without the lithostatic start the
-// fluid's centre is compressed by ~P_c/K ~ 1e-3.
+// (case 3), with gravity at every step, on its own step (the default, gravity_split.hpp) and
+// with individual steps inside it. Bands a few times the measured (README table); without the
+// lithostatic start the fluid's centre is compressed by ~P_c/K ~ 1e-3. The split's impulses
+// set the body breathing by Delta^2 g / 8, and the viscosity turns that motion into heat
+// every gravity step: its energy drift is that heat, not the single step's round-off.
 TEST(Problems, DisruptionTargetAloneStaysAtRest) {
+    struct Variant {
+        const char* args;
+        double energy;  // |energy_drift| bound, of |W|
+    };
     for (const char* c : {"1", "3"}) {
-        const auto r = run_ok("disruption", std::string("case=") + c +
-                                                " impact=off resolution=6 t_end=400 dt_out=100 out=" +
-                                                fresh_dir("disruption-rest"));
-        EXPECT_LT(r.value("radius_change"), 2e-4) << "case " << c;
-        EXPECT_LT(r.value("central_density_change"), c[0] == '1' ? 1e-4 : 1e-3) << "case " << c;
-        EXPECT_LT(std::abs(r.value("energy_drift")), 1e-6) << "case " << c;
+        for (const Variant& v : {Variant{"gravity_step=0", 1e-6}, Variant{"", 1.5e-4},
+                                 Variant{"timestep=individual", 2e-5}}) {
+            const auto r = run_ok("disruption", std::string("case=") + c + " " + v.args +
+                                                    " impact=off resolution=6 t_end=400 dt_out=100 out=" +
+                                                    fresh_dir("disruption-rest"));
+            EXPECT_LT(r.value("radius_change"), 2e-4) << "case " << c << " " << v.args;
+            EXPECT_LT(r.value("central_density_change"), c[0] == '1' ? 1e-4 : 1e-3) << "case " << c << " " << v.args;
+            EXPECT_LT(std::abs(r.value("energy_drift")), v.energy) << "case " << c << " " << v.args;
+        }
     }
 }
 
@@ -195,6 +205,6 @@ TEST(Hostile, DisruptionRefusesImpossibleImpacts) {
     // a body whose own gravity would crush it beyond twice its density (a fuzz case once
     // ended in an unbracketed root, exit 1)
     expect_rejected("disruption", "resolution=4 G_newton=0.6", "lithostatic");
-    // individual time steps are not built for self-gravity (simulation.hpp, run())
-    expect_rejected("disruption", "resolution=4 timestep=individual", "not built for self-gravity");
+    // individual time steps with self-gravity need gravity on its own step (engine.hpp, run())
+    expect_rejected("disruption", "resolution=4 timestep=individual gravity_step=0", "gravity on its own step");
 }
