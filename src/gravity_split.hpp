@@ -1,9 +1,9 @@
 // gravity_split.hpp -- self-gravity on its own time step: the slow force of a
-// multiple-time-step leapfrog (gravity_step > 0; lecture note 06 sec. 6.6).
+// multiple-time-step leapfrog (gravity_step > 0; lecture note 06 sec. 6.5).
 //
 // Why: a body's gravitational field changes on its dynamical time t_dyn = (G rho)^(-1/2)
 // (3,400 s for a 100 km asteroid of 1300 kg/m^3), its hydrodynamics on the Courant step
-// (0.1-1 s there); evaluated at every hydrodynamic step, the tree is most of the CPU.
+// (0.02-0.5 s there); evaluated at every hydrodynamic step, the tree is most of the CPU.
 //
 // The split (the impulse or r-RESPA form: Tuckerman, Berne & Martyna 1992; Grubmueller et
 // al. 1991), one gravity step Delta = n hydrodynamic substeps:
@@ -17,24 +17,30 @@
 // substep prediction of the last substep (the velocity the last rates see) includes the
 // closing kick with the old field. The rates of rho, u and S the first substep holds were
 // evaluated before the opening kick (tried: a fresh evaluation after it, one more per
-// gravity step, made the energy error larger, not smaller: the ball of
-// tests/test_conservation.cpp 2.7e-4 against 3.8e-5, and no longer second order).
+// gravity step, made the energy error of the ball of tests/test_conservation.cpp several
+// times larger and no longer second order; README table). With individual steps, where a
+// particle holds those rates for its whole (long) step, the fresh evaluation after the
+// opening kick is taken: there it keeps the target at rest's energy far better (README).
 // What it costs: within a gravity step the fast system carries the slow impulses. A body
 // in equilibrium is kicked inwards by Delta/2 a_g and pushed back by its pressure over
 // Delta: its displacement peaks at Delta^2 a_g / 8, a strain of Delta^2 |grad a_g| / 8 =
 // (pi/6) G rho Delta^2 in a uniform sphere (|grad a_g| = 4 pi G rho / 3). With
 //   Delta <= eta_g t_dyn,  t_dyn = (G rho_max)^(-1/2)                               (G8)
-// that strain is (pi/6) eta_g^2: eta_g = 0.01 keeps it at 5e-5, small against the strain
-// of the body's own weight (~8e-4 at the centre of the 100 km target). Delta is the
+// that strain is (pi/6) eta_g^2: 5e-5 at eta_g = 0.01, whose pressure swing (3 K times it)
+// crushes a porous body on its crush curve; 3e-6 at the disruption's eta_g = 0.0025, where
+// the target at rest keeps its radius and central density as with gravity at every step
+// (README table). The viscosity turns the breathing motion into heat every gravity step:
+// a small energy drift of the body at rest that the single step does not have. Delta is the
 // largest power-of-two multiple 2^k dt of the hydrodynamic step at its start that (G8)
 // admits (k <= max_gravity_levels; 1 where (G8) is below dt: gravity at every step), cut to
 // end at the next snapshot, so that snapshots and restarts stay on gravity-step
 // boundaries. The substeps share what is left of Delta evenly: dt_k = left / ceil(left /
 // dt_courant), so that a Courant step that shrinks inside a gravity step is respected.
 // With individual time steps (block_steps.hpp) a gravity step is one or more whole blocks:
-// the opening kick at the first one's start, where every particle is synchronised, the
-// closing one after the last one's end (gravity_kick), Delta from (G8) as 2^k times the
-// smallest particle step; the particles' own steps inside are the fast part, as above.
+// the opening kick at the first one's start, where every particle is synchronised, then
+// the fresh fast rates, the closing one after the last one's end (gravity_kick); Delta from
+// (G8) as 2^k times the smallest particle step; the particles' own steps inside are the
+// fast part, as above. The tree is walked only at gravity-step ends, for every particle.
 // `stale` (OpenSPH's production setting): the field of the last evaluation is used at every
 // substep as a constant force (w = 1 on every kick) and refreshed every Delta: not
 // symplectic; the same Delta, measured beside the impulse form (README table).

@@ -1,8 +1,10 @@
 // integrator.hpp -- the time integration: the kick-drift-kick leapfrog with a predicted
 // state (leapfrog.hpp), the time-step criteria (timestep.hpp), and individual (block) time
-// steps with their limiter (block_steps.hpp; timestep=individual). Lecture note 03.
+// steps with their limiter (block_steps.hpp; timestep=individual), and self-gravity on its
+// own step (gravity_split.hpp; gravity_step > 0: the run loop's split). Lecture notes 03, 06.
 #pragma once
 
 #include "block_steps.hpp"
+#include "gravity_split.hpp"
 #include "leapfrog.hpp"
 #include "timestep.hpp"

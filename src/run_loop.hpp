@@ -128,9 +128,9 @@ private:
         if (t_ + gravity_dt_ > next_out_ - t_tiny_) gravity_dt_ = next_out_ - t_;
         gravity_left_ = gravity_dt_;
         gravity_kick(p_, gravity_dt_);
-        // the rates every particle's first half kick holds, of the kicked state (measured: the
-        // target at rest keeps its energy 30-70x better so; gravity_split.hpp). Their search's
-        // order is the next reordering's (a restart's stored order is that of the one before).
+        // the rates every particle's first half kick holds, of the kicked state (gravity_split.hpp;
+        // measured: README table). Their search's order is the next reordering's (a restart's
+        // stored order is that of the evaluation before it).
         rates_.gravity_due = false;
         rates_(p_);
         pending_order_.clear();

@@ -18,7 +18,8 @@
 //                                corrected (eq. H12; strength scenes only)
 //   courant, accel_factor, rate_factor [1], u_floor [J/kg]   step control (timestep.hpp)
 //   timestep                     global (every particle on the smallest step) | individual
-//                                (block steps, block_steps.hpp; not with self-gravity)
+//                                (block steps, block_steps.hpp; with self-gravity only
+//                                inside gravity steps of their own, gravity_split.hpp)
 //   step_limiter, step_levels    individual steps: the limiter (Saitoh & Makino 2009) and
 //                                the most levels a block spans at its start
 //   conserved_every              steps between rows of conserved.dat

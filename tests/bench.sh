@@ -147,7 +147,8 @@ long_runs() {
 # The asteroid disruption (problems/disruption.cpp): the resolution study of the four cases
 # (the honest error bar of M_lr/M_tot), its cost and shares; the sensitivity of the
 # hydrodynamic and the porous target to the elastic wave speed c_e the seed does not give.
-# Alone: bash tests/bench.sh disruption (about 22 minutes; two runs at a time).
+# Then gravity on its own step against gravity at every step (gravity_split_rows).
+# Alone: bash tests/bench.sh disruption (about 35 minutes; two runs at a time).
 disruption() {
     local f=$out/disruption.txt
     echo "# disruption: case resolution N | M_lr/M_tot (seed) | largest at t_end/2 | momentum energy drift | cpu_s steps | gravity neighbour hydro shares" | tee $f
@@ -172,7 +173,43 @@ disruption() {
     echo "# case 4's choices (resolution 8): compaction damage off, the state's Young modulus, Y0/alpha_0, the cone" | tee -a $f
     drow 4 8 compaction_damage=off > $f.a & drow 4 8 strain_modulus=state > $f.b; wait; cat $f.a $f.b | tee -a $f
     drow 4 8 cohesion=4.815e7 > $f.a & drow 4 8 intact_tension=cone > $f.b; wait; cat $f.a $f.b | tee -a $f
+    gravity_split_rows
     rm -f $f.a $f.b
+}
+# Gravity on its own step (gravity_split.hpp, G8), against gravity at every step: the default
+# problem (case 4, R_t/dx = 16) both ways side by side, the four cases at resolution 8, the
+# gravity step swept with the impulse form and the stale field, individual steps inside it;
+# the target alone (800 s) for the same steps; the collapse. Part of `disruption`.
+gravity_split_rows() {
+    local f=$out/disruption.txt
+    echo "# gravity on its own step: case 4 at R_t/dx = 16, gravity_step=0 (every step) beside the default 0.0025" | tee -a $f
+    drow 4 16 gravity_step=0 > $f.a & drow 4 16 > $f.b; wait; cat $f.a $f.b | tee -a $f
+    drow 4 16 timestep=individual > $f.a & drow 2 16 gravity_step=0 > $f.b; wait; cat $f.a $f.b | tee -a $f
+    echo "# the four cases at resolution 8, every step and the default" | tee -a $f
+    for c in 1 2 3 4; do
+        drow $c 8 gravity_step=0 > $f.a & drow $c 8 gravity_step=0.0025 > $f.b; wait; cat $f.a $f.b | tee -a $f
+    done
+    echo "# case 4 at resolution 8: the gravity step (impulse, stale) and individual steps" | tee -a $f
+    for e in 0.00125 0.005 0.01 0.02; do
+        drow 4 8 gravity_step=$e > $f.a & drow 4 8 gravity_step=$e gravity_kick=stale > $f.b; wait; cat $f.a $f.b | tee -a $f
+    done
+    drow 4 8 timestep=individual > $f.a & drow 2 8 timestep=individual > $f.b; wait; cat $f.a $f.b | tee -a $f
+    echo "# the target alone (case 4, impact=off, resolution 8, 800 s): gravity_step kick | radius central_density energy (of |W|) | cpu_s gravity_evaluations steps" | tee -a $f
+    restrow() {  # args...
+        local dir=$out/disruption-rest${1:+-${1//[=.]/}}
+        local line
+        line=$(./build/disruption impact=off resolution=8 quiet=true out=$dir "$@" | grep '^result:')
+        echo "$* | radius=$(echo "$line" | get radius_change) central_density=$(echo "$line" | get central_density_change) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) gravity_evaluations=$(echo "$line" | get gravity_evaluations) steps=$(echo "$line" | get steps)"
+    }
+    for e in 0 0.00125 0.0025 0.005 0.01; do
+        restrow gravity_step=$e > $f.a & restrow gravity_step=$e gravity_kick=stale > $f.b; wait; cat $f.a $f.b | tee -a $f
+    done
+    restrow timestep=individual | tee -a $f
+    echo "# the collapse (n = 16, tree): gravity_step energy_drift_max W_min gravity_evaluations steps cpu_s" | tee -a $f
+    for e in 0 0.02 0.04 0.08; do
+        line=$(./build/collapse gravity_step=$e quiet=true out=$out/collapse-split | grep '^result:')
+        echo "collapse gravity_step=$e $(echo "$line" | get energy_drift_max) $(echo "$line" | get W_min) $(echo "$line" | get gravity_evaluations) $(echo "$line" | get steps) $(echo "$line" | get cpu_s)" | tee -a $f
+    done
 }
 # Individual time steps (integrator.hpp) against the global step, one after the other in
 # the same run (so that the ratios compare like with like): the 3-D Sedov blast (32^3, the

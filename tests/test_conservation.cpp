@@ -220,8 +220,9 @@ struct SelfGravitatingSolid : Scene<3, Murnaghan> {
     static constexpr GravityModel gravity = GravityModel::direct;
 };
 
-Drift run_gravitating_solid(double dt, int steps) {
-    const double dx = 0.25, rho0 = 1.0;
+// The ball: a perturbed lattice of radius 1 with random velocities and deviatoric stresses
+// (GSL mt19937, seed 9).
+Particles<SelfGravitatingSolid> gravitating_solid_ball(double dx, double rho0) {
     auto lattice = lattice_ball<3>(1.0, dx);
     perturb_lattice(lattice, 0.2, dx, 5, "test");
     Particles<SelfGravitatingSolid> p = uniform_particles<SelfGravitatingSolid>(lattice, dx, rho0, 0.1);
@@ -235,6 +236,12 @@ Drift run_gravitating_solid(double dt, int steps) {
         p.h[i] = 1.3 * dx;
     }
     gsl_rng_free(rng);
+    return p;
+}
+
+Drift run_gravitating_solid(double dt, int steps) {
+    const double dx = 0.25, rho0 = 1.0;
+    Particles<SelfGravitatingSolid> p = gravitating_solid_ball(dx, rho0);
     const Murnaghan eos(rho0, 2.0);
     const StrengthParameters strength{1.0, 1e300, 1e300, {}};
     GravityOptions gravity;
@@ -263,19 +270,7 @@ Drift run_gravitating_solid(double dt, int steps) {
 // steps' ends, relative to |W|.
 Drift run_gravitating_solid_split(double dt, int levels, int gravity_steps, GravityKick kick) {
     const double dx = 0.25, rho0 = 1.0;
-    auto lattice = lattice_ball<3>(1.0, dx);
-    perturb_lattice(lattice, 0.2, dx, 5, "test");
-    Particles<SelfGravitatingSolid> p = uniform_particles<SelfGravitatingSolid>(lattice, dx, rho0, 0.1);
-    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
-    gsl_rng_set(rng, 9);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        for (int d = 0; d < 3; ++d) p.v[i][d] = 0.3 * (gsl_rng_uniform(rng) - 0.5);
-        const Tensor3 A = Tensor3::Random() * 0.05;
-        const Tensor3 sym = 0.5 * (A + A.transpose());
-        p.S[i] = sym - sym.trace() / 3.0 * Tensor3::Identity();
-        p.h[i] = 1.3 * dx;
-    }
-    gsl_rng_free(rng);
+    Particles<SelfGravitatingSolid> p = gravitating_solid_ball(dx, rho0);
     const Murnaghan eos(rho0, 2.0);
     const StrengthParameters strength{1.0, 1e300, 1e300, {}};
     const GravityOptions gravity{.G = 1.0, .softening = Softening::plummer, .epsilon = 0.2};
