@@ -119,7 +119,8 @@ struct RateEvaluation {
         // self-gravity first: its h-terms (G7) join the hydrodynamic pair loop
         if constexpr (Scene::gravity != GravityModel::none) {
             const double g0 = cpu_seconds_now();
-            if (gravity_due || !opt.gravity_split.on()) self_gravity(p);
+            const bool field_due = gravity_due || !opt.gravity_split.on();
+            if (field_due) self_gravity(p);
             gravity_h_terms(p);
             gravity_cpu += cpu_seconds_now() - g0;
         }

@@ -83,7 +83,7 @@ gravity_split_closing_kick_dropped|src/gravity_split.hpp|"return {opens ? w : 0.
 gravity_split_opening_kick_dropped|src/gravity_split.hpp|"return {opens ? w : 0.0, closes ? w : 0.0, closes ? w : 0.0};"|"return {0.0, closes ? w : 0.0, closes ? w : 0.0};"
 gravity_split_individual_opening_dropped|src/run_loop.hpp|"        gravity_left_ = gravity_dt_;\n        gravity_kick(p_, gravity_dt_);"|"        gravity_left_ = gravity_dt_;"
 gravity_split_individual_closing_dropped|src/run_loop.hpp|"            gravity_kick(p_, gravity_dt_);\n            ++gravity_steps_;"|"            ++gravity_steps_;"
-gravity_split_field_never_refreshed|src/rates.hpp|"if (gravity_due || !opt.gravity_split.on()) self_gravity(p);"|"if (!opt.gravity_split.on()) self_gravity(p);"
+gravity_split_field_never_refreshed|src/rates.hpp|"if (field_due) self_gravity(p);"|"if (!opt.gravity_split.on()) self_gravity(p);"
 gravity_split_prediction_without_kick|src/gravity_split.hpp|"return {opens ? w : 0.0, closes ? w : 0.0, closes ? w : 0.0};"|"return {opens ? w : 0.0, 0.0, closes ? w : 0.0};"
 remnant_seed_dropped|src/remnant.hpp|"        r.member[anchor] = 1;\n"|"        (void)anchor;\n"
 strain_modulus_always_state|src/damage.hpp|"const double E = d.matrix_modulus ? d.young_modulus"|"const double E = false ? d.young_modulus"
