@@ -123,10 +123,7 @@ private:
     // synchronised): its length (G8: 2^k times the smallest particle step, cut to end at the
     // next snapshot), the opening kick and the fast rates after it.
     void open_gravity_step(double dt_smallest) {
-        const double limit = gravity_step_limit(p_, opt_.gravity_split.eta, opt_.self_gravity.G);
-        gravity_dt_ = gravity_step_length(dt_smallest, limit);
-        if (t_ + gravity_dt_ > next_out_ - t_tiny_) gravity_dt_ = next_out_ - t_;
-        gravity_left_ = gravity_dt_;
+        choose_gravity_step(dt_smallest);
         gravity_kick(p_, gravity_dt_);
         // the rates every particle's first half kick holds, of the kicked state (gravity_split.hpp;
         // measured: README table). Their search's order is the next reordering's (a restart's
@@ -136,17 +133,20 @@ private:
         pending_order_.clear();
     }
 
+    // A new gravity step's length (G8: 2^k times `dt`, cut to end at the next snapshot).
+    void choose_gravity_step(double dt) {
+        const double limit = gravity_step_limit(p_, opt_.gravity_split.eta, opt_.self_gravity.G);
+        gravity_dt_ = gravity_step_length(dt, limit);
+        if (t_ + gravity_dt_ > next_out_ - t_tiny_) gravity_dt_ = next_out_ - t_;
+        gravity_left_ = gravity_dt_;
+    }
+
     // Stage: a substep of the gravity step (gravity_split.hpp): a new gravity step where the
     // last one ended (G8: 2^k times the Courant step, cut to end at the next snapshot), the
     // substep's length (what is left, shared evenly) and its kick weights.
     GravityKickWeights split_substep(TimeStep& ts) {
         const bool opens = gravity_left_ == 0.0;
-        if (opens) {
-            const double limit = gravity_step_limit(p_, opt_.gravity_split.eta, opt_.self_gravity.G);
-            gravity_dt_ = gravity_step_length(ts.dt, limit);
-            if (t_ + gravity_dt_ > next_out_ - t_tiny_) gravity_dt_ = next_out_ - t_;
-            gravity_left_ = gravity_dt_;
-        }
+        if (opens) choose_gravity_step(ts.dt);
         ts.dt = gravity_substep(gravity_left_, ts.dt);
         const bool closes = ts.dt == gravity_left_;
         gravity_left_ = closes ? 0.0 : gravity_left_ - ts.dt;

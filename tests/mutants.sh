@@ -81,7 +81,7 @@ remnant_test_particles_skipped|src/gravity_tree.hpp|"if (child.end > child.begin
 gravity_split_weight_halved|src/gravity_split.hpp|"const double w = Delta / dt;"|"const double w = 0.5 * Delta / dt;"
 gravity_split_closing_kick_dropped|src/gravity_split.hpp|"return {opens ? w : 0.0, closes ? w : 0.0, closes ? w : 0.0};"|"return {opens ? w : 0.0, closes ? w : 0.0, 0.0};"
 gravity_split_opening_kick_dropped|src/gravity_split.hpp|"return {opens ? w : 0.0, closes ? w : 0.0, closes ? w : 0.0};"|"return {0.0, closes ? w : 0.0, closes ? w : 0.0};"
-gravity_split_individual_opening_dropped|src/run_loop.hpp|"        gravity_left_ = gravity_dt_;\n        gravity_kick(p_, gravity_dt_);"|"        gravity_left_ = gravity_dt_;"
+gravity_split_individual_opening_dropped|src/run_loop.hpp|"        choose_gravity_step(dt_smallest);\n        gravity_kick(p_, gravity_dt_);"|"        choose_gravity_step(dt_smallest);"
 gravity_split_individual_closing_dropped|src/run_loop.hpp|"            gravity_kick(p_, gravity_dt_);\n            ++gravity_steps_;"|"            ++gravity_steps_;"
 gravity_split_field_never_refreshed|src/rates.hpp|"if (field_due) self_gravity(p);"|"if (!opt.gravity_split.on()) self_gravity(p);"
 gravity_split_prediction_without_kick|src/gravity_split.hpp|"return {opens ? w : 0.0, closes ? w : 0.0, closes ? w : 0.0};"|"return {opens ? w : 0.0, 0.0, closes ? w : 0.0};"
