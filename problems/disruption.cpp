@@ -103,7 +103,7 @@ Parameters disruption_parameters() {
     add_compaction_damage_parameter(par);   // case 4 (the one with damage)
     par.add_real("G_newton", 6.674e-11, "m^3/(kg s^2)", "gravitational constant", between(0.0, 1.0));
     par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
-    add_gravity_split_parameters(par, 0.0025);  // README table: M_lr as at every step, 1/20 of the evaluations
+    add_gravity_split_parameters(par, 0.0025);  // chosen from the target at rest and M_lr: README table
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond of the remnant's seed and the fragments",
                  between(1.0, 3.0));
     add_run_parameters(par, {.t_end = 800.0, .dt_out = 100.0, .out = "output/disruption", .gradient = "normalised"});
