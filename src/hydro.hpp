@@ -7,7 +7,8 @@
 //   continuity   drho_i/dt = sum_j m_j (v_i - v_j) . grad_i W_ij                  (H1)
 //   momentum     dv_i/dt   = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij  (H2)
 //   energy       du_i/dt   =  sum_j m_j (P_i/rho_i^2 + Pi_ij/2) (v_i - v_j) . grad_i W_ij  (H3)
-//   viscosity    Pi_ij of (H4), its Balsara factor (H5) and the conductivity (H7): viscosity.hpp
+//   viscosity    Pi_ij of (H4), its Balsara factor (H5), the conductivity (H7) and the
+//                switch's dalpha/dt (H13): viscosity.hpp
 //   gradient     grad_i W_ij, normalised (H6) or corrected (H12): gradients.hpp
 //   smoothing    dh_i/dt = -(h_i / (D rho_i)) drho_i/dt   (h ~ rho^(-1/D))           (H8)
 // Self-gravity scenes with kernel softening: the softening's h-terms (softening.hpp G7),
@@ -29,11 +30,11 @@
 // Stages of compute_hydro_rates (one function each): particle_terms, gradient_corrections
 // (H12), update_balsara (H5), accumulate_pair_rates (the pair loop: pair_geometry, then
 // pressure_viscosity_terms for H1-H3, artificial_viscosity for H4, stress_force for H9,
-// artificial_stress_terms, conductivity_flux for H7), finish_rates (H6, H8), solid_rates
+// artificial_stress_terms, conductivity_flux for H7), finish_rates (H6, H8, H13), solid_rates
 // (H10, H11, strength.hpp S3).
-// Reads: x, v, m, rho, u, h, grad_norm, balsara, S, damage (+ EOS).
-// Writes: P, cs, c_signal, mu_max, drho_dt, dv_dt, du_dt, dh_dt, grad_norm, balsara, dS_dt,
-// shear_rate.
+// Reads: x, v, m, rho, u, h, grad_norm, balsara, alpha_visc, S, damage (+ EOS).
+// Writes: P, cs, c_signal, mu_max, drho_dt, dv_dt, du_dt, dh_dt, grad_norm, balsara,
+// dalpha_visc_dt, dS_dt, shear_rate.
 #pragma once
 
 #include <algorithm>
@@ -192,14 +193,14 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
 template <int D>
 struct OwnTerms {
     Vec<D> x, v;
-    double h, c, rho, pr2, m, V, norm, balsara;
+    double h, c, rho, pr2, m, V, norm, balsara, alpha;
     Mat<D> S_over_rho2 = Mat<D>::Zero(), R = Mat<D>::Zero(), L = Mat<D>::Identity();
     double drho = 0.0, du = 0.0, mu_max = 0.0, norm_sum = 0.0;  // the sums
     Vec<D> dv = Vec<D>::Zero();
     Mat<D> grad_v = Mat<D>::Zero();
 };
 
-// Stage 4, every pair: the viscosity Pi (H4, H5), with the largest mu of each side and
+// Stage 4, every pair: the viscosity Pi (H4, H5; the switch's mean alpha, H13), with the largest mu of each side and
 // (individual time steps, `c_neighbours` not null) each side's fastest neighbouring wave.
 template <class Scene>
 inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, const double* c,
@@ -207,8 +208,9 @@ inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, 
                              const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
                              OwnTerms<Scene::dim>& own) {
     double mu;
+    const double alpha = visc.alpha_switch ? 0.5 * (own.alpha + p.alpha_visc[j]) : own.alpha;
     double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (own.c + c[j]),
-                                     0.5 * (own.rho + p.rho[j]), visc, mu);
+                                     0.5 * (own.rho + p.rho[j]), alpha, visc, mu);
     if (visc.balsara) Pi *= 0.5 * (own.balsara + p.balsara[j]);
     own.mu_max = std::max(own.mu_max, -mu);
     p.mu_max[j] = std::max(p.mu_max[j], -mu);
@@ -279,6 +281,7 @@ inline OwnTerms<Scene::dim> own_terms(const Particles<Scene>& p, const ParticleT
     own.V = w.volume[i];
     own.norm = opt.gradient == GradientForm::normalised ? p.grad_norm[i] : 1.0;
     own.balsara = opt.viscosity.balsara ? p.balsara[i] : 1.0;
+    own.alpha = opt.viscosity.alpha_switch ? p.alpha_visc[i] : opt.viscosity.alpha;
     own.mu_max = p.mu_max[i];
     if constexpr (Corrected) own.L = w.L[i];
     if constexpr (Scene::strength) {
@@ -355,12 +358,23 @@ struct ActiveSubset {
 
 inline bool is_active(const ActiveSubset* subset, std::size_t i) { return subset == nullptr || (*subset)(i); }
 
-// Stage 5: the normalisation of the next evaluation (H6), dh/dt (H8); of the active
-// particles only (an inactive one's sum holds only its active neighbours).
+// Stage 5: the normalisation of the next evaluation (H6), dh/dt (H8) and the switch's
+// dalpha/dt (H13, from drho/dt and the viscosity's sound speed); of the active particles
+// only (an inactive one's sum holds only its active neighbours).
 template <class Scene>
 void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTerms<Scene::dim>& w,
                   const ActiveSubset* subset = nullptr) {
     constexpr int D = Scene::dim;
+    const ViscosityOptions& visc = opt.viscosity;
+    if (visc.alpha_switch) {
+        const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
+        const std::vector<double>& c = longitudinal ? p.c_signal : p.cs;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_active(subset, i)) continue;
+            const double div_v = -p.drho_dt[i] / p.rho[i];  // (H1)
+            p.dalpha_visc_dt[i] = viscosity_alpha_rate(p.alpha_visc[i], div_v, c[i], p.h[i], visc);
+        }
+    }
     if (opt.gradient == GradientForm::normalised) {
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (is_active(subset, i)) p.grad_norm[i] = gradient_normalisation(w.norm_sum[i], D);

@@ -29,6 +29,9 @@
 //   c_neighbours [m/s] max_j of the neighbours' signal speeds, for the Courant step of
 //                     individual time steps only (block_steps.hpp)
 //   balsara [-]       Balsara (1995) factor, only when the switch is on
+//   alpha_visc [-]    the artificial viscosity's alpha of the particle, evolved with
+//                     dalpha_visc_dt (viscosity.hpp eq. H13): alpha_switch=true only;
+//                     starts at alpha_min, clamped to [alpha_min, alpha_max]
 //   grad_norm [-]     kernel-gradient normalisation c_i (gradients.hpp eq. H6), when it is on;
 //                     lagged by one evaluation, so it is part of the state
 //   material [-]      the material index into the scene's Materials set (strength.hpp):
@@ -98,7 +101,12 @@ struct FieldSpec {
     double limiter_step = 0.0;        // > 0: dt <= limiter_step / |dq/dt| instead (a change per step)
     double clamp_lo = -std::numeric_limits<double>::infinity();  // after each stage (scalars)
     double clamp_hi = std::numeric_limits<double>::infinity();
+    double start = 0.0;  // the value a scalar field is sized with (vectors and tensors: zero)
 
+    FieldSpec& starting(double value) {
+        start = value;
+        return *this;
+    }
     FieldSpec& clamped(double lower, double upper) {
         clamp_lo = lower, clamp_hi = upper;
         return *this;
@@ -136,6 +144,8 @@ inline FieldSpec derived_field(const char* name, const char* unit, Sizing sizing
 // The run options that size fields, and the bounds the integrator applies to them.
 struct FieldOptions {
     bool balsara = false;        // the Balsara factor
+    bool alpha_switch = false;   // alpha per particle (viscosity.hpp eq. H13)
+    double alpha_min = 0.0, alpha_max = 1.0;  // its bounds and (alpha_min) its start
     bool grad_norm = false;      // c_i of the normalised gradient (gradients.hpp eq. H6)
     bool shear_rate = false;     // |gamma_dot| for mu(I)
     bool crack_moments = false;  // A1, A2 of the volume growth law (damage.hpp eq. W4')
@@ -162,6 +172,7 @@ struct Particles {
     std::vector<double> P, cs, c_signal, mu_max;
     std::vector<double> c_neighbours;  // individual time steps only
     std::vector<double> balsara;    // the Balsara switch only
+    std::vector<double> alpha_visc, dalpha_visc_dt;  // the viscosity switch only (eq. H13)
     std::vector<double> grad_norm;  // c_i of gradients.hpp eq. H6; the normalised gradient only
     std::vector<Tensor3> S, dS_dt;  // deviatoric stress [Pa] and its rate: strength scenes only
     std::vector<unsigned char> fixed;  // 1: held in place (a clamp); empty if none is
@@ -234,17 +245,21 @@ private:
         }
         // alpha in [1, alpha_0] (porosity.hpp); a change of at most delta_alpha per step
         f(evolved_field("distention", "1", "ddistention_dt", Sizing::scene, Scene::porosity)
-              .allowed(1.0, inf).clamped(1.0, inf).limited_change("rate:alpha", o.delta_alpha),
+              .allowed(1.0, inf).starting(1.0).clamped(1.0, inf).limited_change("rate:alpha", o.delta_alpha),
           p.distention, p.ddistention_dt);
-        f(state_field("distention_start", "1", Sizing::option, o.compaction_damage, false).allowed(1.0, inf),
+        f(state_field("distention_start", "1", Sizing::option, o.compaction_damage, false)
+              .allowed(1.0, inf).starting(1.0),
           p.distention_start);
         f(evolved_field("S", "Pa", "dS_dt", Sizing::scene, strength), p.S, p.dS_dt);
         f(derived_field("c_signal", "m/s", Sizing::scene, strength), p.c_signal);
         f(derived_field("mu_max", "m/s"), p.mu_max);
         f(derived_field("c_neighbours", "m/s", Sizing::option, o.individual_steps), p.c_neighbours);
-        f(derived_field("balsara", "1", Sizing::option, o.balsara), p.balsara);
+        f(derived_field("balsara", "1", Sizing::option, o.balsara).starting(1.0), p.balsara);
+        f(evolved_field("alpha_visc", "1", "dalpha_visc_dt", Sizing::option, o.alpha_switch)
+              .allowed(0.0, inf).clamped(o.alpha_min, o.alpha_max).starting(o.alpha_min),
+          p.alpha_visc, p.dalpha_visc_dt);
         // c_i and the shear rate are lagged by one evaluation: part of the state
-        f(state_field("grad_norm", "1", Sizing::option, o.grad_norm, false), p.grad_norm);
+        f(state_field("grad_norm", "1", Sizing::option, o.grad_norm, false).starting(1.0), p.grad_norm);
         f(state_field("fixed", "1", Sizing::problem, true, false), p.fixed);
         f(state_field("material", "1", Sizing::scene, Scene::multi_material), p.material);
         f(state_field("shear_rate", "1/s", Sizing::option, o.shear_rate, false), p.shear_rate);
@@ -324,16 +339,12 @@ private:
         if constexpr (std::is_arithmetic_v<T>) return T(0);
         else return T::Zero();
     }
-    // The Balsara factor and c_i start at 1 (no limiting, the plain gradient), alpha at 1 (compact).
+    // A scalar starts at its declared value (the Balsara factor and c_i at 1: no limiting,
+    // the plain gradient; the distention at 1: compact; the switch's alpha at alpha_min).
     template <class T>
     static T initial_value(const FieldSpec& s, const std::vector<T>& field) {
-        if constexpr (std::is_same_v<T, double>) {
-            const std::string name = s.name;
-            if (name == "balsara" || name == "grad_norm" || name == "distention" || name == "distention_start") {
-                return 1.0;
-            }
-        }
-        return zero_of(field);
+        if constexpr (std::is_same_v<T, double>) return s.start;
+        else return zero_of(field);
     }
 };
 

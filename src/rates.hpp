@@ -55,6 +55,9 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
     }
     FieldOptions f;
     f.balsara = opt.hydro.viscosity.balsara;
+    f.alpha_switch = opt.hydro.viscosity.alpha_switch;
+    f.alpha_min = opt.hydro.viscosity.alpha_min;
+    f.alpha_max = opt.hydro.viscosity.alpha;
     f.grad_norm = opt.hydro.gradient == GradientForm::normalised;
     f.shear_rate = Scene::friction && opt.friction.law == FrictionLaw::inertial;
     f.crack_moments = Scene::damage && opt.damage.law == GrowthLaw::volume;

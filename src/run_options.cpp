@@ -27,6 +27,10 @@ void add_run_parameters(Parameters& par, const RunDefaults& d) {
                    "sound speed in the viscosity of a solid: c_L = sqrt(c^2 + 4G/(3 rho)) or the "
                    "bulk c of the EOS (Benz & Asphaug 1994); gases: c");
     par.add_bool("balsara", d.balsara, "Balsara switch on the artificial viscosity");
+    par.add_bool("alpha_switch", d.alpha_switch, "alpha per particle, rising in compression and decaying "
+                 "to alpha_min (Morris & Monaghan 1997; viscosity.hpp eq. H13); alpha_visc is its alpha_max");
+    par.add_real("alpha_min", d.alpha_min, "1", "alpha_switch: the floor of alpha", between(0.0, 10.0));
+    par.add_real("alpha_decay", 0.1, "1", "alpha_switch: l of the decay time tau = h/(l c)", between(1e-3, 1.0));
     par.add_choice("gradient", d.gradient, {"normalised", "standard", "corrected"},
                    "kernel gradient: normalised (gradients.hpp eq. H6), the plain SPH one, or "
                    "corrected (eq. H12, solids only)");
@@ -83,6 +87,14 @@ RunOptions read_run_options(const Parameters& par, const std::string& problem) {
     visc.alpha = par.real("alpha_visc");
     visc.beta = par.real("beta_visc");
     visc.balsara = par.flag("balsara");
+    visc.alpha_switch = par.flag("alpha_switch");
+    visc.alpha_min = par.real("alpha_min");
+    visc.alpha_decay = par.real("alpha_decay");
+    if (visc.alpha_switch && visc.alpha_min > visc.alpha) {
+        std::ostringstream s;
+        s << "alpha_min = " << visc.alpha_min << " is above alpha_visc = " << visc.alpha << ", the switch's alpha_max";
+        throw InputError(s.str());
+    }
     visc.alpha_u = par.real("alpha_u");
     visc.speed = par.text("viscosity_speed") == "bulk" ? ViscositySpeed::bulk : ViscositySpeed::longitudinal;
     o.hydro.gradient = gradient_form(par.text("gradient"));

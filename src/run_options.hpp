@@ -13,6 +13,7 @@
 //                                (h_max also below a quarter of the shortest periodic axis)
 //   rho_min_ratio [1]            density floor (vacuum) relative to the smallest initial rho
 //   alpha_visc, beta_visc [1], balsara   artificial viscosity (hydro.hpp)
+//   alpha_switch, alpha_min, alpha_decay [1]  its switch (viscosity.hpp eq. H13)
 //   alpha_u [1]                  artificial conductivity (viscosity.hpp eq. H7), 0 = off
 //   gradient                     normalised (gradients.hpp eq. H6, default) | standard |
 //                                corrected (eq. H12; strength scenes only)
@@ -99,6 +100,8 @@ struct RunDefaults {
     double h_factor = 1.2;
     double courant = 0.3;
     bool balsara = false;
+    bool alpha_switch = false;  // the viscosity switch (viscosity.hpp eq. H13)
+    double alpha_min = 0.1;
     double alpha_u = 0.0;
     std::string gradient = "normalised";
     double alpha_visc = 1.0, beta_visc = 2.0;

@@ -3,6 +3,7 @@
 //
 // Time step (Monaghan 1992 sec. 10.3; Benz & Asphaug 1994 sec. 2.5):
 //   courant       dt_c = C_cour  min_i h_i / (c_i + 1.2 (alpha c_i + beta max_j|mu_ij|)),
+//                 (with the viscosity switch, alpha = its alpha_max)
 //                 c_i the fastest wave: the longitudinal speed of a solid, cs of a gas
 //   acceleration  dt_a = C_acc   min_i sqrt(h_i / |a_i|), a_i the whole acceleration (with
 //                 gravity on its own step, gravity_split.hpp: the fast part and a_grav)
@@ -50,6 +51,8 @@ void for_each_step_limit(const Particles<Scene>& p, const StepControl& ctl, cons
         if (!wanted(i)) continue;
         // individual steps: the fastest wave of the particle and its neighbours
         const double c = p.c_neighbours.empty() ? p.signal_speed(i) : std::max(p.signal_speed(i), p.c_neighbours[i]);
+        // with the viscosity switch (viscosity.hpp H13) alpha is its alpha_max: with the
+        // particle's own alpha the plate is unstable at C_cour = 0.3 (README table)
         const double signal = c + 1.2 * (visc.alpha * c + visc.beta * p.mu_max[i]);
         take(ctl.courant * p.h[i] / signal, "courant", i);
         // with gravity on its own step (gravity_split.hpp) the rate is the fast part: add a_grav

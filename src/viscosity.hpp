@@ -4,6 +4,18 @@
 //   viscosity    Pi_ij = (-alpha cbar mu_ij + beta mu_ij^2) / rhobar   if v_ij . r_ij < 0,
 //                mu_ij = hbar v_ij . r_ij / (r_ij^2 + eta^2 hbar^2),  eta^2 = 0.01    (H4)
 //   Balsara      Pi_ij *= (f_i + f_j)/2, f = |div v| / (|div v| + |curl v| + 1e-4 c/h)  (H5)
+//   switch       alpha of (H4) per particle, alpha -> (alpha_i + alpha_j)/2, evolved with
+//                dalpha_i/dt = -(alpha_i - alpha_min) l c_i / h_i
+//                              + max(-div v_i, 0) (alpha_max - alpha_i)              (H13)
+//                (Morris & Monaghan 1997 eq. 11 with the source of Rosswog et al. 2000
+//                eq. 13): alpha rises where the flow converges, at a rate set by the
+//                compression itself, and decays to alpha_min over tau = h/(l c), l = 0.1 (a
+//                few sound crossings of h, as Phantom's decay: Price et al. 2018 sec.
+//                2.2.9). div v = -(1/rho) drho/dt of (H1): in rigid rotation and uniform flow
+//                it is zero pair by pair (v_ij . grad W_ij = 0), so alpha stays at alpha_min.
+//                The source is bounded by |div v| ~ mu/h, which the Courant step already
+//                limits (dt |div v| < C/beta), so the field needs no step limit of its own;
+//                it is clamped to [alpha_min, alpha_max]. beta stays fixed (as Phantom's).
 //   conductivity du_i/dt += sum_j (m_j/rhobar) alpha_u v_u (u_i - u_j) dW_ij/dr,
 //                v_u = sqrt(|P_i - P_j| / rhobar)   (Price 2008, eqs. 28 and 43)         (H7)
 //                A pairwise-antisymmetric diffusion of u that acts only where the pressure
@@ -33,12 +45,15 @@ namespace shatter {
 enum class ViscositySpeed { bulk, longitudinal };
 
 struct ViscosityOptions {
-    double alpha = 1.0;     // linear (bulk) coefficient [1]
+    double alpha = 1.0;     // linear (bulk) coefficient [1]; alpha_max of the switch (H13)
     double beta = 2.0;      // quadratic (von Neumann-Richtmyer) coefficient [1]
     double eta2 = 0.01;     // eta^2, keeps mu finite at small r [1]
     bool balsara = false;   // Balsara (1995) shear limiter
     double alpha_u = 0.0;   // artificial conductivity (Price 2008) [1]; 0 = off
     ViscositySpeed speed = ViscositySpeed::longitudinal;  // solids only
+    bool alpha_switch = false;  // alpha per particle, evolved by (H13)
+    double alpha_min = 0.1;     // the floor of the switch [1]
+    double alpha_decay = 0.1;   // l of the decay time tau = h/(l c) [1]
 };
 
 // The longitudinal wave speed of a solid: c_L^2 = c^2 + 4 G / (3 rho).
@@ -48,14 +63,22 @@ inline double longitudinal_speed(double cs, double G, double rho) {
 
 // --- artificial viscosity (H4), (H5) -------------------------------------------------------
 
-// Pi_ij of (H4); mu_ij returned through mu. Written without a branch (mu = 0 for receding
-// pairs gives Pi = 0): about half the pairs approach, and the branch would mispredict.
+// Pi_ij of (H4) with the pair's alpha (opt.alpha, or the switch's mean); mu_ij returned
+// through mu. Written without a branch (mu = 0 for receding pairs gives Pi = 0): about half
+// the pairs approach, and the branch would mispredict.
 inline double artificial_viscosity(double v_dot_r, double r2, double hbar, double cbar,
-                                   double rhobar, const ViscosityOptions& opt, double& mu) {
+                                   double rhobar, double alpha, const ViscosityOptions& opt, double& mu) {
     const double denominator = r2 + opt.eta2 * hbar * hbar;
     const double inverse = 1.0 / (denominator * rhobar);  // one division for both
     mu = hbar * std::min(v_dot_r, 0.0) * rhobar * inverse;
-    return (-opt.alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;
+    return (-alpha * cbar * mu + opt.beta * mu * mu) * denominator * inverse;
+}
+
+// dalpha/dt of the switch (H13), from div v = -(1/rho) drho/dt and the viscosity's c.
+inline double viscosity_alpha_rate(double alpha, double div_v, double c, double h, const ViscosityOptions& opt) {
+    const double decay = -(alpha - opt.alpha_min) * opt.alpha_decay * c / h;
+    const double source = std::max(-div_v, 0.0) * (opt.alpha - alpha);
+    return decay + source;
 }
 
 // Balsara factor f of eq. (H5) from div v and |curl v|.

@@ -16,9 +16,11 @@
 # N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
 # h-terms and its share of gravity; output/bench/long.txt); the asteroid disruption (four
 # cases at three resolutions, the sensitivity to c_e; output/bench/disruption.txt);
-# individual time steps against the global step (output/bench/timesteps.txt); the build
-# and test times (output/bench/build.txt). Takes ~2.5 hours. `bash tests/bench.sh shocks`, `... fracture`, `... porosity`, `... long`,
-# `... disruption`, `... timesteps` and `... build [BASE]` run only that section.
+# individual time steps against the global step (output/bench/timesteps.txt); the viscosity
+# switch beside the fixed alpha (output/bench/viscosity.txt); the build and test times
+# (output/bench/build.txt). Takes ~3 hours. `bash tests/bench.sh shocks`, `... fracture`,
+# `... porosity`, `... long`, `... disruption`, `... timesteps`, `... viscosity` and
+# `... build [BASE]` run only that section.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -211,6 +213,51 @@ gravity_split_rows() {
         echo "collapse gravity_step=$e $(echo "$line" | get energy_drift_max) $(echo "$line" | get W_min) $(echo "$line" | get gravity_evaluations) $(echo "$line" | get steps) $(echo "$line" | get cpu_s)" | tee -a $f
     done
 }
+# The viscosity switch (viscosity.hpp H13) beside the fixed alpha, each pair in the same run
+# (the fixed row and the switch row side by side, two at a time): the blasts at three sizes
+# and two gammas (both gradients at gamma 1.4), Noh in 2-D and 3-D, Sod and the strong
+# planar shock, the flyer plate, the plate, the rings, the cliff; the disruption's fluid and
+# friction targets at R_t/dx = 8 and 16 with the switch, alpha = 1, 0.5 and Balsara.
+# Alone: bash tests/bench.sh viscosity (about 25 minutes).
+viscosity() {
+    local f=$out/viscosity.txt
+    echo "# viscosity: problem args | the result line's numbers (fixed alpha = 1, then alpha_switch=true)" | tee $f
+    vrow() {  # problem args...
+        local problem=$1; shift
+        local tag="$*"
+        local dir=$out/viscosity-$problem-${tag//[ =.]/}
+        ./build/$problem "$@" quiet=true out=$dir > $dir.log 2>&1
+        echo "$problem $* | $(grep '^result:' $dir.log | sed 's/^result: problem=[^ ]* //; s/ updates=[^ ]*//; s/ updates_per_s=[^ ]*//; s/ bytes_per_particle=[^ ]*//')"
+    }
+    pair() {  # problem args...: fixed and switch side by side
+        vrow "$@" > $f.a & vrow "$@" alpha_switch=true > $f.b; wait; cat $f.a $f.b | tee -a $f
+    }
+    for N in 24 32 48; do pair sedov N=$N; done
+    for g in normalised standard; do
+        for N in 32 48; do pair sedov N=$N gamma=1.4 gradient=$g; done
+    done
+    pair sedov dim=2 N=128 t_end=0.09
+    for N in 96 192; do pair sedov dim=2 N=$N t_end=0.09 gamma=1.4; done
+    for N in 50 100 200; do pair noh N=$N; done
+    pair noh dim=3 N=30
+    pair sod N=800
+    for N in 400 1600 6400; do pair sod N=$N p_left=1000 p_right=0.01 rho_right=1 spacing_ratio=1 t_end=0.012 dt_out=0.012; done
+    for N in 100 400; do pair flyer N=$N; done
+    pair flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000
+    pair plate
+    pair plate courant=0.15
+    pair rings
+    pair cliff
+    echo "# the disruption (cases 1, 2): the switch, alpha = 1, 0.5, Balsara" | tee -a $f
+    for c in 1 2; do
+        for r in 8 16; do
+            pair disruption case=$c resolution=$r
+            vrow disruption case=$c resolution=$r alpha_visc=0.5 > $f.a & vrow disruption case=$c resolution=$r balsara=true > $f.b
+            wait; cat $f.a $f.b | tee -a $f
+        done
+    done
+    rm -f $f.a $f.b
+}
 # Individual time steps (integrator.hpp) against the global step, one after the other in
 # the same run (so that the ratios compare like with like): the 3-D Sedov blast (32^3, the
 # issue's target: >= 4x fewer particle-updates, >= 2.5x less CPU, an error no worse), with
@@ -296,6 +343,7 @@ EOS
 }
 if [ "${1:-}" = build ]; then build_times "${2:-}"; exit 0; fi
 if [ "${1:-}" = timesteps ]; then timesteps; exit 0; fi
+if [ "${1:-}" = viscosity ]; then viscosity; exit 0; fi
 if [ "${1:-}" = disruption ]; then disruption; exit 0; fi
 if [ "${1:-}" = long ]; then long_runs; exit 0; fi
 if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
@@ -415,6 +463,8 @@ disruption
 cat $out/disruption.txt >> $out/table.txt
 timesteps
 cat $out/timesteps.txt >> $out/table.txt
+viscosity
+cat $out/viscosity.txt >> $out/table.txt
 build_times
 cat $out/build.txt >> $out/table.txt
 echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png plots/bench_gypsum.png"

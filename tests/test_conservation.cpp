@@ -27,13 +27,15 @@ using namespace shatter;
 // Runs `steps` fixed steps of size dt; returns the largest drifts relative to the scales
 // sum m|v|, sum m|x||v| and the initial total energy.
 template <int D>
-Drift run_cloud(double dt, int steps, bool normalised) {
+Drift run_cloud(double dt, int steps, bool normalised, bool alpha_switch = false) {
     auto p = random_cloud<D>(D == 2 ? 400 : 1000, 42);
     const IdealGas eos(5.0 / 3.0);
     Box<D> box;  // open
     HydroOptions hydro;
     hydro.gradient = normalised ? GradientForm::normalised : GradientForm::standard;
-    p.configure({.grad_norm = normalised, .evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
+    hydro.viscosity.alpha_switch = alpha_switch;  // viscosity.hpp H13, from alpha_min = 0.1
+    p.configure({.alpha_switch = alpha_switch, .alpha_min = hydro.viscosity.alpha_min, .alpha_max = 1.0,
+                 .grad_norm = normalised, .evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
     Leapfrog<GasScene<D>> leapfrog(1.3);
     NeighbourSearch<D> search;
     const auto rates = [&] {
@@ -45,24 +47,26 @@ Drift run_cloud(double dt, int steps, bool normalised) {
 }
 
 template <int D>
-void check_conservation(bool normalised) {
+void check_conservation(bool normalised, bool alpha_switch = false) {
     const double T = 0.02;
-    const Drift coarse = run_cloud<D>(T / 40, 40, normalised);
-    const Drift fine = run_cloud<D>(T / 80, 80, normalised);
+    const Drift coarse = run_cloud<D>(T / 40, 40, normalised, alpha_switch);
+    const Drift fine = run_cloud<D>(T / 80, 80, normalised, alpha_switch);
     EXPECT_LT(coarse.momentum, 1e-13) << "D=" << D;
     EXPECT_LT(coarse.angular, 1e-13) << "D=" << D;
     EXPECT_LT(coarse.energy, D == 2 ? 6e-5 : 6e-6) << "D=" << D << " energy " << coarse.energy;  // ~3x the measured
     // second order: halving dt divides the energy error by ~4 (>= 3 allowed)
     EXPECT_GT(coarse.energy / fine.energy, 3.0)
         << "D=" << D << " energy drift " << coarse.energy << " -> " << fine.energy;
-    std::printf("gas cloud D=%d %s: energy %.3e -> %.3e\n", D, normalised ? "normalised" : "standard",
-                coarse.energy, fine.energy);
+    std::printf("gas cloud D=%d %s%s: energy %.3e -> %.3e\n", D, normalised ? "normalised" : "standard",
+                alpha_switch ? ", viscosity switch" : "", coarse.energy, fine.energy);
 }
 
 TEST(Conservation, RandomCloud2DStandardGradient) { check_conservation<2>(false); }
 TEST(Conservation, RandomCloud3DStandardGradient) { check_conservation<3>(false); }
 TEST(Conservation, RandomCloud2DNormalisedGradient) { check_conservation<2>(true); }
 TEST(Conservation, RandomCloud3DNormalisedGradient) { check_conservation<3>(true); }
+// each pair's alpha the mean of its two particles' (viscosity.hpp H13): Pi_ij stays symmetric
+TEST(Conservation, RandomCloud3DWithTheViscositySwitch) { check_conservation<3>(true, true); }
 
 TEST(Diagnostics, GuardNamesParticleAndField) {
     auto p = random_cloud<2>(50, 3);

@@ -195,6 +195,48 @@ TEST(Fields, BalsaraFactorTellsShearFromCompression) {
     EXPECT_LT(worst_error(1.0, 0.0), 1e-3);   // rotation: f = 0
 }
 
+// The viscosity switch (viscosity.hpp H13) on a 2-D gas lattice for v = spin (-y, x) -
+// squeeze (x, y) + drift: uniform flow and rigid rotation leave every particle's dalpha/dt
+// at zero when alpha = alpha_min (v_ij . grad W_ij = 0 pair by pair, edges included); at
+// alpha_max a rotating gas decays at (alpha_max - alpha_min) l c/h; a homologous
+// compression, div v = -2 squeeze, sources (alpha_max - alpha) 2 squeeze inside.
+TEST(Fields, ViscositySwitchSeesOnlyCompression) {
+    using Gas = Scene<2, IdealGas>;
+    const double dx = 0.05, h = 1.2 * dx, rho = 1.0, u = 1.0;
+    const IdealGas eos(5.0 / 3.0);
+    auto p = uniform_particles<Gas>(cubic_lattice<2>(-0.5, 20, dx), dx, rho, u);
+    HydroOptions hydro;
+    hydro.gradient = GradientForm::standard;
+    ViscosityOptions& visc = hydro.viscosity;
+    visc.alpha_switch = true;
+    visc.alpha = 1.5, visc.alpha_min = 0.05, visc.alpha_decay = 0.1;
+    p.configure({.alpha_switch = true, .alpha_min = visc.alpha_min, .alpha_max = visc.alpha});
+    for (double& a : p.alpha_visc) EXPECT_EQ(a, visc.alpha_min);  // the field starts at alpha_min
+    for (double& hi : p.h) hi = h;
+    const double c = std::sqrt(eos.gamma() * (eos.gamma() - 1.0) * u);
+    // the largest |dalpha/dt - expected| over the particles (inside: |x| < 0.25) per c/h
+    const auto worst = [&](double spin, double squeeze, double alpha, bool inside) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.v[i] = spin * Vec<2>(-p.x[i][1], p.x[i][0]) - squeeze * p.x[i] + Vec<2>(0.3, -0.2);
+            p.alpha_visc[i] = alpha;
+        }
+        NeighbourSearch<2> search;
+        search.build(p.x, p.h, Box<2>());
+        compute_hydro_rates<Gas, CubicSpline<2>>(p, search.pairs(), Box<2>(), eos, hydro);
+        const double expected = -(alpha - visc.alpha_min) * visc.alpha_decay * c / h +
+                                2.0 * squeeze * (visc.alpha - alpha);
+        double e = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!inside || p.x[i].norm() < 0.25) e = std::max(e, std::abs(p.dalpha_visc_dt[i] - expected));
+        }
+        return e / (c / h);
+    };
+    EXPECT_LT(worst(0.0, 0.0, visc.alpha_min, false), 1e-12);  // uniform flow, every particle
+    EXPECT_LT(worst(3.0, 0.0, visc.alpha_min, false), 1e-12);  // rigid rotation, every particle
+    EXPECT_LT(worst(3.0, 0.0, visc.alpha, false), 1e-12);      // the decay alone
+    EXPECT_LT(worst(0.0, 2.0, 0.5, true), 5e-3);  // compression: 4 (1.5 - 0.5) = 0.23 c/h, to 1% of it
+}
+
 // The rate limiter (integrator.hpp): a particle whose density changes fast sets the step,
 // C_rate (rho + rho_min)/|drho/dt|, and says so.
 TEST(Fields, RateLimiterOnTheDensitySetsTheStep) {

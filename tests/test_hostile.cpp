@@ -113,6 +113,7 @@ TEST(Hostile, ImpossibleSizesAndRunsAreRefusedBeforeAnythingIsWritten) {
     expect_rejected("noh", "dim=3 N=400", "bytes");
     expect_rejected("sedov", "dim=2 bins=1000000000000000", "bins=1000000000000000 is invalid");
     expect_rejected("collapse", "n=6 t_end=0.1 beta_visc=1e300", "beta_visc=1e300 is invalid");
+    expect_rejected("sod", "alpha_switch=true alpha_min=2", "alpha_min = 2 is above alpha_visc = 1");
 }
 
 // 4. A blast too weak, a gas too dense or a plate too short to measure is refused with

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <string>
 
+#include "riemann.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -30,6 +31,62 @@ TEST(Problems, SodConvergesAtFirstOrder) {
         EXPECT_LT(fine.value("L1_rho"), 8e-3);  // measured: README table
         EXPECT_LT(fine.value("L1_v"), 2e-2);
         EXPECT_LT(fine.value("L1_P"), 8e-3);
+    }
+}
+
+// The viscosity switch (viscosity.hpp H13) in the Sod tube at t = 0.2 (the columns of a 1-D
+// snapshot: id x v m rho u P cs h alpha_visc; the window [0, 1] of a periodic tube): alpha
+// stays at alpha_min in both undisturbed states, rises at the shock, and behind it decays on tau = h/(l c). A particle a distance d
+// behind the shock was shocked d / (U_s - u*) ago, so between the contact and the shock
+// ln(alpha - alpha_min) grows along x with slope 1 / ((U_s - u*) tau).
+TEST(Problems, SodViscositySwitchRisesAtTheShockAndDecaysOnItsTime) {
+    const double t = 0.2, x0 = 0.5, alpha_min = 0.1, l = 0.1;
+    const shatter::RiemannSolution exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 1.4);
+    const double x_shock = x0 + exact.shock_or_head_speed(+1.0) * t, x_contact = x0 + exact.u_star() * t;
+    const double x_head = x0 + exact.shock_or_head_speed(-1.0) * t;
+    for (const std::string scheme : schemes) {
+        SCOPED_TRACE(scheme);
+        const std::string dir = fresh_dir("sod_switch" + scheme_name(scheme));
+        const auto r = run_ok("sod", scheme + "N=800 alpha_switch=true out=" + dir);
+        EXPECT_LT(r.value("L1_rho"), 8e-3);  // the bound of the fixed alpha (SodConvergesAtFirstOrder)
+        double undisturbed = 0.0, peak = 0.0, sx = 0, sy = 0, sxx = 0, sxy = 0, tau = 0;
+        int n = 0;
+        for (const auto& row : read_table(dir + "/snap_0004.dat")) {
+            const double x = row.at(1), cs = row.at(7), h = row.at(8), alpha = row.at(9);
+            if (x > 0.0 && x < 1.0 && (x < x_head - 0.05 || x > x_shock + 0.1)) undisturbed = std::max(undisturbed, std::abs(alpha - alpha_min));
+            if (std::abs(x - x_shock) < 0.03) peak = std::max(peak, alpha);
+            if (x > x_contact + 0.02 && x < x_shock - 0.03) {  // the plateau, away from both fronts
+                const double y = std::log(alpha - alpha_min);
+                sx += x, sy += y, sxx += x * x, sxy += x * y, tau += h / (l * cs), ++n;
+            }
+        }
+        EXPECT_LT(undisturbed, 1e-5);  // measured 2e-6 (the weak waves of the smoothed jump)
+        EXPECT_GT(peak, 0.4);  // measured: README table (the compression's 1 - rho_1/rho_2 of alpha_max)
+        ASSERT_GE(n, 20);
+        const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        const double tau_measured = 1.0 / (slope * (exact.shock_or_head_speed(+1.0) - exact.u_star()));
+        // measured 1.05 / 1.07 (global / individual): the small source the plateau still sees
+        EXPECT_NEAR(tau_measured / (tau / n), 1.0, 0.2) << "tau " << tau_measured << " against h/(l c) " << tau / n;
+    }
+}
+
+// The switch held at alpha_min = alpha_max is the fixed viscosity: the same steps and the
+// same state, bit for bit (its alpha column aside), with either time-step scheme.
+TEST(Problems, ViscositySwitchAtItsCeilingIsTheFixedAlpha) {
+    for (const std::string scheme : schemes) {
+        SCOPED_TRACE(scheme);
+        const std::string fixed_dir = fresh_dir("sod_fixed" + scheme_name(scheme));
+        const std::string held_dir = fresh_dir("sod_held" + scheme_name(scheme));
+        const auto fixed = run_ok("sod", scheme + "N=400 out=" + fixed_dir);
+        const auto held = run_ok("sod", scheme + "N=400 alpha_switch=true alpha_min=1 out=" + held_dir);
+        EXPECT_EQ(fixed.result.at("steps"), held.result.at("steps"));
+        const auto a = read_table(fixed_dir + "/snap_0004.dat"), b = read_table(held_dir + "/snap_0004.dat");
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            ASSERT_EQ(a[k].size() + 1, b[k].size());
+            for (std::size_t c = 0; c < a[k].size(); ++c) ASSERT_EQ(a[k][c], b[k][c]) << "row " << k << " column " << c;
+            EXPECT_EQ(b[k].back(), 1.0);
+        }
     }
 }
 
