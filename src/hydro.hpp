@@ -200,8 +200,9 @@ struct OwnTerms {
     Mat<D> grad_v = Mat<D>::Zero();
 };
 
-// Stage 4, every pair: the viscosity Pi (H4, H5; the switch's mean alpha, H13), with the largest mu of each side and
-// (individual time steps, `c_neighbours` not null) each side's fastest neighbouring wave.
+// Stage 4, every pair: the viscosity Pi (H4, H5; with the switch, H13, the pair's mean
+// alpha), with the largest mu of each side and (individual time steps, `c_neighbours` not
+// null) each side's fastest neighbouring wave.
 template <class Scene>
 inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, const double* c,
                              double* c_neighbours, const double* c_wave, int i, int j,

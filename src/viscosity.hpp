@@ -75,7 +75,8 @@ inline double artificial_viscosity(double v_dot_r, double r2, double hbar, doubl
 }
 
 // dalpha/dt of the switch (H13), from div v = -(1/rho) drho/dt and the viscosity's c.
-inline double viscosity_alpha_rate(double alpha, double div_v, double c, double h, const ViscosityOptions& opt) {
+inline double viscosity_alpha_rate(double alpha, double div_v, double c, double h,
+                                   const ViscosityOptions& opt) {
     const double decay = -(alpha - opt.alpha_min) * opt.alpha_decay * c / h;
     const double source = std::max(-div_v, 0.0) * (opt.alpha - alpha);
     return decay + source;

@@ -245,7 +245,6 @@ viscosity() {
     for N in 100 400; do pair flyer N=$N; done
     pair flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000
     pair plate
-    pair plate courant=0.15
     pair rings
     pair cliff
     echo "# the disruption (cases 1, 2): the switch, alpha = 1, 0.5, Balsara" | tee -a $f

@@ -53,7 +53,8 @@ TEST(Problems, SodViscositySwitchRisesAtTheShockAndDecaysOnItsTime) {
         int n = 0;
         for (const auto& row : read_table(dir + "/snap_0004.dat")) {
             const double x = row.at(1), cs = row.at(7), h = row.at(8), alpha = row.at(9);
-            if (x > 0.0 && x < 1.0 && (x < x_head - 0.05 || x > x_shock + 0.1)) undisturbed = std::max(undisturbed, std::abs(alpha - alpha_min));
+            const bool ahead = x > 0.0 && x < 1.0 && (x < x_head - 0.05 || x > x_shock + 0.1);
+            if (ahead) undisturbed = std::max(undisturbed, std::abs(alpha - alpha_min));
             if (std::abs(x - x_shock) < 0.03) peak = std::max(peak, alpha);
             if (x > x_contact + 0.02 && x < x_shock - 0.03) {  // the plateau, away from both fronts
                 const double y = std::log(alpha - alpha_min);
