@@ -126,7 +126,8 @@ TEST(Fields, SolidCourantStepUsesTheLongitudinalSpeed) {
 
 // The rates of a particle are the same, to round-off, whatever the order of the particles
 // (the pair loop's order and the cell sort must not matter): a shuffled copy of a random
-// gas cloud, with the normalised gradient, Balsara and conductivity on.
+// gas cloud, with the normalised gradient, Balsara, conductivity and the viscosity switch
+// on (alpha different for every particle: a pair's alpha is the mean of its two).
 TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
     using Gas = GasScene<3>;
     const int n = 800;
@@ -142,9 +143,11 @@ TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
     HydroOptions hydro;
     hydro.viscosity.balsara = true;
     hydro.viscosity.alpha_u = 1.0;
+    hydro.viscosity.alpha_switch = true;
     const IdealGas eos(1.4);
     const auto rates = [&](Particles<Gas>& s) {
-        s.configure({.balsara = true, .grad_norm = true});
+        s.configure({.balsara = true, .alpha_switch = true, .alpha_min = 0.1, .grad_norm = true});
+        for (std::size_t k = 0; k < s.size(); ++k) s.alpha_visc[k] = 0.1 + 0.1 * static_cast<double>(s.id[k] % 9);
         NeighbourSearch<3> search;
         search.build(s.x, s.h, Box<3>());
         compute_hydro_rates<Gas, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);  // c_i
@@ -158,7 +161,8 @@ TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
         EXPECT_EQ(q.id[k], p.id[i]);
         worst = std::max({worst, (q.dv_dt[k] - p.dv_dt[i]).norm() / p.dv_dt[i].norm(),
                           std::abs(q.du_dt[k] - p.du_dt[i]) / (std::abs(p.du_dt[i]) + 1e-3),
-                          std::abs(q.drho_dt[k] - p.drho_dt[i]) / (std::abs(p.drho_dt[i]) + 1e-3)});
+                          std::abs(q.drho_dt[k] - p.drho_dt[i]) / (std::abs(p.drho_dt[i]) + 1e-3),
+                          std::abs(q.dalpha_visc_dt[k] - p.dalpha_visc_dt[i]) / (std::abs(p.dalpha_visc_dt[i]) + 1e-3)});
     }
     EXPECT_LT(worst, 1e-11);
 }
