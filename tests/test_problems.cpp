@@ -62,7 +62,7 @@ TEST(Problems, SodViscositySwitchRisesAtTheShockAndDecaysOnItsTime) {
             }
         }
         EXPECT_LT(undisturbed, 1e-5);  // measured 2e-6 (the weak waves of the smoothed jump)
-        EXPECT_GT(peak, 0.4);  // measured: README table (the compression's 1 - rho_1/rho_2 of alpha_max)
+        EXPECT_GT(peak, 0.4);  // measured ~0.5: README table; at most 0.58 (note 01 sec. 1.7)
         ASSERT_GE(n, 20);
         const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
         const double tau_measured = 1.0 / (slope * (exact.shock_or_head_speed(+1.0) - exact.u_star()));
