@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# tests/stress.sh -- `make stress`: Courant-number sweep on Sod and Sedov, with the global and
-# with individual steps (largest stable
-# factor), randomly perturbed initial lattices, and a run that deliberately produces a NaN
-# to show the guard; for the solids a Courant sweep on the plate and the rings, the rings
+# tests/stress.sh -- `make stress`: Courant-number sweep on Sod and Sedov, with the global
+# step, with individual steps and with the viscosity switch (largest stable factor),
+# randomly perturbed initial lattices, and a run that deliberately produces a NaN to show
+# the guard; for the solids a Courant sweep on the plate (with and without the viscosity
+# switch) and the rings, the rings
 # without artificial stress, and a plate run over 10 periods with its energy drift; for
 # fracture a Courant sweep on the tension bar and on the basalt sphere, and a bar in which
 # every particle cracks within a few steps (the step must not collapse); for porosity a
@@ -18,10 +19,10 @@ mkdir -p $out
 get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
 echo "# Courant sweep (C_cour = C_acc = C): a factor is stable if the run ends (exit 0) with"
 echo "# L1_rho within 1.5x of its value at C = 0.1 (sod 1-D N=400; sedov 2-D N=48 t_end=0.05)"
-echo "# (each with the global step and with individual steps, timestep=individual)"
-for scheme in global individual; do for problem in sod sedov; do
+echo "# (each with the global step, with individual steps, timestep=individual, and with the viscosity switch)"
+for scheme in global individual switch; do for problem in sod sedov; do
     args="N=400"; [ $problem = sedov ] && args="dim=2 N=48 t_end=0.05"
-    args="$args timestep=$scheme"
+    if [ $scheme = switch ]; then args="$args alpha_switch=true"; else args="$args timestep=$scheme"; fi
     stable=none reference="" failed=no
     for c in 0.1 0.2 0.3 0.5 0.7 1.0 1.5 2.0; do
         line=$(./build/$problem $args courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
@@ -48,10 +49,10 @@ echo "# deliberate NaN at step 50: the guard must stop the run with exit code 3"
 rm -rf $out/nan
 ./build/sod N=400 dt_out=0.005 inject_nan_step=50 out=$out/nan; echo "exit code $?"; ls $out/nan
 echo "# solids: Courant sweep (plate ny=5 Vf=0.01 t_end=0.35: period_err; rings dx=2e-3: whole, energy)"
-for c in 0.1 0.2 0.3 0.5 0.7 1.0; do
-    line=$(./build/plate ny=5 Vf=0.01 t_end=0.35 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
-    echo "plate courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) period_err=$(echo "$line" | get period_err) energy_drift=$(echo "$line" | get energy_drift)"
-done
+for switch in false true; do for c in 0.1 0.2 0.3 0.5 0.7 1.0; do
+    line=$(./build/plate ny=5 Vf=0.01 t_end=0.35 courant=$c accel_factor=$c alpha_switch=$switch out=$out/run 2>&1 | tail -1)
+    echo "plate alpha_switch=$switch courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) period_err=$(echo "$line" | get period_err) energy_drift=$(echo "$line" | get energy_drift)"
+done; done
 for c in 0.1 0.2 0.3 0.5 0.7 1.0; do
     line=$(./build/rings dx=2e-3 t_end=3e-4 courant=$c accel_factor=$c out=$out/run 2>&1 | tail -1)
     echo "rings courant=$c exit=${PIPESTATUS[0]} steps=$(echo "$line" | get steps) whole=$(echo "$line" | get whole) closest_min_dx=$(echo "$line" | get closest_min_dx) energy_drift=$(echo "$line" | get energy_drift)"
