@@ -188,6 +188,14 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
     }
 }
 
+// The viscosity's sound speed (H4, H13) of every particle: a solid's c_L or its bulk
+// speed (ViscositySpeed), a gas's cs.
+template <class Scene>
+const std::vector<double>& viscosity_sound_speed(const Particles<Scene>& p, const ViscosityOptions& visc) {
+    const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
+    return longitudinal ? p.c_signal : p.cs;
+}
+
 // Particle i in stage 4: its data, read once for its run of pairs, and its sums; all of it
 // stays in registers while the partners j are updated in memory.
 template <int D>
@@ -303,9 +311,7 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
     const ViscosityOptions& visc = opt.viscosity;
     const bool normalised = opt.gradient == GradientForm::normalised;
     const ArtificialStress& as = strength.artificial_stress;
-    // the viscosity's sound speed (H4): a solid's c_L or its bulk speed, a gas's cs
-    const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
-    const double* c = longitudinal ? p.c_signal.data() : p.cs.data();
+    const double* c = viscosity_sound_speed(p, visc).data();
     const double *V = w.volume.data(), *norm = p.grad_norm.data();
     // individual time steps: the neighbours' fastest wave (a solid's c_L, a gas's cs)
     const double* c_wave = Scene::strength ? p.c_signal.data() : p.cs.data();
@@ -368,8 +374,7 @@ void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTe
     constexpr int D = Scene::dim;
     const ViscosityOptions& visc = opt.viscosity;
     if (visc.alpha_switch) {
-        const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
-        const std::vector<double>& c = longitudinal ? p.c_signal : p.cs;
+        const std::vector<double>& c = viscosity_sound_speed(p, visc);
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (!is_active(subset, i)) continue;
             const double div_v = -p.drho_dt[i] / p.rho[i];  // (H1)
