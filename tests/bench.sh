@@ -218,7 +218,7 @@ gravity_split_rows() {
 # and two gammas (both gradients at gamma 1.4), Noh in 2-D and 3-D, Sod and the strong
 # planar shock, the flyer plate, the plate, the rings, the cliff; the disruption's fluid and
 # friction targets at R_t/dx = 8 and 16 with the switch, alpha = 1, 0.5 and Balsara.
-# Alone: bash tests/bench.sh viscosity (about 25 minutes).
+# Alone: bash tests/bench.sh viscosity (about 40 minutes; 62 beside other jobs).
 viscosity() {
     local f=$out/viscosity.txt
     echo "# viscosity: problem args | the result line's numbers (fixed alpha = 1, then alpha_switch=true)" | tee $f
