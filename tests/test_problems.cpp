@@ -1,6 +1,7 @@
 // tests/test_problems.cpp -- the problem binaries end to end: Sod convergence (order and
 // a bound at the finest N), the Sedov shock radius, planar Sod in 2-D/3-D, bad input
 // rejected with a message and nothing written, the non-finite guard.
+#include <gsl/gsl_fit.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "riemann.hpp"
 #include "test_support.hpp"
@@ -36,9 +38,10 @@ TEST(Problems, SodConvergesAtFirstOrder) {
 
 // The viscosity switch (viscosity.hpp H13) in the Sod tube at t = 0.2 (the columns of a 1-D
 // snapshot: id x v m rho u P cs h alpha_visc; the window [0, 1] of a periodic tube): alpha
-// stays at alpha_min in both undisturbed states, rises at the shock, and behind it decays on tau = h/(l c). A particle a distance d
-// behind the shock was shocked d / (U_s - u*) ago, so between the contact and the shock
-// ln(alpha - alpha_min) grows along x with slope 1 / ((U_s - u*) tau).
+// stays at alpha_min in both undisturbed states, rises at the shock, and behind it decays
+// on tau = h/(l c). A particle a distance d behind the shock was shocked d / (U_s - u*)
+// ago, so between the contact and the shock ln(alpha - alpha_min) grows along x with slope
+// 1 / ((U_s - u*) tau), fitted by least squares (GSL).
 TEST(Problems, SodViscositySwitchRisesAtTheShockAndDecaysOnItsTime) {
     const double t = 0.2, x0 = 0.5, alpha_min = 0.1, l = 0.1;
     const shatter::RiemannSolution exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, 1.4);
@@ -49,22 +52,25 @@ TEST(Problems, SodViscositySwitchRisesAtTheShockAndDecaysOnItsTime) {
         const std::string dir = fresh_dir("sod_switch" + scheme_name(scheme));
         const auto r = run_ok("sod", scheme + "N=800 alpha_switch=true out=" + dir);
         EXPECT_LT(r.value("L1_rho"), 8e-3);  // the bound of the fixed alpha (SodConvergesAtFirstOrder)
-        double undisturbed = 0.0, peak = 0.0, sx = 0, sy = 0, sxx = 0, sxy = 0, tau = 0;
-        int n = 0;
+        double undisturbed = 0.0, peak = 0.0, tau = 0.0;
+        std::vector<double> xs, ys;
         for (const auto& row : read_table(dir + "/snap_0004.dat")) {
             const double x = row.at(1), cs = row.at(7), h = row.at(8), alpha = row.at(9);
             const bool ahead = x > 0.0 && x < 1.0 && (x < x_head - 0.05 || x > x_shock + 0.1);
             if (ahead) undisturbed = std::max(undisturbed, std::abs(alpha - alpha_min));
             if (std::abs(x - x_shock) < 0.03) peak = std::max(peak, alpha);
             if (x > x_contact + 0.02 && x < x_shock - 0.03) {  // the plateau, away from both fronts
-                const double y = std::log(alpha - alpha_min);
-                sx += x, sy += y, sxx += x * x, sxy += x * y, tau += h / (l * cs), ++n;
+                xs.push_back(x);
+                ys.push_back(std::log(alpha - alpha_min));
+                tau += h / (l * cs);
             }
         }
         EXPECT_LT(undisturbed, 1e-5);  // measured 2e-6 (the weak waves of the smoothed jump)
         EXPECT_GT(peak, 0.4);  // measured ~0.5: README table; at most 0.58 (note 01 sec. 1.7)
+        const double n = static_cast<double>(xs.size());
         ASSERT_GE(n, 20);
-        const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        double intercept, slope, c00, c01, c11, sum_sq;
+        gsl_fit_linear(xs.data(), 1, ys.data(), 1, xs.size(), &intercept, &slope, &c00, &c01, &c11, &sum_sq);
         const double tau_measured = 1.0 / (slope * (exact.shock_or_head_speed(+1.0) - exact.u_star()));
         // measured 1.05 / 1.07 (global / individual): the small source the plateau still sees
         EXPECT_NEAR(tau_measured / (tau / n), 1.0, 0.2) << "tau " << tau_measured << " against h/(l c) " << tau / n;
