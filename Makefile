@@ -192,7 +192,8 @@ filter_list = $(subst $(space),:,$(strip $(1)))
 LONG_TESTS := $(call filter_list,Problems.PlatePeriod* Problems.SedovAtGammaOnePointFour* \
     Problems.SedovShockRadius* Problems.SedovThreeDimensional* Problems.RingsRebound* Problems.SodPlanarTube* \
     Problems.CliffWithInertial* Problems.GypsumSphere* Problems.GranularHeap* Problems.SedovEnergyWithIndividual* \
-    Problems.TensionFirstCrack* Problems.SteepHeap* Problems.StrongPlanar* Problems.TinyDisruption*)
+    Problems.TensionFirstCrack* Problems.SteepHeap* Problems.StrongPlanar* Problems.TinyDisruption* \
+    Problems.DisruptionGradedTarget*)
 # Both tiers run as two shards side by side (tests/run_tests.sh). The fast tier splits by
 # GoogleTest's own sharding, every other test; the whole suite puts the longest tests,
 # about half of its time (README: the suite's time), in the first shard and every other

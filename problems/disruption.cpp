@@ -36,7 +36,11 @@
 //           that pressure), masses rho dx^3. The projectile (R_p = 27 km) moves at v along +x at
 //           45 degrees from the normal at contact (setup.hpp oblique_impact_start), one spacing
 //           short of it; on the target's lattice, or on one of spacing R_p/2 if that is finer
-//           (a small projectile of the Q*_RD campaign, tests/qstar.sh). Self-gravity by the tree
+//           (a small projectile of the Q*_RD campaign, tests/qstar.sh). `refine=n`: a projectile
+//           of n spacings per radius, and the target's spacing graded from the same R_p/n at the
+//           contact point to dx far from it (graded_ball.hpp; by 1 + grading from shell to
+//           shell), so that both sides of the contact carry particles of one mass; off where
+//           R_p/n >= dx (the default impact at refine = 3). Self-gravity by the tree
 //           (theta 0.5, quadrupoles, kernel softening with its h-terms), on its own time step
 //           (gravity_split.hpp: gravity_step = 0.0025 of (G rho_max)^(-1/2), ~8 s; 0 = every
 //           step). `impact=off`: the target alone, to check that it stays at rest.
@@ -46,7 +50,9 @@
 //           universal-law Q*_RD of this one outcome (R6); momentum and energy (with the
 //           gravitational energy) conservation; the shares of CPU time in gravity, neighbours and
 //           the rest (hydrodynamics, strength, integration). impact=off: the change of the
-//           target's radius (sqrt(5/3) of the rms radius) and central density (r < R_t/4).
+//           target's radius (sqrt(5/3) of the rms radius), central density (r < R_t/4) and
+//           density at the impact site (within R_t/4 of it: the graded part); the target's mass
+//           over rho_bulk (4 pi/3) R_t^3 (mass_excess: the compression's).
 // Refused:  R_p >= R_t, v <= 0, an angle outside [0, 90) degrees, an unknown case.
 // Output:   output/disruption/{params.txt, snap_*.dat, conserved.dat, remnant.dat, fragments.dat},
 //           `result: ... largest_remnant= seed_value= largest_remnant_err= Q= Q_R= ...`.
@@ -62,6 +68,7 @@
 #include "eos.hpp"
 #include "fragments.hpp"
 #include "friction.hpp"
+#include "graded_ball.hpp"
 #include "porosity.hpp"
 #include "remnant.hpp"
 #include "setup.hpp"
@@ -69,24 +76,38 @@
 
 using namespace shatter;
 
-// The seed's largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)).
+// The seed's largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C));
+// case 5, the intact basalt of Benz & Asphaug 1999 (the seed's sec. 3.1), has Q*_D, not a
+// remnant of this impact, to compare with (tests/qstar.sh).
 const double seed_largest_remnant[4] = {0.10, 0.67, 0.82, 0.82};
-const char* const case_names[4] = {"hydro", "friction", "crushing", "cohesion"};
+const char* const case_names[5] = {"hydro", "friction", "crushing", "cohesion", "basalt"};
+constexpr int basalt_case = 5;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters disruption_parameters() {
     Parameters par("disruption");
-    par.add_choice("case", "4", {"1", "2", "3", "4", "hydro", "friction", "crushing", "cohesion"},
-                   "target: 1 hydro, 2 friction, 3 friction + crushing, 4 friction + crushing + cohesion");
+    par.add_choice("case", "4", {"1", "2", "3", "4", "5", "hydro", "friction", "crushing", "cohesion", "basalt"},
+                   "target: 1 hydro, 2 friction, 3 friction + crushing, 4 friction + crushing + cohesion, "
+                   "5 intact basalt (Benz & Asphaug 1999, at the matrix density)");
+    par.add_choice("yield", "pressure", {"pressure", "von_mises"},
+                   "case 5: the seed's pressure-dependent yield (Collins intact, friction damaged) or Benz & "
+                   "Asphaug's von Mises, Y = Y_M (1 - D)");
+    par.add_real("basalt_G", 2.27e10, "Pa", "case 5: shear modulus (Benz & Asphaug 1999 basalt)", between(1e6, 1e12));
     par.add_choice("impact", "on", {"on", "off"}, "off: the target alone (its equilibrium)");
     par.add_int("resolution", 16, "-", "particles per target radius (dx = R_t / resolution)", between(4, 60));
     par.add_real("R_t", 1e5, "m", "target radius", between(1.0, 1e7));
     par.add_real("R_p", 2.7e4, "m", "projectile radius (< R_t)", between(1e-3, 1e7));
     par.add_real("v_impact", 3000.0, "m/s", "impact speed (> 0)", between(-1e5, 1e5));
     par.add_real("angle", 45.0, "deg", "impact angle from the normal at contact, in [0, 90)", between(-360.0, 360.0));
+    par.add_real("refine", 0.0, "-",
+                 "projectile particles per radius at the target's particle mass: the target's spacing graded from "
+                 "R_p/refine at the impact site to dx (graded_ball.hpp); 0: the target's lattice", between(0.0, 20.0));
+    par.add_real("grading", 0.15, "1", "refine: the growth of the spacing from one shell to the next",
+                 between(0.02, 1.0));
     par.add_real("rho_bulk", 1300.0, "kg/m^3", "bulk density of both bodies", between(100.0, 2700.0));
     par.add_choice("matrix", "basalt_BA99", tillotson_material_names(), "Tillotson material of the matrix");
-    par.add_real("poisson", 0.25, "1", "Poisson ratio nu of the bodies' elastic response (gives G)", between(0.0, 0.49));
+    par.add_real("poisson", 0.25, "1", "Poisson ratio nu of the bodies' elastic response (gives G)",
+                 between(0.0, 0.49));
     par.add_real("u_melt", 3.4e6, "J/kg", "melt energy", between(1e3, 1e9));
     par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
     par.add_real("mu_d", 0.8, "1", "friction of damaged rock", between(0.0, 10.0));
@@ -113,7 +134,7 @@ Parameters disruption_parameters() {
 // --- 2. scenes: 3-D, tree self-gravity, the physics of each case (disruption.scenes.hpp)
 
 int case_number(const std::string& name) {
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < 5; ++k) {
         if (name == case_names[k] || name == std::to_string(k + 1)) return k + 1;
     }
     throw InputError("disruption: unknown case '" + name + "'");
@@ -135,8 +156,11 @@ double matrix_shear_modulus(const Parameters& par, double alpha_0) {
 
 // The material of a case: the EOS, and (solid cases) its strength and friction.
 template <class S>
-typename S::Eos case_eos(const Parameters& par, double rho_bulk) {
+typename S::Eos case_eos(const Parameters& par, double rho_bulk, int number) {
     TillotsonMaterial matrix = tillotson_material(par.text("matrix"));
+    if constexpr (!S::porosity && S::strength) {
+        if (number == basalt_case) return Tillotson(matrix);  // intact, non-porous: the matrix itself
+    }
     if constexpr (S::porosity) {
         const double alpha_0 = matrix.rho0 / rho_bulk;
         if (!(alpha_0 > 1.0)) throw InputError("disruption: rho_bulk must be below the matrix density");
@@ -179,25 +203,41 @@ double equilibrium_density(const typename S::Eos& eos, double P, double rho_bulk
 // cut from a lattice of spacing dx holds N cells whose volume N dx^3 misses (4 pi/3) R^3 by
 // up to 25% at a few spacings per radius (a projectile of 27 km at dx = 12.5 km); each ball's
 // lattice is therefore stretched to the spacing dx_b = ((4 pi/3) R^3 / N)^(1/3), so that it
-// carries the ball's mass and Q is the one asked for. The particles' body is their ball's
-// index (for the flaws: damage.hpp assign_weibull_flaws), n_target the first ball's count.
+// carries the ball's mass and Q is the one asked for. A ball with dx_fine < dx is graded
+// (graded_ball.hpp G1-G3): dx_fine at its surface point in the direction `impact_site`, dx far
+// from it, every particle carrying its exact share of the volume. A particle's mass is its
+// density times its volume. The particles' body is their ball's index (for the flaws:
+// damage.hpp assign_weibull_flaws), n_target the first ball's count.
 struct Ball {
     double R, dx;  // radius, lattice spacing
     Vec<3> centre, v;
+    double dx_fine = 0.0;  // < dx: graded towards impact_site, by the factor 1 + grading per shell
+    Vec<3> impact_site = Vec<3>::Zero();
+    double grading = 0.15;
 };
+GradedBall ball_points(const Ball& ball) {
+    if (ball.dx_fine > 0.0 && ball.dx_fine < ball.dx) {
+        return graded_ball(ball.R, ball.centre, ball.impact_site, ball.dx_fine, ball.dx, ball.grading);
+    }
+    GradedBall points;
+    const std::vector<Vec<3>> lattice = lattice_ball<3>(ball.R, ball.dx);
+    const double dx_b =
+        std::cbrt(4.0 / 3.0 * std::numbers::pi * std::pow(ball.R, 3) / static_cast<double>(lattice.size()));
+    for (const Vec<3>& point : lattice) points.x.push_back(ball.centre + point * (dx_b / ball.dx));
+    points.volume.assign(lattice.size(), std::pow(dx_b, 3));
+    return points;
+}
 template <class S>
 ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typename S::Eos& eos, double rho_bulk,
                                     double G) {
     std::vector<Vec<3>> x;
+    std::vector<double> volume;
     std::vector<int> ball_of;
-    std::vector<double> spacing;
     for (std::size_t b = 0; b < balls.size(); ++b) {
-        const std::vector<Vec<3>> points = lattice_ball<3>(balls[b].R, balls[b].dx);
-        const double dx_b = std::cbrt(4.0 / 3.0 * std::numbers::pi * std::pow(balls[b].R, 3) /
-                                      static_cast<double>(points.size()));
-        for (const Vec<3>& point : points) x.push_back(balls[b].centre + point * (dx_b / balls[b].dx));
-        ball_of.insert(ball_of.end(), points.size(), static_cast<int>(b));
-        spacing.push_back(dx_b);
+        const GradedBall points = ball_points(balls[b]);
+        x.insert(x.end(), points.x.begin(), points.x.end());
+        volume.insert(volume.end(), points.volume.begin(), points.volume.end());
+        ball_of.insert(ball_of.end(), points.x.size(), static_cast<int>(b));
     }
     ImpactSetup<S> s;
     s.n_target = static_cast<std::size_t>(std::count(ball_of.begin(), ball_of.end(), 0));
@@ -211,7 +251,7 @@ ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typena
         p.x[i] = x[i];
         p.v[i] = ball.v;
         p.rho[i] = equilibrium_density<S>(eos, P, rho_bulk, alpha);
-        p.m[i] = p.rho[i] * std::pow(spacing[ball_of[i]], 3);
+        p.m[i] = p.rho[i] * volume[i];
         if constexpr (S::porosity) p.distention[i] = alpha;
         if constexpr (S::friction) p.damage[i] = S::damage ? 0.0 : 1.0;
     }
@@ -219,20 +259,49 @@ ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typena
 }
 
 // The target's radius (sqrt(5/3) of the rms radius about its centre of mass: R for a
-// uniform ball) and its central density (mean over r < R_t/4).
+// uniform ball), its central density (mean over r < R_t/4) and the density at the impact
+// site (mean over the particles within R_t/4 of it: the graded lattice's finest part).
+struct RestState {
+    double radius, rho_centre, rho_site;
+};
 template <class S>
-std::pair<double, double> radius_and_central_density(const Particles<S>& p, double R_t) {
+double mean_density_within(const Particles<S>& p, const Vec<3>& point, double radius) {
+    double rho_sum = 0.0, count = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if ((p.x[i] - point).norm() < radius) rho_sum += p.rho[i], count += 1.0;
+    }
+    return count > 0.0 ? rho_sum / count : 0.0;
+}
+template <class S>
+RestState rest_state(const Particles<S>& p, double R_t, const Vec<3>& site) {
     Vec<3> centre = Vec<3>::Zero();
     double M = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) centre += p.m[i] * p.x[i], M += p.m[i];
     centre /= M;
-    double r2 = 0.0, rho_sum = 0.0, count = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const double r = (p.x[i] - centre).norm();
-        r2 += p.m[i] * r * r;
-        if (r < 0.25 * R_t) rho_sum += p.rho[i], count += 1.0;
+    double r2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) r2 += p.m[i] * (p.x[i] - centre).squaredNorm();
+    return {std::sqrt(5.0 / 3.0 * r2 / M), mean_density_within(p, centre, 0.25 * R_t),
+            mean_density_within(p, centre + site, 0.25 * R_t)};
+}
+
+// The spacings of an impact: dx = R_t / resolution far from the impact site; at the site and
+// in the projectile R_p / refine where that is finer, the target graded between the two
+// (refine = 0: the target's lattice, the projectile's at most R_p/2). The projectile starts
+// one `fine` spacing short of contact.
+struct Spacings {
+    double dx, fine, projectile, grading;
+    // the particles it makes, about: the two lattice balls and the graded shells (G2)
+    double particle_estimate(double R_t, double R_p) const {
+        const double balls =
+            4.0 / 3.0 * std::numbers::pi * (std::pow(R_t / dx + 1.0, 3) + std::pow(R_p / projectile + 1.0, 3));
+        return balls + (fine < dx ? 2.0 * std::numbers::pi / std::pow(grading, 3) * (1.0 + std::log(dx / fine)) : 0.0);
     }
-    return {std::sqrt(5.0 / 3.0 * r2 / M), count > 0.0 ? rho_sum / count : 0.0};
+};
+Spacings impact_spacings(const Parameters& par) {
+    const double dx = par.real("R_t") / static_cast<double>(par.integer("resolution"));
+    const double refine = par.real("refine"), R_p = par.real("R_p");
+    const double fine = refine > 0.0 ? std::min(dx, R_p / refine) : dx;
+    return {dx, fine, refine > 0.0 ? fine : std::min(dx, 0.5 * R_p), par.real("grading")};
 }
 
 // The refusals of an impossible impact (before anything is written).
@@ -248,13 +317,13 @@ void check_impact(const Parameters& par) {
 // The run options of a case: tree gravity with kernel softening, the strength and friction
 // of the targets (cohesion only for the intact case 4), the flaws, the distention step.
 template <class S>
-RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos) {
+RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos, int number) {
     RunOptions opt = read_run_options(par, "disruption");
     opt.self_gravity = {.G = par.real("G_newton"), .softening = Softening::kernel, .theta = par.real("theta")};
     opt.gravity_split = read_gravity_split(par);
     double alpha_0 = 1.0;
     if constexpr (S::porosity) alpha_0 = eos.initial_distention();
-    opt.strength.shear_modulus = matrix_shear_modulus(par, alpha_0);
+    opt.strength.shear_modulus = number == basalt_case ? par.real("basalt_G") : matrix_shear_modulus(par, alpha_0);
     opt.strength.Y0 = par.real("Y_M");
     opt.strength.u_melt = par.real("u_melt");
     opt.friction = {.cohesion = S::damage ? par.real("cohesion") : 0.0, .Y_M = par.real("Y_M"),
@@ -264,6 +333,8 @@ RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos) {
     // the matrix's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
     if constexpr (S::porosity) {
         opt.damage.young_modulus = young_modulus(eos.matrix().material().A, opt.strength.shear_modulus);
+    } else if constexpr (S::damage) {
+        opt.damage.young_modulus = young_modulus(eos.material().A, opt.strength.shear_modulus);
     }
     opt.alpha_step = par.real("alpha_step");
     opt.compaction_damage = read_compaction_damage(par);
@@ -278,17 +349,22 @@ std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& h
                                                             double m_p, double M_t, double v) {
     const double M_tot = m_p + M_t, Q_R = reduced_impact_energy(m_p, M_t, v);
     const Remnant<3> remnant = history.measure(p);
-    const double largest = remnant.mass / M_tot, seed = seed_largest_remnant[number - 1];
+    const double largest = remnant.mass / M_tot;
     history.write(opt.out + "/remnant.dat");
     write_fragment_table(opt.out + "/fragments.dat", find_fragments(p, history.bond(), Box<3>(), 2.0), M_tot,
                          "disruption case " + std::to_string(number) + " bodies at t = " + show(opt.t_end) +
                              " s (friends-of-friends of all particles, bond " + show(bond_dx) +
                              " dx); masses over M_tot");
-    std::vector<std::pair<std::string, double>> results = {
-        {"largest_remnant", largest}, {"seed_value", seed}, {"largest_remnant_err", largest - seed},
+    std::vector<std::pair<std::string, double>> results = {{"largest_remnant", largest},
+                                                           {"largest_remnant_of_target", remnant.mass / M_t}};
+    if (number < basalt_case) {
+        const double seed = seed_largest_remnant[number - 1];
+        results.insert(results.end(), {{"seed_value", seed}, {"largest_remnant_err", largest - seed}});
+    }
+    results.insert(results.end(), {
         {"remnant_iterations", static_cast<double>(remnant.iterations)},
         {"Q", specific_impact_energy(m_p, M_t, v)}, {"Q_R", Q_R}, {"R_C1", combined_radius(M_tot)},
-        {"Qstar_RD_universal", universal_law_threshold(Q_R, largest)}};
+        {"Qstar_RD_universal", universal_law_threshold(Q_R, largest)}});
     const auto& entries = history.entries();
     if (entries.size() >= 2) results.push_back({"largest_remnant_half_time", entries[entries.size() / 2 - 1].largest});
     return results;
@@ -298,30 +374,39 @@ template <class S>
 int disruption(const Parameters& par, int number) {
     check_impact(par);
     const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
-    const double angle_deg = par.real("angle"), rho_bulk = par.real("rho_bulk");
+    if (number == basalt_case && par.given("rho_bulk")) {
+        throw InputError("disruption: case 5 is intact basalt at its matrix's density: rho_bulk is not its key");
+    }
+    const double angle_deg = par.real("angle");
+    const double rho_bulk =
+        number == basalt_case ? tillotson_material(par.text("matrix")).rho0 : par.real("rho_bulk");
     const bool impact = par.text("impact") == "on";
-    const double dx = R_t / static_cast<double>(par.integer("resolution")), dx_p = std::min(dx, 0.5 * R_p);
-    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * (std::pow(R_t / dx + 1.0, 3) + std::pow(R_p / dx_p + 1.0, 3)),
-                            par.real("h_factor"), "resolution = " + show(par.integer("resolution")));
-    const typename S::Eos eos = case_eos<S>(par, rho_bulk);
-    const RunOptions opt = case_run_options<S>(par, eos);
+    const Spacings spacing = impact_spacings(par);
+    const double dx = spacing.dx, dx_fine = spacing.fine;
+    check_particle_count<S>(spacing.particle_estimate(R_t, R_p), par.real("h_factor"),
+                            "resolution = " + show(par.integer("resolution")));
+    const typename S::Eos eos = case_eos<S>(par, rho_bulk, number);
+    const RunOptions opt = case_run_options<S>(par, eos, number);
     const double G = opt.self_gravity.G;
 
     // the target at rest at the origin; the projectile one spacing short of contact, on the
     // target's lattice or on one of spacing R_p/2 if that is finer
     const double theta = angle_deg * std::numbers::pi / 180.0;
-    std::vector<Ball> balls = {{R_t, dx, Vec<3>::Zero(), Vec<3>::Zero()}};
-    if (impact) balls.push_back({R_p, dx_p, oblique_impact_start(R_t, R_p, theta, dx), Vec<3>(v, 0.0, 0.0)});
+    std::vector<Ball> balls = {{R_t, dx, Vec<3>::Zero(), Vec<3>::Zero(), dx_fine,
+                                oblique_impact_start(R_t, R_p, theta, 0.0).normalized(), spacing.grading}};
+    if (impact) {
+        balls.push_back({R_p, spacing.projectile, oblique_impact_start(R_t, R_p, theta, dx_fine), Vec<3>(v, 0.0, 0.0)});
+    }
     auto [p, n_target, body] = balls_at_rest_inside<S>(balls, eos, rho_bulk, G);
     double M_t = 0.0, m_p = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : m_p) += p.m[i];
     const double M_tot = M_t + m_p;
     const double Q = specific_impact_energy(m_p, M_t, v), Q_R = reduced_impact_energy(m_p, M_t, v);
     std::printf("disruption: case %d (%s): target %zu particles (R_t = %.4g km, %.4g kg), projectile %zu particles "
-                "(R_p = %.4g km, %.4g kg) at %.4g m/s, %.4g deg; dx = %.4g km\n"
+                "(R_p = %.4g km, %.4g kg) at %.4g m/s, %.4g deg; dx = %.4g km, at the impact site %.4g km\n"
                 "disruption: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
                 number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
-                angle_deg, dx * 1e-3, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
+                angle_deg, dx * 1e-3, dx_fine * 1e-3, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
     if constexpr (S::damage) {  // each body its own flaws
         assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "disruption");
     }
@@ -329,13 +414,15 @@ int disruption(const Parameters& par, int number) {
     // --- 3. run, with the largest remnant at every snapshot time -------------------------------
     const double bond = par.real("bond") * dx;
     RemnantHistory<3> history("disruption", opt.dt_out, bond, M_tot, opt.self_gravity);
-    const auto [radius_0, rho_c0] = radius_and_central_density(p, R_t);
-    double radius_change = 0.0, centre_change = 0.0;  // largest over the snapshots (impact=off)
+    const Vec<3> site = R_t * balls[0].impact_site;  // from the target's centre
+    const RestState rest_0 = rest_state(p, R_t, site);
+    double radius_change = 0.0, centre_change = 0.0, site_change = 0.0;  // largest over the snapshots (impact=off)
     const auto observe = [&](double t, const Particles<S>& q) {
         if (impact) return history.observe(t, q);
-        const auto [radius, rho_c] = radius_and_central_density(q, R_t);
-        radius_change = std::max(radius_change, std::abs(radius / radius_0 - 1.0));
-        centre_change = std::max(centre_change, std::abs(rho_c / rho_c0 - 1.0));
+        const RestState rest = rest_state(q, R_t, site);
+        radius_change = std::max(radius_change, std::abs(rest.radius / rest_0.radius - 1.0));
+        centre_change = std::max(centre_change, std::abs(rest.rho_centre / rest_0.rho_centre - 1.0));
+        site_change = std::max(site_change, std::abs(rest.rho_site / rest_0.rho_site - 1.0));
     };
     const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<S>(observe));
 
@@ -347,10 +434,14 @@ int disruption(const Parameters& par, int number) {
     } else {
         // no remnant: an earlier impact's tables in this directory would be taken for this run's
         for (const char* stale : {"/remnant.dat", "/fragments.dat"}) std::filesystem::remove(opt.out + stale);
-        results = {{"radius_change", radius_change}, {"central_density_change", centre_change}};
+        results = {{"radius_change", radius_change}, {"central_density_change", centre_change},
+                   {"site_density_change", site_change}};
     }
     const Conserved &c0 = stats.initial, &c1 = stats.final;
     const double p_scale = impact ? c0.momentum.norm() : M_tot * std::sqrt(G * M_tot / R_t);
+    // the target's mass over rho_bulk (4 pi/3) R_t^3, less 1: the lithostatic compression's
+    // excess (0 to round-off without gravity: every particle carries its exact volume)
+    results.push_back({"mass_excess", M_t / (rho_bulk * 4.0 / 3.0 * std::numbers::pi * std::pow(R_t, 3)) - 1.0});
     results.push_back({"momentum_drift", (c1.momentum - c0.momentum).norm() / p_scale});
     results.push_back({"energy_drift", (c1.total() - c0.total()) / (impact ? c0.kinetic : std::abs(c0.potential))});
     results.push_back({"gravity_share", stats.gravity_cpu_seconds / step});
@@ -371,6 +462,8 @@ int main(int argc, char** argv) {
         if (number == 1) disruption<HydroTarget>(par, 1);
         else if (number == 2) disruption<FrictionTarget>(par, 2);
         else if (number == 3) disruption<CrushingTarget>(par, 3);
-        else disruption<CohesiveTarget>(par, 4);
+        else if (number == 4) disruption<CohesiveTarget>(par, 4);
+        else if (par.text("yield") == "von_mises") disruption<BasaltVonMisesTarget>(par, basalt_case);
+        else disruption<BasaltTarget>(par, basalt_case);
     });
 }

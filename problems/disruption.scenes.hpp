@@ -30,6 +30,16 @@ struct CrushingTarget : Scene<3, Porous<Tillotson>> {
 struct CohesiveTarget : CrushingTarget {
     static constexpr bool damage = true;
 };
+// case 5: intact basalt with the seed's pressure-dependent yield, and with Benz & Asphaug's
+// von Mises yield (no friction: Y -> (1 - D) Y, strength.hpp)
+struct BasaltTarget : FrictionTarget {
+    static constexpr bool damage = true;
+};
+struct BasaltVonMisesTarget : Scene<3, Tillotson> {
+    static constexpr bool strength = true;
+    static constexpr bool damage = true;
+    static constexpr GravityModel gravity = GravityModel::tree;
+};
 
 }  // namespace shatter
 
@@ -37,4 +47,6 @@ struct CohesiveTarget : CrushingTarget {
 using Scenes = shatter::SceneList<shatter::HydroTarget,
                                   shatter::FrictionTarget,
                                   shatter::CrushingTarget,
-                                  shatter::CohesiveTarget>;
+                                  shatter::CohesiveTarget,
+                                  shatter::BasaltTarget,
+                                  shatter::BasaltVonMisesTarget>;

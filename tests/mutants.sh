@@ -105,7 +105,13 @@ prediction_unshifted|src/block_steps.hpp|"offset_[i] = static_cast<double>(to - 
 courant_without_neighbours|src/timestep.hpp|"std::max(p.signal_speed(i), p.c_neighbours[i])"|"p.signal_speed(i)"
 active_large_pass_dropped|src/neighbours.hpp|"else if (sorted_h_[s] > h_cut_ && near_active(s)) gather<Mode::large_inactive>(s, box);"|"else if (sorted_h_[s] > h_cut_ && near_active(s) && false) gather<Mode::large_inactive>(s, box);"
 lithostatic_start_dropped|problems/disruption.cpp|"p.rho[i] = equilibrium_density<S>(eos, P, rho_bulk, alpha);"|"p.rho[i] = equilibrium_density<S>(eos, 0.0 * P, rho_bulk, alpha);"
-ball_mass_unstretched|problems/disruption.cpp|"p.m[i] = p.rho[i] * std::pow(spacing[ball_of[i]], 3);"|"p.m[i] = p.rho[i] * std::pow(balls[ball_of[i]].dx, 3);"
+ball_mass_unstretched|problems/disruption.cpp|"points.volume.assign(lattice.size(), std::pow(dx_b, 3));"|"points.volume.assign(lattice.size(), std::pow(ball.dx, 3));"
+graded_shell_volume_nominal|src/graded_ball.hpp|"ball.volume.push_back(V / static_cast<double>(n));"|"ball.volume.push_back(t * t * t);"
+graded_lens_volume_form|src/graded_ball.hpp|"(8.0 * R - 3.0 * r) / (12.0 * R)"|"(8.0 * R - 2.0 * r) / (12.0 * R)"
+graded_core_volume_unfitted|src/graded_ball.hpp|"surface_point_lens_volume(r_0, R) / static_cast<double>(ball.x.size())"|"surface_point_lens_volume(r_core, R) / static_cast<double>(ball.x.size())"
+graded_cap_too_small|src/graded_ball.hpp|"-normal, r_mid / (2.0 * R)"|"-normal, r_mid / (1.5 * R)"
+graded_cap_beyond_the_ball|src/graded_ball.hpp|"-normal, r_mid / (2.0 * R)"|"-normal, r_mid / (2.5 * R)"
+graded_mass_from_the_coarse_spacing|problems/disruption.cpp|"p.m[i] = p.rho[i] * volume[i];"|"p.m[i] = p.rho[i] * std::pow(balls[ball_of[i]].dx, 3);"
 EOF
 
 # the tests that run the problem binaries (they need `make all` first)

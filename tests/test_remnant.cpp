@@ -9,6 +9,8 @@
 #include <numbers>
 #include <vector>
 
+#include "graded_ball.hpp"
+#include "kernels.hpp"
 #include "remnant.hpp"
 #include "setup.hpp"
 #include "test_support.hpp"
@@ -147,6 +149,53 @@ TEST(Remnant, LithostaticPressureAndObliqueStart) {
     EXPECT_NEAR(oblique_impact_start(R, r_p, theta, 1.0)[0], start[0] - 1.0, 1e-12);
 }
 
+// The graded ball (graded_ball.hpp G1-G3), off centre and towards an oblique surface point,
+// at two gradings and two refinements: its volumes add up to the ball's exactly, every point
+// lies inside it, the finest and coarsest volumes are the spacings asked for, no two points
+// are much closer than their spacing, neighbouring spacings differ by about the grading,
+// and the SPH density sum over the interior (cubic spline, h = 1.3 V^(1/3)) is the density
+// to its second-order bias where the spacing grows (graded_ball.hpp). Measured: nearest
+// neighbours >= 0.72 of the spacing, spacings within 1 + 1.3 kappa of the neighbours',
+// density rms 1.6% (kappa 0.15) and 0.7% (0.1).
+TEST(Setup, GradedBallCarriesTheBallsVolumeExactly) {
+    struct Variant {
+        double dx_fine, kappa, density_rms;
+    };
+    const double R = 1.0, dx_coarse = 0.125;
+    const Vec<3> centre(0.3, -0.2, 0.1), direction(-1.0, 1.0, 0.5);
+    for (const Variant& v : {Variant{0.0125, 0.15, 0.04}, Variant{0.04, 0.1, 0.02}}) {
+        const GradedBall b = graded_ball(R, centre, direction, v.dx_fine, dx_coarse, v.kappa);
+        const std::size_t n = b.x.size();
+        double V = 0.0, v_min = 1e300, v_max = 0.0, r_max = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            V += b.volume[i], v_min = std::min(v_min, b.volume[i]), v_max = std::max(v_max, b.volume[i]);
+            r_max = std::max(r_max, (b.x[i] - centre).norm());
+        }
+        EXPECT_NEAR(V / (4.0 / 3.0 * std::numbers::pi * R * R * R), 1.0, 1e-12) << v.dx_fine;
+        EXPECT_LT(r_max, R) << v.dx_fine;
+        EXPECT_NEAR(v_min / std::pow(v.dx_fine, 3), 1.0, 0.03) << v.dx_fine;
+        EXPECT_NEAR(v_max / std::pow(dx_coarse, 3), 1.0, 0.03) << v.dx_fine;
+        double closest = 1e300, jump = 0.0, error2 = 0.0, count = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const double s_i = std::cbrt(b.volume[i]), h_i = 1.3 * s_i;
+            double rho = 0.0;
+            for (std::size_t j = 0; j < n; ++j) {
+                const double r = (b.x[i] - b.x[j]).norm(), s_j = std::cbrt(b.volume[j]);
+                if (j != i) closest = std::min(closest, r / s_i);
+                if (j != i && r < 1.2 * s_i) jump = std::max(jump, s_j / s_i);
+                rho += b.volume[j] * 0.5 * (CubicSpline<3>::W(r, h_i) + CubicSpline<3>::W(r, 1.3 * s_j));
+            }
+            if ((b.x[i] - centre).norm() < R - 2.5 * h_i) error2 += (rho - 1.0) * (rho - 1.0), count += 1.0;
+        }
+        EXPECT_GT(closest, 0.6) << v.dx_fine;
+        EXPECT_LT(jump, 1.0 + 2.0 * v.kappa) << v.dx_fine;
+        EXPECT_LT(std::sqrt(error2 / count), v.density_rms) << v.dx_fine;
+        std::printf("graded ball dx_fine %g kappa %g: %zu points, closest %.3f, jump %.3f, density rms %.4f\n",
+                    v.dx_fine, v.kappa, n, closest, jump, std::sqrt(error2 / count));
+    }
+    EXPECT_THROW(graded_ball(R, centre, direction, 0.01, dx_coarse, 0.0), InputError);
+}
+
 // The target alone (impact=off) under its own gravity, in the lithostatic state it starts in
 // (setup.hpp L1): it stays at rest over 400 s (10 sound crossings), radius and central density
 // far inside the 1%: the fluid (case 1) and the porous solid on its crush curve
@@ -173,6 +222,37 @@ TEST(Problems, DisruptionTargetAloneStaysAtRest) {
     }
 }
 
+// The graded target (refine=3 with R_p = 10 km at R_t/dx = 6: spacing 3.3 km at the impact
+// site, 16.7 km far from it) at rest under its own gravity, the fluid and the porous solid, as
+// the lattice's above: radius, central density and the density at the impact site, over
+// 400 s (10 sound crossings). Measured (gravity on its own step): radius 5e-5, centre
+// 3.5e-5 / 1.8e-4, site 1.4e-5, energy 3e-7 of |W|.
+TEST(Problems, DisruptionGradedTargetStaysAtRest) {
+    for (const char* c : {"1", "3"}) {
+        const auto r = run_ok("disruption", std::string("case=") + c +
+                                                " impact=off refine=3 R_p=1e4 resolution=6 t_end=400 dt_out=100 out=" +
+                                                fresh_dir("disruption-graded-rest"));
+        EXPECT_LT(r.value("radius_change"), 2e-4) << "case " << c;
+        EXPECT_LT(r.value("central_density_change"), c[0] == '1' ? 1e-4 : 1e-3) << "case " << c;
+        EXPECT_LT(r.value("site_density_change"), 1e-4) << "case " << c;
+        EXPECT_LT(std::abs(r.value("energy_drift")), 2e-6) << "case " << c;
+    }
+}
+
+// Every particle carries its exact share of the ball's volume (graded_ball.hpp, and the
+// stretched lattice): without gravity's compression (G = 1e-20) the target's mass is
+// rho_bulk (4 pi/3) R_t^3 to round-off, on the lattice and graded, fluid and porous.
+TEST(Problems, DisruptionTargetMassIsTheBallsWithoutCompression) {
+    for (const char* c : {"1", "3"}) {
+        for (const char* refine : {"refine=0", "refine=3"}) {
+            const auto r = run_ok("disruption", std::string("case=") + c + " " + refine +
+                                                    " impact=off R_p=1e4 resolution=6 G_newton=1e-20 t_end=1 "
+                                                    "dt_out=1 out=" + fresh_dir("disruption-mass"));
+            EXPECT_LT(std::abs(r.value("mass_excess")), 1e-12) << "case " << c << " " << refine;
+        }
+    }
+}
+
 // A tiny disruption (2208 particles, 20 s) prints its result line; momentum is conserved to
 // round-off (theta = 0: the tree sums every pair, so gravity is antisymmetric; Barnes-Hut at
 // theta > 0 is not), the energy, with the gravitational energy, to the integrator's accuracy:
@@ -194,13 +274,33 @@ TEST(Problems, TinyDisruptionConserves) {
     EXPECT_GT(std::abs(drift[0] / drift[1]), 3.0);
 }
 
+// The intact basalt of Benz & Asphaug 1999 (case 5), with its two yields, on the graded
+// target (refine=3, R_p = 10 km at R_t/dx = 8: 3.3 km at the impact site, 4771 particles): a
+// tiny disruption conserves momentum to round-off (theta = 0) and energy to the integrator
+// (measured 0.9e-5 / 2.2e-5 of E_kin, pressure-dependent / von Mises); Q = (R_p/R_t)^3 v^2/2
+// (the projectile carries its exact volume too) to the target's lithostatic compression,
+// which is larger than the projectile's (measured -1.5e-4).
+TEST(Problems, TinyDisruptionOfBasaltConserves) {
+    for (const char* yield : {"pressure", "von_mises"}) {
+        const auto r = run_ok("disruption", std::string("case=5 yield=") + yield +
+                                                " refine=3 R_p=1e4 resolution=8 t_end=20 dt_out=10 theta=0 out=" +
+                                                fresh_dir("disruption-basalt"));
+        EXPECT_LT(r.value("momentum_drift"), 1e-14) << yield;
+        EXPECT_LT(std::abs(r.value("energy_drift")), 1e-4) << yield;
+        EXPECT_NEAR(r.value("Q"), 4500.0, 5e-4 * 4500.0) << yield;
+        EXPECT_GT(r.value("largest_remnant"), 0.9) << yield;
+    }
+}
+
 TEST(Hostile, DisruptionRefusesImpossibleImpacts) {
     expect_rejected("disruption", "R_p=2e5", "R_p < R_t");
     expect_rejected("disruption", "v_impact=0", "impact speed");
+    expect_rejected("disruption", "case=5 rho_bulk=2000", "matrix's density");
+    expect_rejected("disruption", "refine=3 grading=0", "grading");
     expect_rejected("disruption", "v_impact=-3000", "impact speed");
     expect_rejected("disruption", "angle=90", "[0, 90)");
     expect_rejected("disruption", "angle=-1", "[0, 90)");
-    expect_rejected("disruption", "case=5", "case");
+    expect_rejected("disruption", "case=6", "case");
     expect_rejected("disruption", "case=rubble", "case");
     // a body whose own gravity would crush it beyond twice its density (a fuzz case once
     // ended in an unbracketed root, exit 1)
