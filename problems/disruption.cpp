@@ -127,6 +127,8 @@ Parameters disruption_parameters() {
     add_gravity_split_parameters(par, 0.0025);  // chosen from the target at rest and M_lr: README table
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond of the remnant's seed and the fragments",
                  between(1.0, 3.0));
+    par.add_real("bond_check", 1.0, "dx", "the bond of a second seed of the remnant, reported beside it (0: none)",
+                 between(0.0, 3.0));
     add_run_parameters(par, {.t_end = 800.0, .dt_out = 100.0, .out = "output/disruption", .gradient = "normalised"});
     return par;
 }
@@ -367,6 +369,11 @@ std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& h
         {"Qstar_RD_universal", universal_law_threshold(Q_R, largest)}});
     const auto& entries = history.entries();
     if (entries.size() >= 2) results.push_back({"largest_remnant_half_time", entries[entries.size() / 2 - 1].largest});
+    if (history.check_bond() > 0.0) {  // the second seed, and how far the two remnants differ
+        const double check = history.measure_check(p).mass / M_tot;
+        results.insert(results.end(),
+                       {{"largest_remnant_check", check}, {"remnant_seed_spread", std::abs(check - largest)}});
+    }
     return results;
 }
 
@@ -413,7 +420,7 @@ int disruption(const Parameters& par, int number) {
 
     // --- 3. run, with the largest remnant at every snapshot time -------------------------------
     const double bond = par.real("bond") * dx;
-    RemnantHistory<3> history("disruption", opt.dt_out, bond, M_tot, opt.self_gravity);
+    RemnantHistory<3> history("disruption", opt.dt_out, bond, M_tot, opt.self_gravity, par.real("bond_check") * dx);
     const Vec<3> site = R_t * balls[0].impact_site;  // from the target's centre
     const RestState rest_0 = rest_state(p, R_t, site);
     double radius_change = 0.0, centre_change = 0.0, site_change = 0.0;  // largest over the snapshots (impact=off)

@@ -156,17 +156,21 @@ std::vector<char> largest_body_seed(const std::vector<Vec<D>>& x, const std::vec
 
 // The largest remnant at every dt_out of a run, seeded by the largest friends-of-friends
 // body (bond length `bond`): a step observer (run_loop.hpp StepObserver) that prints each
-// entry, and the table remnant.dat.
+// entry, and the table remnant.dat. With check_bond > 0 each entry also holds the remnant
+// from a second seed, the largest body at that bond: where the two differ, the remnant still
+// depends on its seed (sec. 9.3 of lecture note 09).
 template <int D>
 class RemnantHistory {
 public:
     struct Entry {
         double t, largest, body, iterations;  // M_lr/M_tot, the seed body's share, (R2) iterations
         bool converged;
+        double largest_check = 0.0;  // M_lr/M_tot from the second seed (check_bond)
     };
-    RemnantHistory(std::string problem, double dt_out, double bond, double total_mass, GravityOptions gravity)
-        : problem_(std::move(problem)), dt_out_(dt_out), next_(dt_out), bond_(bond), total_mass_(total_mass),
-          gravity_(gravity) {}
+    RemnantHistory(std::string problem, double dt_out, double bond, double total_mass, GravityOptions gravity,
+                   double check_bond = 0.0)
+        : problem_(std::move(problem)), dt_out_(dt_out), next_(dt_out), bond_(bond), check_bond_(check_bond),
+          total_mass_(total_mass), gravity_(gravity) {}
 
     template <class Particles>
     void observe(double t, const Particles& q) {
@@ -177,31 +181,41 @@ public:
         for (std::size_t j = 0; j < q.size(); ++j) body += seed_[j] ? q.m[j] : 0.0;
         entries_.push_back({t, r.mass / total_mass_, body / total_mass_, static_cast<double>(r.iterations),
                             r.converged});
+        if (check_bond_ > 0.0) entries_.back().largest_check = measure_check(q).mass / total_mass_;
         std::printf("%s: t = %.4g s: largest remnant M_lr/M_tot = %.4f (%ld particles, %d iterations%s); largest "
-                    "body %.4f\n", problem_.c_str(), t, entries_.back().largest, r.particles, r.iterations,
+                    "body %.4f", problem_.c_str(), t, entries_.back().largest, r.particles, r.iterations,
                     r.converged ? "" : ", NOT converged", entries_.back().body);
+        if (check_bond_ > 0.0) std::printf("; from the second seed %.4f", entries_.back().largest_check);
+        std::printf("\n");
     }
     template <class Particles>
     Remnant<D> measure(const Particles& q) {
         seed_ = largest_body_seed<D>(q.x, q.m, bond_);
         return largest_remnant<D>(q.x, q.v, q.m, q.h, gravity_, seed_);
     }
+    // the remnant from the second seed (the largest body at check_bond)
+    template <class Particles>
+    Remnant<D> measure_check(const Particles& q) const {
+        return largest_remnant<D>(q.x, q.v, q.m, q.h, gravity_, largest_body_seed<D>(q.x, q.m, check_bond_));
+    }
+    double check_bond() const { return check_bond_; }
     const std::vector<Entry>& entries() const { return entries_; }
     double bond() const { return bond_; }
 
     void write(const std::string& path) const {
         std::string rows = "# " + problem_ + ": the largest remnant (remnant.hpp R1-R2) against time\n" +
-                           column_legend({"t [s]", "M_lr/M_tot", "largest_body/M_tot", "iterations", "converged"});
+                           column_legend({"t [s]", "M_lr/M_tot", "largest_body/M_tot", "iterations", "converged",
+                                          "M_lr/M_tot from the second seed (0: none)"});
         for (const Entry& e : entries_) {
             rows += show(e.t) + " " + show(e.largest) + " " + show(e.body) + " " + show(e.iterations) + " " +
-                    (e.converged ? "1" : "0") + "\n";
+                    (e.converged ? "1" : "0") + " " + show(e.largest_check) + "\n";
         }
         write_file_atomically(path, rows);
     }
 
 private:
     std::string problem_;
-    double dt_out_, next_, bond_, total_mass_;
+    double dt_out_, next_, bond_, check_bond_, total_mass_;
     GravityOptions gravity_;
     std::vector<char> seed_;
     std::vector<Entry> entries_;

@@ -266,6 +266,9 @@ TEST(Problems, TinyDisruptionConserves) {
         EXPECT_LT(r.value("momentum_drift"), 1e-14) << "case " << c;
         EXPECT_LT(std::abs(r.value("energy_drift")), 4e-4) << "case " << c;
         EXPECT_GT(r.value("largest_remnant"), 0.8) << "case " << c;
+        // the intact target is one body at either bond: both seeds find the same remnant
+        EXPECT_LT(r.value("remnant_seed_spread"), 1e-3) << "case " << c;
+        EXPECT_NEAR(r.value("largest_remnant_check"), r.value("largest_remnant"), 1e-3) << "case " << c;
         EXPECT_NEAR(r.value("Q"), 8.86e4, 0.03 * 8.86e4) << "case " << c;  // (27/100)^3 (3 km/s)^2 / 2
         if (c[0] == '2') drift[0] = r.value("energy_drift");
     }
