@@ -8,6 +8,7 @@
 // Run:      make disruption                    (case 4 at R_t/dx = 16: 17,560 particles; the README has its time)
 //           make disruption CASES='1 2 3 4'    (the four targets)
 //           make build/disruption && build/disruption case=2 resolution=16 t_end=1200
+//           build/disruption case=5 yield=von_mises R_t=1e4 R_p=1375 resolution=8 refine=3 t_end=80
 // Cases:    (the seed's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
 //           bulk density 1300 kg/m^3 (1.3 g/cm^3), mu_d = 0.8, Y_M = 3.5 GPa (3.5e10 dyn/cm^2):
 //           1 hydro     no strength, no crushing: NoTension<Tillotson> (eos.hpp), a fluid of
@@ -17,6 +18,11 @@
 //                       steep form), alpha_0 = rho_s0 / 1300;
 //           4 cohesion  intact (D = 0) porous rock: Collins mu_i = 1.5, Y_0 = 100 MPa (1e9
 //                       dyn/cm^2), Weibull flaws (damage.hpp).
+//           5 basalt    (the seed's sec. 3.1: Benz & Asphaug 1999's target) intact, non-porous
+//                       basalt_BA99 at its own 2700 kg/m^3, G = 22.7 GPa (`basalt_G`), flaws as 4;
+//                       yield=pressure: as 4 without pores; yield=von_mises: Y = (1 - D) Y_M
+//                       (strength.hpp), the damaged rock a fluid. Measured against BA99's Q*_D
+//                       (tests/qstar.sh): largest_remnant_of_target = M_lr/M_t.
 // Choices the seed does not state (lecture note 09 sec. 9.4):
 //           matrix: basalt_BA99 Tillotson (rho_s0 = 2700, so alpha_0 = 2.08 in cases 3-4), G from
 //           K = rho_bulk c_e^2 and nu = 0.25 (matrix_shear_modulus): 1.76 GPa for the bulk (case
@@ -36,16 +42,17 @@
 //           that pressure), masses rho dx^3. The projectile (R_p = 27 km) moves at v along +x at
 //           45 degrees from the normal at contact (setup.hpp oblique_impact_start), one spacing
 //           short of it; on the target's lattice, or on one of spacing R_p/2 if that is finer
-//           (a small projectile of the Q*_RD campaign, tests/qstar.sh). `refine=n`: a projectile
-//           of n spacings per radius, and the target's spacing graded from the same R_p/n at the
+//           (a small projectile). `refine=n` (default 0: off; `make qstar`: 3): a projectile of
+//           n spacings per radius, and the target's spacing graded from the same R_p/n at the
 //           contact point to dx far from it (graded_ball.hpp; by 1 + grading from shell to
-//           shell), so that both sides of the contact carry particles of one mass; off where
-//           R_p/n >= dx (the default impact at refine = 3). Self-gravity by the tree
+//           shell), so that both sides of the contact carry particles of one mass; nothing
+//           changes where R_p/n >= dx (the default impact: R_p/dx = 4.3). Self-gravity by the tree
 //           (theta 0.5, quadrupoles, kernel softening with its h-terms), on its own time step
 //           (gravity_split.hpp: gravity_step = 0.0025 of (G rho_max)^(-1/2), ~8 s; 0 = every
 //           step). `impact=off`: the target alone, to check that it stays at rest.
 // Measured: the largest remnant M_lr/M_tot (remnant.hpp R1-R2, seeded by the largest
 //           friends-of-friends body of all particles, bond 1.5 dx) at every dt_out and at t_end,
+//           and from a second seed (bond_check 1.0 dx; their difference remnant_seed_spread),
 //           against the seed's 0.10, 0.67, 0.82, 0.82; Q, Q_R, R_C1 (remnant.hpp R3-R5) and the
 //           universal-law Q*_RD of this one outcome (R6); momentum and energy (with the
 //           gravitational energy) conservation; the shares of CPU time in gravity, neighbours and
@@ -53,7 +60,8 @@
 //           target's radius (sqrt(5/3) of the rms radius), central density (r < R_t/4) and
 //           density at the impact site (within R_t/4 of it: the graded part); the target's mass
 //           over rho_bulk (4 pi/3) R_t^3 (mass_excess: the compression's).
-// Refused:  R_p >= R_t, v <= 0, an angle outside [0, 90) degrees, an unknown case.
+// Refused:  R_p >= R_t, v <= 0, an angle outside [0, 90) degrees, an unknown case, rho_bulk
+//           given to case 5.
 // Output:   output/disruption/{params.txt, snap_*.dat, conserved.dat, remnant.dat, fragments.dat},
 //           `result: ... largest_remnant= seed_value= largest_remnant_err= Q= Q_R= ...`.
 #include <algorithm>
