@@ -11,7 +11,7 @@
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
 #   make bench           work-precision tables and plots, particle-updates per second
-#   make qstar           Q*_RD against R_C1 for the four disruption targets (long)
+#   make qstar           Q*_RD against R_C1 for the four disruption targets, Q*_D of the basalt (long)
 #   make stress          Courant sweep, perturbed lattices, the non-finite guard
 #   make mutants         the mutation check: deliberate physics errors the tests must catch
 #   make deps            install missing Debian packages (as root), or print the command
@@ -226,7 +226,8 @@ build/bench_search: build/obj/tests/bench_search.o $(LIB)
 bench: all build/bench_search
 	bash tests/bench.sh
 
-# the Q*_RD curves of the four disruption targets (tests/qstar.sh; about 15 minutes on two cores, restartable)
+# the Q*_RD curves of the four disruption targets and Q*_D of the intact basalt, every projectile resolved
+# (tests/qstar.sh; about an hour on two cores, restartable: the README table has its CPU time)
 qstar: build/disruption
 	bash tests/qstar.sh
 

@@ -12,7 +12,7 @@ set logscale xy
 set xrange [0.5:200]
 set xlabel "R_{C1} [km] (cases 1-4); R_t [km] (basalt)"
 set ylabel "Q*_{RD} [J/kg] (cases 1-4); Q*_D [J/kg] (basalt)"
-set key top left
+set key bottom right
 set title "Disruption threshold at 3 km/s, 45 deg (Jutzi 2015 fig. 4; ".dir.")" noenhanced
 file = dir.'/qstar.dat'
 names = "1 2 3 4 5 5vm"
@@ -21,4 +21,4 @@ label(k) = k == 1 ? "1 hydro" : k == 2 ? "2 friction" : k == 3 ? "3 friction + c
 ba99(R) = 1e-4 * (3.5e7 * (1e5 * R)**(-0.38) + 0.3 * 2.7 * (1e5 * R)**1.36)
 plot for [k = 1:6] file u (strcol(1) eq word(names, k) && $5 == 1 ? $3 * 1e-3 : 1/0):4 w lp lw 2 pt 7 lc k t label(k), \
      for [k = 1:6] file u (strcol(1) eq word(names, k) && $5 == 0 ? $3 * 1e-3 : 1/0):4 w p pt 6 ps 1.5 lc k notitle, \
-     ba99(x) w l dt 2 lw 2 lc rgb "black" t "Benz & Asphaug 1999 basalt fit"
+     ba99(x) w l dt 2 lw 2 lc rgb "black" t "Benz & Asphaug 1999 basalt fit (3 km/s)" noenhanced
