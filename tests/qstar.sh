@@ -38,8 +38,9 @@ mkdir -p "$out"
 v=3000
 basalt() { case $1 in 5*) return 0 ;; *) return 1 ;; esac; }
 # Benz & Asphaug 1999's Q*_D [J/kg] of basalt at 3 km/s (tests/reference/01_qstar_disruption.dat):
-# 1e-4 (3.5e7 (R/cm)^-0.38 + 0.3 rho[g/cm^3] (R/cm)^1.36)
-ba99() { awk -v R=$1 'BEGIN {r = 100 * R; printf "%.4g", 1e-4 * (3.5e7 * r^(-0.38) + 0.3 * 2.7 * r^1.36)}'; }
+# 1e-4 (3.5e7 (R/cm)^-0.38 + 0.3 rho[g/cm^3] (R/cm)^1.36), an awk function for every awk here
+ba99_awk='function ba99(R,  r) {r = 100 * R; return 1e-4 * (3.5e7 * r^(-0.38) + 0.3 * 2.7 * r^1.36)}'
+ba99() { awk -v R=$1 "$ba99_awk"' BEGIN {printf "%.4g", ba99(R)}'; }
 get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" "$2"; }
 
 # one run: case, R_t, gamma (= m_p/M_t); prints "Q_R M_lr/M_tot cpu R_C1" from its result.txt
@@ -137,10 +138,11 @@ wait
     cat $(for c in $cases; do echo "$out/case$c.dat"; done)
 } > "$out/qstar.dat"
 cat "$out/qstar.dat"
-awk '!/^#/ {q[$1 " " $2] = $4; sizes[$2] = 1}
+awk "$ba99_awk"'
+     !/^#/ {q[$1 " " $2] = $4; sizes[$2] = 1}
      END {print "# ratios of Q*_RD per size (the seed: friction/hydro 5-10, crushing/friction 2-3, cohesion/crushing ~1 for R_t >= 1 km;";
           print "# basalt: von Mises / pressure-dependent within a few %, each against Benz & Asphaug 1999 fit)";
-          for (R in sizes) {r = 100 * R; fit = 1e-4 * (3.5e7 * r^(-0.38) + 0.3 * 2.7 * r^1.36);
+          for (R in sizes) {fit = ba99(R);
               printf "R_t=%s friction/hydro=%s crushing/friction=%s cohesion/crushing=%s basalt_vm/pressure=%s basalt/BA99=%s basalt_vm/BA99=%s\n", R,
               ratio(q["2 " R], q["1 " R]), ratio(q["3 " R], q["2 " R]), ratio(q["4 " R], q["3 " R]),
               ratio(q["5vm " R], q["5 " R]), ratio(q["5 " R], fit), ratio(q["5vm " R], fit)}}
