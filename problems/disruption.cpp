@@ -5,7 +5,7 @@
 // What it shows: in the gravity regime a target's strength is its friction and its pores:
 // a fluid (case 1) loses most of its mass, friction of the damaged rock (2) keeps most of it, and
 // crushing its pores (3, 4) takes up the impact's energy before it can throw mass out.
-// Run:      make disruption                    (case 4 at R_t/dx = 16: 17,560 particles; the README has its time)
+// Run:      make disruption                    (case 4 at R_t/dx = 12: 7344 particles; the README has its time)
 //           make disruption CASES='1 2 3 4'    (the four targets)
 //           make build/disruption && build/disruption case=2 resolution=16 t_end=1200
 //           build/disruption case=5 yield=von_mises R_t=1e4 R_p=1375 resolution=8 refine=3 t_end=80
@@ -46,7 +46,7 @@
 //           n spacings per radius, and the target's spacing graded from the same R_p/n at the
 //           contact point to dx far from it (graded_ball.hpp; by 1 + grading from shell to
 //           shell), so that both sides of the contact carry particles of one mass; nothing
-//           changes where R_p/n >= dx (the default impact: R_p/dx = 4.3). Self-gravity by the tree
+//           changes where R_p/n >= dx (the default impact: R_p/dx = 3.2). Self-gravity by the tree
 //           (theta 0.5, quadrupoles, kernel softening with its h-terms), on its own time step
 //           (gravity_split.hpp: gravity_step = 0.0025 of (G rho_max)^(-1/2), ~8 s; 0 = every
 //           step). `impact=off`: the target alone, to check that it stays at rest.
@@ -102,7 +102,7 @@ Parameters disruption_parameters() {
                    "Asphaug's von Mises, Y = Y_M (1 - D)");
     par.add_real("basalt_G", 2.27e10, "Pa", "case 5: shear modulus (Benz & Asphaug 1999 basalt)", between(1e6, 1e12));
     par.add_choice("impact", "on", {"on", "off"}, "off: the target alone (its equilibrium)");
-    par.add_int("resolution", 16, "-", "particles per target radius (dx = R_t / resolution)", between(4, 60));
+    par.add_int("resolution", 12, "-", "particles per target radius (dx = R_t / resolution)", between(4, 60));
     par.add_real("R_t", 1e5, "m", "target radius", between(1.0, 1e7));
     par.add_real("R_p", 2.7e4, "m", "projectile radius (< R_t)", between(1e-3, 1e7));
     par.add_real("v_impact", 3000.0, "m/s", "impact speed (> 0)", between(-1e5, 1e5));

@@ -2,7 +2,7 @@
 // the physics of each case.
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/disruption.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/disruption.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of disruption.cpp recompiles disruption.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

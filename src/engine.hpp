@@ -3,9 +3,10 @@
 //
 // A problem file includes simulation.hpp, which only declares run() and evolve(), and lists its
 // scenes in problems/NAME.scenes.hpp; the Makefile compiles the engine for those scenes
-// once, from src/engine/scenes.cpp, into build/obj/engines/NAME.o, which every problem
-// including that header links. So an edit of a problem file recompiles the problem, not the
-// engine, and an edit of a module recompiles the engines, not the problems' set-up.
+// once, from src/engine/scenes.cpp, into build/obj/engines/NAME.0.o and NAME.1.o (its scenes
+// in two halves, built side by side), which every problem including that header links. So
+// an edit of a problem file recompiles the problem, not the engine, and an edit of a module
+// recompiles the engines, not the problems' set-up.
 // A test (or a problem without a scenes header) includes this file instead, and the compiler
 // instantiates the engine for its scenes in place.
 //   rates.hpp         one evaluation of every rate
@@ -13,7 +14,9 @@
 //   run_loop.hpp      the starting state and the steps to t_end
 #pragma once
 
+#include <cstddef>
 #include <tuple>
+#include <utility>
 
 #include "rates.hpp"
 #include "run_loop.hpp"
@@ -76,15 +79,28 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
     return evolve<Scene>(p, box, eos, opt, par, observe);
 }
 
-// The engine compiled for every scene of a list (src/engine/scenes.cpp): its explicit
-// instantiation, `template struct CompiledEngine<Scenes>;`, emits run() and evolve() for each
-// scene.
-template <class List>
+// The engine compiled for the scenes of a list (src/engine/scenes.cpp): its explicit
+// instantiation, `template struct CompiledEngine<Scenes, part, parts>;`, emits run() and
+// evolve() for the scenes whose place k in the list has k % parts == part. The Makefile
+// builds each list in two parts (the even and the odd places) into two objects, so that the
+// two cores compile them side by side; parts = 1 is the whole list in one object.
+template <bool compiled_here, class S>
+constexpr auto entry_point() {
+    if constexpr (compiled_here) return std::tuple<decltype(&run<S>)>{&run<S>};
+    else return std::tuple<>{};
+}
+
+template <class List, std::size_t part = 0, std::size_t parts = 1>
 struct CompiledEngine;
 
-template <class... S>
-struct CompiledEngine<SceneList<S...>> {
-    static constexpr std::tuple<decltype(&run<S>)...> entry_points{&run<S>...};
+template <class... S, std::size_t part, std::size_t parts>
+struct CompiledEngine<SceneList<S...>, part, parts> {
+    static_assert(part < parts, "CompiledEngine: the part must be below the number of parts");
+    template <std::size_t... k>
+    static constexpr auto entry_points_at(std::index_sequence<k...>) {
+        return std::tuple_cat(entry_point<k % parts == part, S>()...);
+    }
+    static constexpr auto entry_points = entry_points_at(std::index_sequence_for<S...>{});
 };
 
 }  // namespace shatter

@@ -26,6 +26,9 @@
 # crushing, von Mises over pressure-dependent basalt, basalt over the fit) in ratios.txt
 # beside it, and plots/qstar.png; the campaign's CPU seconds at the end. QSTAR_BIN: the
 # disruption binary (default build/disruption; a copy keeps a rebuild out of a running campaign).
+# QSTAR_CASES, QSTAR_SIZES: a campaign in parts (qstar.dat gathers every case its directory
+# holds; a case's sizes are those of its last part). QSTAR_BESIDE: a second campaign's
+# directory, drawn dashed in the plot (another resolution).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cases=${QSTAR_CASES:-"1 2 3 4 5 5vm"}
@@ -116,7 +119,7 @@ campaign() {  # one case, every size from the largest: the rows of qstar.dat
                     printf "%s %g %.4g %.4g 1 %.0f %d\n", c, R, R_C1[k], exp(log(Q[k]) + w * (log(Q[k + 1]) - log(Q[k]))), cpu, NR; exit }
                 best = 1; for (k = 2; k <= NR; ++k) if ((L[k] - 0.5)^2 < (L[best] - 0.5)^2) best = k;
                 l = L[best]; if (l > 0.95) l = 0.95; if (l < 0.05) l = 0.05;
-                printf "%s %g %.4g %.4g 0 %.0f %d\n", c, R, R_C1[best], Q[best] / (2 * (1 - l)), cpu, NR }' | tee /dev/stderr
+                printf "%s %g %.4g %.4g 0 %.0f %d\n", c, R, R_C1[best], Q[best] / (2 * (1 - l)), cpu, NR }' | tee -a /dev/stderr
         previous_Q=$(tail -1 "$out/case$c.dat.partial" 2>/dev/null | cut -d' ' -f4)
         previous_R=$R_t
     done
@@ -132,10 +135,12 @@ for lane in "${lanes[@]}"; do
     (for c in $lane; do campaign $c > "$out/case$c.dat.partial" && mv "$out/case$c.dat.partial" "$out/case$c.dat"; done) &
 done
 wait
+# every case this directory holds (a campaign run in parts, QSTAR_CASES, gathers them all)
+done_cases=$(for c in 1 2 3 4 5 5vm; do [ -f "$out/case$c.dat" ] && echo "$out/case$c.dat"; done)
 {
     echo "# Q*_RD against R_C1 (tests/qstar.sh, resolution $res, refine $refine): case R_t[m] R_C1[m] Q*_RD[J/kg] bracketed(1)/universal-law(0) cpu_s runs"
     echo "# (cases 5, 5vm: R_t in the R_C1 column and Q*_D in the Q*_RD column, M_lr/M_t = 0.5 against Q)"
-    cat $(for c in $cases; do echo "$out/case$c.dat"; done)
+    cat $done_cases
 } > "$out/qstar.dat"
 cat "$out/qstar.dat"
 awk "$ba99_awk"'
@@ -147,6 +152,6 @@ awk "$ba99_awk"'
               ratio(q["2 " R], q["1 " R]), ratio(q["3 " R], q["2 " R]), ratio(q["4 " R], q["3 " R]),
               ratio(q["5vm " R], q["5 " R]), ratio(q["5 " R], fit), ratio(q["5vm " R], fit)}}
      function ratio(a, b) {return (a > 0 && b > 0) ? sprintf("%.3g", a / b) : "n/a"}' "$out/qstar.dat" | tee "$out/ratios.txt"
-total=$(cat $(for c in $cases; do echo "$out/case$c.dat"; done) | awk '{s += $6} END {print s}')
-echo "qstar: campaign CPU seconds (these runs) $total; wall $(( $(date +%s) - start )) s" | tee -a "$out/ratios.txt"
-gnuplot -e "dir='$out'" plots/qstar.gp && echo "plot: plots/qstar.png"
+total=$(cat $done_cases | awk '{s += $6} END {print s}')
+echo "qstar: campaign CPU seconds (the runs of every case here) $total; wall $(( $(date +%s) - start )) s" | tee -a "$out/ratios.txt"
+gnuplot -e "dir='$out'; dir2='${QSTAR_BESIDE:-}'" plots/qstar.gp && echo "plot: plots/qstar.png"
