@@ -5,7 +5,7 @@
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
 #                        (its object, and the engine of the scenes header it includes:
-#                        problems/gas.scenes.hpp -> build/obj/engines/gas.{0,1}.o, built once)
+#                        problems/gas.scenes.hpp -> build/obj/engines/gas.o, built once)
 #   make test            the fast tier: unit, property and short problem tests (TESTS='Sod*': a subset)
 #   make check           the whole suite: the fast tier and the long tests (what CI runs)
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
@@ -98,31 +98,42 @@ build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(DEPFLAGS) -c $< -o $@
 
 # The engine (src/engine.hpp) is compiled once per scenes header, problems/NAME.scenes.hpp,
-# from src/engine/scenes.cpp, in two halves: build/obj/engines/NAME.0.o holds the scenes at the
-# even places of the header's list, NAME.1.o those at the odd places (engine.hpp
-# CompiledEngine), so that the two build side by side. A problem links the engine of the
-# scenes header it includes (found by grep, so a copied problem finds its engine too).
+# from src/engine/scenes.cpp, into build/obj/engines/NAME.o. A header named in SPLIT_ENGINES
+# is compiled in two halves instead, NAME.0.o and NAME.1.o (the scenes at the even and at the
+# odd places of its list: engine.hpp CompiledEngine), which two cores build side by side:
+# the disruption's six scenes take ~25 s of wall so, not ~40. Each half repeats 5-10 s of
+# shared code, so the engines of one to three scenes stay whole. A problem links the engine
+# of the scenes header it includes (found by grep, so a copied problem finds its engine too).
+SPLIT_ENGINES := disruption
 engine_compile = $(CXX) $(STD) $(WARN) -Winvalid-pch $(1) $(INCLUDE) -include $(2) -Iproblems \
-  -DSCENES='"$*.scenes.hpp"' -DENGINE_PART=$(3) $(DEPFLAGS) -c $< -o $@
+  -DSCENES='"$*.scenes.hpp"' -DENGINE_PART=$(3) -DENGINE_PARTS=$(4) $(DEPFLAGS) -c $< -o $@
+build/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
+	@mkdir -p $(@D)
+	$(call engine_compile,$(OPT),$(PCH),0,1)
 build/obj/engines/%.0.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(call engine_compile,$(OPT),$(PCH),0)
+	$(call engine_compile,$(OPT),$(PCH),0,2)
 build/obj/engines/%.1.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(call engine_compile,$(OPT),$(PCH),1)
+	$(call engine_compile,$(OPT),$(PCH),1,2)
 
+build-debug/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
+	@mkdir -p $(@D)
+	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),0,1)
 build-debug/obj/engines/%.0.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),0)
+	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),0,2)
 build-debug/obj/engines/%.1.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),1)
+	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),1,2)
 
 scenes_of = $(shell grep -ho '^\#include "[a-z_0-9]*\.scenes\.hpp"' problems/$(1).cpp | cut -d'"' -f2)
-engines_of = $(foreach k,0 1,$(patsubst %.scenes.hpp,$(2)/obj/engines/%.$(k).o,$(call scenes_of,$(1))))
+# the engine objects of scenes header NAME ($(1)) in build directory $(2): whole, or two halves
+engine_objects = $(if $(filter $(1),$(SPLIT_ENGINES)),$(2)/obj/engines/$(1).0.o $(2)/obj/engines/$(1).1.o,$(2)/obj/engines/$(1).o)
+engines_of = $(foreach n,$(patsubst %.scenes.hpp,%,$(call scenes_of,$(1))),$(call engine_objects,$(n),$(2)))
 
-.PRECIOUS: build/obj/%.o build-debug/obj/%.o build/obj/engines/%.0.o build/obj/engines/%.1.o \
-  build-debug/obj/engines/%.0.o build-debug/obj/engines/%.1.o
+.PRECIOUS: build/obj/%.o build-debug/obj/%.o build/obj/engines/%.o build-debug/obj/engines/%.o \
+  build/obj/engines/%.0.o build/obj/engines/%.1.o build-debug/obj/engines/%.0.o build-debug/obj/engines/%.1.o
 
 # --- the library ----------------------------------------------------------------
 $(LIB): $(patsubst src/%.cpp,build/obj/src/%.o,$(LIB_SOURCES))

@@ -2,7 +2,7 @@
 // friction, under gravity.
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/cliff.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/cliff.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of cliff.cpp recompiles cliff.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

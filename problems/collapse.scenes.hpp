@@ -2,7 +2,7 @@
 // direct summation or a tree.
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/collapse.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/collapse.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of collapse.cpp recompiles collapse.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

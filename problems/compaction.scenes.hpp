@@ -2,7 +2,7 @@
 // P-alpha over Tillotson (pores=off: the matrix alone).
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/compaction.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/compaction.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of compaction.cpp recompiles compaction.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

@@ -2,7 +2,7 @@
 // linear (Murnaghan n = 1) EOS.
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/elastic.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/elastic.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of plate.cpp recompiles plate.cpp alone (gas.scenes.hpp says more). The plate
 // and the rings share this one.
 #pragma once

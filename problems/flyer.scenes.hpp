@@ -2,7 +2,7 @@
 // pressure-dependent strength), Tillotson.
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/flyer.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/flyer.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of flyer.cpp recompiles flyer.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

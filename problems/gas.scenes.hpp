@@ -2,7 +2,7 @@
 // ideal gas, in 1, 2 and 3 dimensions.
 //
 // A scenes header holds a problem's scenes, so that the engine is compiled for them once
-// (build/obj/engines/gas.{0,1}.o, from src/engine/scenes.cpp) and not in each problem file: an
+// (build/obj/engines/gas.o, from src/engine/scenes.cpp) and not in each problem file: an
 // edit of sod.cpp recompiles sod.cpp alone. The three gas problems share this one.
 #pragma once
 

@@ -2,7 +2,7 @@
 // Collins strength + friction (or von Mises).
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/gypsum.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/gypsum.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of gypsum.cpp recompiles gypsum.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

@@ -2,7 +2,7 @@
 // damage, Tillotson (fracture=off: no damage).
 //
 // A problem's scenes live in a header of their own so that the engine is compiled for them
-// once (build/obj/engines/nakamura.{0,1}.o, from src/engine/scenes.cpp), not with the problem file:
+// once (build/obj/engines/nakamura.o, from src/engine/scenes.cpp), not with the problem file:
 // an edit of nakamura.cpp recompiles nakamura.cpp alone (gas.scenes.hpp says more).
 #pragma once
 

@@ -3,10 +3,10 @@
 //
 // A problem file includes simulation.hpp, which only declares run() and evolve(), and lists its
 // scenes in problems/NAME.scenes.hpp; the Makefile compiles the engine for those scenes
-// once, from src/engine/scenes.cpp, into build/obj/engines/NAME.0.o and NAME.1.o (its scenes
-// in two halves, built side by side), which every problem including that header links. So
-// an edit of a problem file recompiles the problem, not the engine, and an edit of a module
-// recompiles the engines, not the problems' set-up.
+// once, from src/engine/scenes.cpp, into build/obj/engines/NAME.o (the disruption's in two
+// halves, NAME.0.o and NAME.1.o, built side by side), which every problem including that
+// header links. So an edit of a problem file recompiles the problem, not the engine, and an
+// edit of a module recompiles the engines, not the problems' set-up.
 // A test (or a problem without a scenes header) includes this file instead, and the compiler
 // instantiates the engine for its scenes in place.
 //   rates.hpp         one evaluation of every rate
@@ -81,9 +81,9 @@ RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Sce
 
 // The engine compiled for the scenes of a list (src/engine/scenes.cpp): its explicit
 // instantiation, `template struct CompiledEngine<Scenes, part, parts>;`, emits run() and
-// evolve() for the scenes whose place k in the list has k % parts == part. The Makefile
-// builds each list in two parts (the even and the odd places) into two objects, so that the
-// two cores compile them side by side; parts = 1 is the whole list in one object.
+// evolve() for the scenes whose place k in the list has k % parts == part: parts = 1 is the
+// whole list in one object; the Makefile builds the largest list (SPLIT_ENGINES) in two
+// parts, the even and the odd places, so that two cores compile them side by side.
 template <bool compiled_here, class S>
 constexpr auto entry_point() {
     if constexpr (compiled_here) return std::tuple<decltype(&run<S>)>{&run<S>};
