@@ -54,7 +54,7 @@ Parameters compaction_parameters() {
     par.mark_run_control("run_to");  // a restart may run on to another end
     par.add_choice("pores", "on", {"on", "off"},
                    "off: the same plates and steps as solid matrix (no porosity, no comparison): what pores cost");
-    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/compaction"});
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/compaction", .end_time_by = "run_to"});
     return par;
 }
 
@@ -85,7 +85,9 @@ int main(int argc, char** argv) {
         const double u_p = par.real("u_piston"), L = par.real("L");
         const CompactionWaves exact = compaction_waves(eos, u_p);
         RunOptions opt = read_run_options(par, "compaction");
-        if (par.given("t_end") || par.given("dt_out")) throw InputError("compaction: set the end time with run_to");
+        if (par.given("t_end") || par.given("dt_out")) {
+            throw InputError("compaction: set the end time with run_to (t_end and dt_out are set from it)");
+        }
         opt.alpha_step = par.real("alpha_step");
         opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U_e;
         const long N = par.integer("N");

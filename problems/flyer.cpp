@@ -60,7 +60,8 @@ Parameters flyer_parameters() {
     par.add_real("damage", 0.0, "1", "collins: damage D of both plates", between(0.0, 1.0));
     par.add_real("run_to", 0.6, "L/U", "end time in units of the shock's transit time L/U", between(0.1, 0.9));
     par.mark_run_control("run_to");  // a restart may run on to another end
-    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/flyer", .gradient = "corrected"});
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/flyer", .gradient = "corrected",
+                             .end_time_by = "run_to"});
     return par;
 }
 

@@ -54,6 +54,14 @@ inline std::string shown(const std::string& text) {
     return s;
 }
 
+// Prints "program: error: message" to standard error; a message that already starts with
+// "program: " (a problem naming itself) is not prefixed twice.
+inline void print_error(const char* program, const std::string& message) {
+    const std::string prefix = std::string(program) + ": ";
+    const bool named = message.compare(0, prefix.size(), prefix) == 0;
+    std::fprintf(stderr, "%s: error: %s\n", program, (named ? message.substr(prefix.size()) : message).c_str());
+}
+
 // Runs a problem's body and turns its exceptions into a message and an exit code. Standard
 // output is line-buffered, also when redirected: a long run's log grows as it runs.
 template <class Body>
@@ -63,17 +71,16 @@ int guarded_main(const char* program, Body&& body) {
         body();
         return 0;
     } catch (const InputError& e) {
-        std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+        print_error(program, e.what());
         return 2;
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "%s: error: not enough memory for this run (std::bad_alloc); use fewer "
-                     "particles\n", program);
+        print_error(program, "not enough memory for this run (std::bad_alloc); use fewer particles");
         return 2;
     } catch (const RunError& e) {
-        std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+        print_error(program, e.what());
         return 3;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "%s: error: %s\n", program, e.what());
+        print_error(program, e.what());
         return 1;
     }
 }

@@ -1,6 +1,7 @@
 // parameters.cpp -- the bodies of parameters.hpp (what each does: the comments there).
 #include "parameters.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <filesystem>
@@ -64,7 +65,9 @@ bool Parameters::parse(int argc, char** argv) {
 void Parameters::set(const std::string& key, const std::string& value, const std::string& where) {
     auto it = entries_.find(key);
     if (it == entries_.end()) {
-        throw InputError("unknown parameter '" + shown(key) + "' (" + where + "); allowed: " + key_list());
+        const std::string nearest = nearest_key(key);
+        throw InputError("unknown parameter '" + shown(key) + "' (" + where + ")" +
+                         (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") + "; allowed: " + key_list());
     }
     Entry& e = it->second;
     const bool same_place = e.given && (where == "command line") == (e.where == "command line");
@@ -242,6 +245,38 @@ const Parameters::Entry& Parameters::entry(const std::string& key, Kind kind) co
     const Entry& e = find(key);
     if (e.kind != kind) throw std::logic_error("parameter '" + key + "' read as wrong kind");
     return e;
+}
+
+namespace {
+// The number of single-character insertions, deletions, substitutions and swaps of two
+// neighbours that turn a into b (the optimal string alignment distance).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t change = a[i - 1] == b[j - 1] ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + change});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+            }
+        }
+    }
+    return d[a.size()][b.size()];
+}
+}  // namespace
+
+std::string Parameters::nearest_key(const std::string& key) const {
+    // a typo, not another word: at most 2 edits, and at most a third of the key's length
+    const std::size_t allowed = std::min<std::size_t>(2, std::max<std::size_t>(1, key.size() / 3));
+    std::string nearest;
+    std::size_t best = allowed + 1;
+    for (const auto& k : order_) {
+        const std::size_t distance = edit_distance(key, k);
+        if (distance < best) best = distance, nearest = k;
+    }
+    return nearest;
 }
 
 std::string Parameters::key_list() const {

@@ -156,6 +156,8 @@ private:
     const Entry& find(const std::string& key) const;
     const Entry& entry(const std::string& key, Kind kind) const;
     std::string key_list() const;
+    // The known key nearest to a mistyped one (at most two edits away), or "".
+    std::string nearest_key(const std::string& key) const;
 
     std::string problem_;
     std::map<std::string, Entry> entries_;

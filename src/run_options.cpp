@@ -11,8 +11,9 @@
 namespace shatter {
 
 void add_run_parameters(Parameters& par, const RunDefaults& d) {
-    par.add_real("t_end", d.t_end, "s", "end time", between(1e-12, 1e12));
-    par.add_real("dt_out", d.dt_out, "s", "time between snapshots", between(1e-12, 1e12));
+    const std::string set_by = d.end_time_by.empty() ? "" : " (set by " + d.end_time_by + " here: not to be given)";
+    par.add_real("t_end", d.t_end, "s", "end time" + set_by, between(1e-12, 1e12));
+    par.add_real("dt_out", d.dt_out, "s", "time between snapshots" + set_by, between(1e-12, 1e12));
     par.add_text("out", d.out, "output directory");
     par.add_choice("kernel", "cubic", kernel_names(), "smoothing kernel (support 2h)");
     par.add_real("h_factor", d.h_factor, "1", "h = h_factor (m/rho)^(1/D)", between(0.8, 4.0));

@@ -106,6 +106,7 @@ struct RunDefaults {
     std::string gradient = "normalised";
     double alpha_visc = 1.0, beta_visc = 2.0;
     std::string viscosity_speed = "longitudinal";
+    std::string end_time_by = "";  // a problem's own key that sets t_end and dt_out (which it then refuses)
 };
 
 void add_run_parameters(Parameters& par, const RunDefaults& d);

@@ -232,7 +232,10 @@ TEST(Problems, BadInputIsRejectedWithAMessage) {
     expect_rejected("sod", "t_end=0", "parameter t_end=0 is invalid; allowed: real [1e-12, 1e+12]");
     expect_rejected("sod", "t_end=-1", "parameter t_end=-1 is invalid");
     expect_rejected("sod", "kernel=gauss", "allowed: cubic|wendland2|wendland4");
-    expect_rejected("sod", "gama=1.4", "unknown parameter 'gama'");
+    expect_rejected("sod", "gama=1.4", "unknown parameter 'gama' (command line); did you mean 'gamma'?");
+    expect_rejected("disruption", "weibul_m=9", "did you mean 'weibull_m'?");
+    expect_rejected("disruption", "reoslution=8", "did you mean 'resolution'?");  // two neighbours swapped
+    expect_rejected("sod", "pressure=1", "unknown parameter 'pressure' (command line); allowed: ");  // no near key
     expect_rejected("sod", "N=12.5", "parameter N=12.5 is invalid");
     expect_rejected("sod", "rho_left=-1", "parameter rho_left=-1 is invalid");
     expect_rejected("sod", "N=804", "N must be a multiple of 8");
@@ -252,6 +255,8 @@ TEST(Problems, BadInputIsRejectedWithAMessage) {
     expect_rejected("flyer", "Y=1e8 v_impact=1000", "slower than the elastic precursor");
     expect_rejected("flyer", "strength=collins Y_M=1e6", "Y_M must exceed the cohesion");
     expect_rejected("flyer", "t_end=1", "set the end time with run_to");
+    // the problem's name once: "compaction: error: set the end time ...", not "compaction: error: compaction: ..."
+    expect_rejected("compaction", "dt_out=1", "compaction: error: set the end time with run_to");
     expect_rejected("noh", "N=5", "parameter N=5 is invalid");
 }
 
