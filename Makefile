@@ -100,10 +100,10 @@ build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 # The engine (src/engine.hpp) is compiled once per scenes header, problems/NAME.scenes.hpp,
 # from src/engine/scenes.cpp, into build/obj/engines/NAME.o. A header named in SPLIT_ENGINES
 # is compiled in two halves instead, NAME.0.o and NAME.1.o (the scenes at the even and at the
-# odd places of its list: engine.hpp CompiledEngine), which two cores build side by side:
-# the disruption's six scenes take ~25 s of wall so, not ~40. Each half repeats 5-10 s of
-# shared code, so the engines of one to three scenes stay whole. A problem links the engine
-# of the scenes header it includes (found by grep, so a copied problem finds its engine too).
+# odd places of its list: engine.hpp CompiledEngine), which two cores build side by side.
+# Each half repeats some shared code, so the engines of one to three scenes stay whole (the
+# times of both ways: the README's build table). A problem links the engine of the scenes
+# header it includes (found by grep, so a copied problem finds its engine too).
 SPLIT_ENGINES := disruption
 engine_compile = $(CXX) $(STD) $(WARN) -Winvalid-pch $(1) $(INCLUDE) -include $(2) -Iproblems \
   -DSCENES='"$*.scenes.hpp"' -DENGINE_PART=$(3) -DENGINE_PARTS=$(4) $(DEPFLAGS) -c $< -o $@
