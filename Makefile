@@ -7,10 +7,12 @@
 #                        (its object, and the engine of the scenes header it includes:
 #                        problems/gas.scenes.hpp -> build/obj/engines/gas.o, built once)
 #   make test            the fast tier: unit, property and short problem tests (TESTS='Sod*': a subset)
-#   make check           the whole suite: the fast tier and the long tests (what CI runs)
+#   make check           the whole suite: the fast tier, the long tests, the exercises (what CI runs)
+#   make exercises       the lecture notes' exercises, run and checked; the answer sheet lecture-notes/answers.md
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
 #   make bench           work-precision tables and plots, particle-updates per second
+#   make times           every problem's build and run time, into the README's table
 #   make qstar           Q*_RD against R_C1 for the four disruption targets, Q*_D of the basalt (long)
 #   make stress          Courant sweep, perturbed lattices, the non-finite guard
 #   make mutants         the mutation check: deliberate physics errors the tests must catch
@@ -44,7 +46,7 @@ LIB       := build/libshatter.a
 LIB_DEBUG := build-debug/libshatter.a
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time
 
-.PHONY: all deps test check debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
+.PHONY: all deps test check exercises copy-problem times debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
 .DELETE_ON_ERROR:
 
 all: $(addprefix build/,$(PROBLEMS))
@@ -89,13 +91,16 @@ $(PCH_DEBUG).gch: src/external.hpp | build/.deps-ok
 # build/obj/src/io.o from src/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
 # (The packages are an order-only prerequisite: they must be there before the first
 # compile, but an edit of this Makefile does not rebuild every object.)
+# A problem's object is told its name, that of its file (src/problem_name.hpp), so that a
+# copy, problems/lax.cpp, calls itself lax in its messages, result line and output/lax.
+build/obj/problems/%.o build-debug/obj/problems/%.o: PROBLEM_FLAGS = -DPROBLEM_NAME='"$(notdir $*)"'
 build/obj/%.o: %.cpp $(PCH).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(STD) $(WARN) -Winvalid-pch $(OPT) $(INCLUDE) -include $(PCH) $(DEPFLAGS) -c $< -o $@
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(OPT) $(INCLUDE) -include $(PCH) $(PROBLEM_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
-	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(DEPFLAGS) -c $< -o $@
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(PROBLEM_FLAGS) $(DEPFLAGS) -c $< -o $@
 
 # The engine (src/engine.hpp) is compiled once per scenes header, problems/NAME.scenes.hpp,
 # from src/engine/scenes.cpp, into build/obj/engines/NAME.o. A header named in SPLIT_ENGINES
@@ -153,17 +158,18 @@ build-debug/%: build-debug/obj/problems/%.o $$(call engines_of,$$*,build-debug) 
 	$(CXX) $(STD) $(DEBUG) $^ -o $@ $(LIBS)
 
 # make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png
-# (a problem without a plot script yet just runs)
+# (a problem without a plot script yet just runs). Every plot script is handed its input
+# directory and its output file (dir, png), so a copied script writes the copy's plot.
 $(filter-out rings cliff disruption,$(PROBLEMS)): %: build/%
 	./build/$* out=output/$* $(ARGS)
-	@if [ -f plots/$*.gp ]; then gnuplot -e "dir='output/$*'" plots/$*.gp && echo "plot: plots/$*.png"; \
+	@if [ -f plots/$*.gp ]; then gnuplot -e "dir='output/$*'; png='plots/$*.png'" plots/$*.gp && echo "plot: plots/$*.png"; \
 	else echo "no plots/$*.gp: output in output/$*"; fi
 
 # make rings: with artificial stress and, for comparison, without
 rings: build/rings
 	./build/rings out=output/rings $(ARGS)
 	./build/rings out=output/rings-no-stress stress_eps=0 $(ARGS)
-	gnuplot -e "dir='output/rings'; dir_off='output/rings-no-stress'" plots/rings.gp
+	gnuplot -e "dir='output/rings'; dir_off='output/rings-no-stress'; png='plots/rings.png'" plots/rings.gp
 	@echo "plot: plots/rings.png"
 
 # make cliff: the column collapse at aspect ratios 0.5, 1, 2, 3 (CLIFF_A='...' to change)
@@ -173,7 +179,7 @@ cliff: build/cliff
 	@for a in $(CLIFF_A); do \
 	  ./build/cliff a=$$a out=output/cliff/a$$a $(ARGS) | tail -1 | tee -a output/cliff/runout.dat || exit 1; \
 	done
-	gnuplot -e "dir='output/cliff'; cases='$(CLIFF_A)'" plots/cliff.gp
+	gnuplot -e "dir='output/cliff'; cases='$(CLIFF_A)'; png='plots/cliff.png'" plots/cliff.gp
 	@echo "plot: plots/cliff.png"
 
 # make disruption: the asteroid disruption, case 4 (CASES='1 2 3 4' for the four targets),
@@ -186,7 +192,7 @@ disruption: build/disruption
 	  cat output/disruption/case$$c/result.txt >> output/disruption/summary.dat; \
 	done
 	@if [ -f output/disruption/case$(lastword $(CASES))/remnant.dat ]; then \
-	  gnuplot -e "dir='output/disruption'; cases='$(CASES)'" plots/disruption.gp && echo "plot: plots/disruption.png"; \
+	  gnuplot -e "dir='output/disruption'; cases='$(CASES)'; png='plots/disruption.png'" plots/disruption.gp && echo "plot: plots/disruption.png"; \
 	else echo "no remnant.dat (impact=off): no plot"; fi
 	@echo "result lines: output/disruption/summary.dat"
 
@@ -229,12 +235,32 @@ else
 	@bash tests/run_tests.sh build '-$(LONG_TESTS)'
 endif
 
+# `make check` also copies a problem as a student would (tests/copy_problem.sh) and runs the
+# lecture notes' exercises (tests/exercises.sh), then the suite, whose summary line comes last.
 check: build/tests all
 ifneq ($(TESTS),)
 	./build/tests --bin=build --gtest_filter='$(TESTS)'
 else
-	@bash tests/run_tests.sh build '$(CHECK_FIRST_SHARD)' '-$(CHECK_FIRST_SHARD)'
+	@bash tests/copy_problem.sh; copied=$$?; bash tests/exercises.sh; exercised=$$?; \
+	  bash tests/run_tests.sh build '$(CHECK_FIRST_SHARD)' '-$(CHECK_FIRST_SHARD)'; tested=$$?; \
+	  [ $$copied -eq 0 ] && [ $$exercised -eq 0 ] && [ $$tested -eq 0 ]
 endif
+
+# the exercises of the lecture notes, run and checked; their answer sheet, lecture-notes/answers.md
+# (tests/exercises.sh; NOTES='07 08' for some notes only)
+exercises: build/tests all
+	bash tests/exercises.sh $(NOTES)
+	@if [ -z "$(NOTES)" ]; then cp output/exercises/answers.md lecture-notes/answers.md && \
+	  echo "answer sheet: lecture-notes/answers.md"; fi
+
+# a problem copied under a new name, built, run and plotted: every name is the copy's (part of check)
+copy-problem: all
+	bash tests/copy_problem.sh
+
+# every problem's first build, rebuild after an edit and default run, timed: the README's table
+# "Every problem's time" (tests/times.sh; about 15 minutes)
+times: build/.deps-ok
+	bash tests/times.sh
 
 debug: $(addprefix build-debug/,$(PROBLEMS)) build-debug/tests
 

@@ -6,8 +6,12 @@ if (!exists("dir")) dir = 'output/compaction'
 if (!exists("png")) png = 'plots/compaction.png'
 set terminal pngcairo size 1500,480 font ",11"
 set output png
-set multiplot layout 1,3 title "Planar compaction (P-alpha): SPH (points) and the exact precursor + compaction wave (lines)"
+t = real(system("sed -n 's/.* at t = \\([^ ]*\\) s.*/\\1/p;q' ".dir."/profile.dat"))
+u_p = real(system("sed -n 's/^u_piston *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+alpha_0 = real(system("sed -n 's/^alpha_0 *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+set multiplot layout 1,3 title sprintf("Planar compaction (P-alpha, alpha_0 = %g, pistons at %g m/s) at t = %.3g {/Symbol m}s: SPH (points) and the exact precursor + compaction wave (lines)", alpha_0, u_p, t * 1e6)
 set xlabel "x [mm]"
+# the keys where no data lie: above the unshocked plates (P, rho), below alpha_0 (alpha)
 set key top left
 set ylabel "P [GPa]"
 plot dir.'/profile.dat' u ($1*1e3):($4*1e-9) w p pt 7 ps 0.3 lc rgb "#d62728" t "SPH", \
@@ -17,6 +21,7 @@ set ylabel "rho [kg/m^3]"
 plot dir.'/profile.dat' u ($1*1e3):3 w p pt 7 ps 0.3 lc rgb "#1f77b4" t "SPH", \
      dir.'/exact.dat' u ($1*1e3):3 w l lw 2 lc rgb "black" t "exact", \
      dir.'/exact.dat' u (-$1*1e3):3 w l lw 2 lc rgb "black" notitle
+set key bottom left
 set ylabel "distention alpha"
 plot dir.'/profile.dat' u ($1*1e3):5 w p pt 7 ps 0.3 lc rgb "#2ca02c" t "SPH", \
      dir.'/exact.dat' u ($1*1e3):5 w l lw 2 lc rgb "black" t "exact", \

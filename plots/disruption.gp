@@ -9,9 +9,10 @@ if (!exists("cases")) cases = '4'
 if (!exists("png")) png = 'plots/disruption.png'
 n = words(cases)
 seed(c) = c == 1 ? 0.10 : c == 2 ? 0.67 : 0.82   # the seed's M_lr/M_tot, cases 1-4
-name(c) = c == 1 ? "1 hydro" : c == 2 ? "2 friction" : c == 3 ? "3 friction + crushing" : "4 friction + crushing + cohesion"
+name(c) = c == 1 ? "1, hydro" : c == 2 ? "2, friction" : c == 3 ? "3, crushing" : "4, cohesion"   # the seed's names
 column_of(snap, field) = int(system("awk '/^# \\[/ {for (i = 1; i <= NF; i++) if ($i == \"".field."\") c = substr($(i-1), 2)} END {print c + 0}' ".snap))
 last_snap(d) = sprintf("%s/snap_%04d.dat", d, int(system("ls ".d."/snap_*.dat | wc -l")) - 1)
+time_of(snap) = real(system("sed -n 's/^# time = \\([^ ]*\\) s.*/\\1/p;3q' ".snap))
 
 set terminal pngcairo size 420 * (n + 1), 820 font ",10"
 set output png
@@ -30,7 +31,7 @@ do for [k = 1:n] {
     set xlabel "x [km]"
     set ylabel "y [km]"
     set cbrange [*:*]
-    set title sprintf("case %s: density [kg/m^3]", name(c))
+    set title sprintf("case %s at t = %.0f s: density [kg/m^3]", name(c), time_of(snap))
     plot snap u ($4 > 0 && $4 < column(col_h) ? $2*1e-3 : 1/0):($3*1e-3):(column(col_rho)) w p pt 7 ps 0.5 lc palette
 }
 set size noratio
@@ -57,21 +58,24 @@ do for [k = 1:n] {
     set ylabel "y [km]"
     if (col_D > 0) {
         set cbrange [0:1]
-        set title sprintf("case %d: damage D", c)
+        set title sprintf("case %d at t = %.0f s: damage D", c, time_of(snap))
         plot snap u ($4 > 0 && $4 < column(col_h) ? $2*1e-3 : 1/0):($3*1e-3):(column(col_D)) w p pt 7 ps 0.5 lc palette
     } else {
         set cbrange [*:*]
-        set title sprintf("case %d: log10 u [J/kg] (no damage: a fluid)", c)
+        set title sprintf("case %d at t = %.0f s: log10 u [J/kg] (no damage: a fluid)", c, time_of(snap))
         plot snap u ($4 > 0 && $4 < column(col_h) ? $2*1e-3 : 1/0):($3*1e-3):(log10(column(col_u) + 1.0)) w p pt 7 ps 0.5 lc palette
     }
 }
 set size noratio
 set xlabel "case"
 set ylabel "M_{lr} / M_{tot}"
-set yrange [0:1]
+set yrange [0:1.15]
 set xrange [0.5:4.5]
-set key top left
-set title "largest remnant at t_{end} against the seed"
+set xtics 1
+set ytics 0.2
+# the key above the bars and markers (M_lr/M_tot <= 1), so that it hides none of them
+set key top center horizontal
+set title "largest remnant at t_{end} against the seed (Jutzi 2015)"
 set style fill solid 0.6
 plot sprintf("< for c in %s; do tail -1 %s/case$c/remnant.dat | awk -v c=$c '{print c, $2}'; done", cases, dir) u 1:2:(0.35) w boxes lc rgb "#1f77b4" t "SPH", \
      "< printf '1 0.10\\n2 0.67\\n3 0.82\\n4 0.82\\n'" u 1:2 w p pt 5 ps 2 lc rgb "black" t "seed"

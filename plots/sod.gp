@@ -4,19 +4,26 @@ if (!exists("dir")) dir = 'output/sod'
 if (!exists("png")) png = 'plots/sod.png'
 set terminal pngcairo size 1200,900 font ",11"
 set output png
-set multiplot layout 2,2 title "Sod shock tube at t = 0.2: SPH particles (points) and exact solution (line)"
+t = real(system("sed -n 's/.* at t = \\([^ ]*\\) .*/\\1/p;q' ".dir."/profile.dat"))
+N = int(system("awk '!/^#/' ".dir."/profile.dat | wc -l"))
+set multiplot layout 2,2 title sprintf("Sod shock tube at t = %g: SPH particles (points, %d in [0, 1]) and the exact solution (line)", t, N)
 set xrange [0:1]
-set key top right
 set xlabel "x"
+# each key where its panel has no data: top right over the unshocked right state (density,
+# pressure), top left over the resting left state (velocity, energy)
+set key top right
 set ylabel "density"
 plot dir.'/profile.dat' u 1:2 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
      dir.'/exact.dat' u 1:2 w l lw 2 lc rgb "black" t "exact"
+set key top left
 set ylabel "velocity"
 plot dir.'/profile.dat' u 1:3 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
      dir.'/exact.dat' u 1:3 w l lw 2 lc rgb "black" t "exact"
+set key top right
 set ylabel "pressure"
 plot dir.'/profile.dat' u 1:4 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
      dir.'/exact.dat' u 1:4 w l lw 2 lc rgb "black" t "exact"
+set key top left
 set ylabel "specific internal energy"
 plot dir.'/profile.dat' u 1:5 w p pt 7 ps 0.4 lc rgb "#1f77b4" t "SPH", \
      dir.'/exact.dat' u 1:5 w l lw 2 lc rgb "black" t "exact"

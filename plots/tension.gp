@@ -7,14 +7,20 @@ m = real(system("sed -n 's/^weibull_m *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.tx
 count = int(system("awk '!/^#/ && $1 == 0' ".dir."/tension.dat | wc -l"))
 rate0 = real(system("awk '!/^#/ && $1 == 0 {print $2; exit}' ".dir."/tension.dat"))
 peak0 = real(system("awk '!/^#/ && $1 == 0 {print $7; exit}' ".dir."/tension.dat"))
+first0 = real(system("awk '!/^#/ && $1 == 0 {print $6; exit}' ".dir."/tension.dat"))
+rates = system("awk '!/^#/ && $1 == 0 {printf \"%.3g \", $2}' ".dir."/tension.dat")
+N = int(system("awk '!/^#/ && $1 == 0 {print $3; exit}' ".dir."/tension.dat"))
+law = system("sed -n 's/^growth_law *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt")
 set terminal pngcairo size 1200,500 font ",11"
 set output png
-set multiplot layout 1,2 title sprintf("Bar in tension, Weibull m = %g: Grady-Kipp damage (src/damage.hpp)", m)
+set multiplot layout 1,2 title sprintf("Bar in tension, Weibull m = %g, N = %d, growth law %s: Grady-Kipp damage (src/damage.hpp)", m, N, law)
 set xlabel "strain [10^{-3}]"
 set ylabel "mean stress sigma_{xx} [MPa]"
 set key top right
+# the runs of the rate study are run_00 ... in the order of tension.dat's study-0 rows
 plot for [k=0:count-1] sprintf("%s/run_%02d/stress.dat", dir, k) u ($2*1e3):($3*1e-6) w l lw 2 \
-     t sprintf("run %d", k)
+     t sprintf("{/Symbol e}' = %s 1/s", word(rates, k + 1)), \
+     first0*1e-6 w l dt 2 lw 2 lc rgb "black" t sprintf("first crack E {/Symbol e}_1 = %.1f MPa", first0*1e-6)
 set logscale xy
 set xlabel "strain rate [1/s]"
 set ylabel "peak stress [MPa]"
@@ -26,5 +32,6 @@ fit f(x) "< awk '!/^#/ && $1 == 0' ".dir."/tension.dat" u (log($2)):(log($7)) vi
 plot "< awk '!/^#/ && $1 == 0' ".dir."/tension.dat" u 2:($7*1e-6) w p pt 7 ps 1.5 t "SPH", \
      exp(a)*x**b*1e-6 w l lw 2 t sprintf("fit: slope %.3f", b), \
      peak0*1e-6*(x/rate0)**(3.0/(m+3)) w l dt 2 lw 2 t "Grady-Kipp 3/(m+3)", \
-     peak0*1e-6*(x/rate0)**(1.0/(m+1)) w l dt 3 lw 2 t "1/(m+1)"
+     peak0*1e-6*(x/rate0)**(1.0/(m+1)) w l dt 3 lw 2 t "1/(m+1)", \
+     first0*1e-6 w l dt 2 lw 2 lc rgb "black" t "first crack E {/Symbol e}_1"
 unset multiplot

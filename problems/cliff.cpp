@@ -49,6 +49,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "cliff.scenes.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "friction.hpp"
 #include "simulation.hpp"
@@ -57,7 +58,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters cliff_parameters() {
-    Parameters par("cliff");
+    Parameters par(problem_name);
     par.add_choice("shape", "column", {"column", "heap"}, "column collapse, or a heap at rest");
     par.add_int("dim", 2, "-", "2 (plane strain) or 3 (a slab, periodic across its width)", between(2, 3));
     par.add_int("width", 6, "-", "3-D: particles across the slab", between(6, 1000));
@@ -86,7 +87,7 @@ Parameters cliff_parameters() {
                  between(0.0, 0.3));
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));
     add_artificial_stress_parameters(par, 0.0);
-    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/cliff", .h_factor = 1.3,
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = problem_output_dir(), .h_factor = 1.3,
                              .gradient = "corrected", .alpha_visc = 0.1, .beta_visc = 0.2});
     return par;
 }
@@ -188,7 +189,7 @@ std::vector<Seed> cliff_section(const CliffGeometry& c, const Parameters& par) {
     if (perturb > 0.0) {
         gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
         gsl_rng_set(rng, static_cast<unsigned long>(par.integer("seed")));
-        std::printf("cliff: lattice perturbed by +-%g dx, GSL mt19937 seed %ld\n", perturb, par.integer("seed"));
+        std::printf("%s: lattice perturbed by +-%g dx, GSL mt19937 seed %ld\n", problem_name, perturb, par.integer("seed"));
         for (Seed& seed : seeds) {
             if (seed.wall) continue;
             for (int d = 0; d < 2; ++d) seed.x[d] += perturb * dx * (2.0 * gsl_rng_uniform(rng) - 1.0);
@@ -227,10 +228,10 @@ Particles<CliffScene<D>> cliff_particles(const std::vector<Seed>& seeds, const C
 // The run's options: times in units of tau, gravity, the elastic solid and its friction.
 RunOptions cliff_run_options(const Parameters& par, const CliffGeometry& c) {
     if (par.given("t_end") || par.given("dt_out")) {
-        throw InputError("cliff: the times are set in units of tau = sqrt(H0/g): use t_tau "
+        throw InputError("the times are set in units of tau = sqrt(H0/g): use t_tau "
                          "(snapshots every t_tau/6), not t_end or dt_out");
     }
-    RunOptions opt = read_run_options(par, "cliff");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.t_end = par.real("t_tau") * c.tau;
     opt.dt_out = opt.t_end / 6.0;
     opt.external_g = c.g;
@@ -375,7 +376,7 @@ int cliff(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("cliff", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = cliff_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.integer("dim") == 3) cliff<3>(par);

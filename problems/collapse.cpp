@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "collapse.scenes.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
 
@@ -29,7 +30,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters collapse_parameters() {
-    Parameters par("collapse");
+    Parameters par(problem_name);
     par.add_int("n", 16, "-", "lattice cells across the diameter before stretching", between(6, 1000));
     par.add_choice("gravity", "tree", {"tree", "direct"}, "Barnes-Hut tree or direct summation");
     par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
@@ -40,7 +41,7 @@ Parameters collapse_parameters() {
     par.add_real("epsilon", 0.05, "R", "Plummer softening length", between(1e-4, 1.0));
     par.add_bool("h_terms", true, "kernel softening: the h-terms that make adaptive softening conservative");
     add_gravity_split_parameters(par, 0.0);
-    add_run_parameters(par, {.t_end = 3.0, .dt_out = 0.5, .out = "output/collapse", .h_factor = 1.2});
+    add_run_parameters(par, {.t_end = 3.0, .dt_out = 0.5, .out = problem_output_dir(), .h_factor = 1.2});
     return par;
 }
 
@@ -75,7 +76,7 @@ int collapse(const Parameters& par) {
     Box<3> box;  // open
 
     // --- 3. run ---------------------------------------------------------------------
-    RunOptions opt = read_run_options(par, "collapse");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.self_gravity.G = G;
     opt.self_gravity.softening = par.text("softening") == "plummer" ? Softening::plummer : Softening::kernel;
     opt.self_gravity.epsilon = par.real("epsilon") * R;
@@ -109,7 +110,7 @@ int collapse(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("collapse", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = collapse_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.text("gravity") == "direct") collapse<DirectScene>(par);

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "compaction.scenes.hpp"
+#include "problem_name.hpp"
 #include "compare.hpp"
 #include "eos.hpp"
 #include "hugoniot.hpp"
@@ -42,7 +43,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters compaction_parameters() {
-    Parameters par("compaction");
+    Parameters par(problem_name);
     par.add_int("N", 400, "-", "particles per plate", between(20, 100000));
     par.add_real("L", 0.01, "m", "plate thickness", between(1e-4, 10.0));
     par.add_real("u_piston", 458.0, "m/s", "piston speed (each plate moves at it towards the contact)",
@@ -54,7 +55,7 @@ Parameters compaction_parameters() {
     par.mark_run_control("run_to");  // a restart may run on to another end
     par.add_choice("pores", "on", {"on", "off"},
                    "off: the same plates and steps as solid matrix (no porosity, no comparison): what pores cost");
-    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/compaction", .end_time_by = "run_to"});
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = problem_output_dir(), .end_time_by = "run_to"});
     return par;
 }
 
@@ -71,11 +72,11 @@ int matrix_plates(const Parameters& par, const Tillotson& matrix, RunOptions opt
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("compaction", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = compaction_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.text("pores") == "on" && !(par.real("alpha_0") > 1.0)) {
-            throw InputError("compaction: alpha_0 = 1 has no pores to crush, so there is no compaction wave to "
+            throw InputError("alpha_0 = 1 has no pores to crush, so there is no compaction wave to "
                              "measure (pores=off runs the solid matrix alone)");
         }
         using S = CompactionScene;
@@ -84,9 +85,9 @@ int main(int argc, char** argv) {
         const Porous<Tillotson> eos(matrix, read_crush_curve(par, par.real("alpha_0"), rho_s0));
         const double u_p = par.real("u_piston"), L = par.real("L");
         const CompactionWaves exact = compaction_waves(eos, u_p);
-        RunOptions opt = read_run_options(par, "compaction");
+        RunOptions opt = read_run_options(par, problem_name);
         if (par.given("t_end") || par.given("dt_out")) {
-            throw InputError("compaction: set the end time with run_to (t_end and dt_out are set from it)");
+            throw InputError("set the end time with run_to (t_end and dt_out are set from it)");
         }
         opt.alpha_step = par.real("alpha_step");
         opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U_e;
@@ -101,8 +102,8 @@ int main(int argc, char** argv) {
             p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
             p.distention[i] = eos.initial_distention();
         }
-        std::printf("compaction: exact U_e = %.6g m/s (c_e = %.6g), P_e = %.4g Pa; U_c = %.6g m/s, rho_1 = %.6g, "
-                    "P_1 = %.6g Pa, u_1 = %.6g J/kg, alpha_1 = %.6g\n", exact.U_e, par.real("c_e"), par.real("P_e"),
+        std::printf("%s: exact U_e = %.6g m/s (c_e = %.6g), P_e = %.4g Pa; U_c = %.6g m/s, rho_1 = %.6g, "
+                    "P_1 = %.6g Pa, u_1 = %.6g J/kg, alpha_1 = %.6g\n", problem_name, exact.U_e, par.real("c_e"), par.real("P_e"),
                     exact.U_1, exact.rho_1, exact.P_1, exact.u_1, exact.alpha_1);
 
         // --- 3. run ----------------------------------------------------------------------

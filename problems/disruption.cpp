@@ -73,6 +73,7 @@
 #include <vector>
 
 #include "disruption.scenes.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "fragments.hpp"
 #include "friction.hpp"
@@ -93,7 +94,7 @@ constexpr int basalt_case = 5;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters disruption_parameters() {
-    Parameters par("disruption");
+    Parameters par(problem_name);
     par.add_choice("case", "4", {"1", "2", "3", "4", "5", "hydro", "friction", "crushing", "cohesion", "basalt"},
                    "target: 1 hydro, 2 friction, 3 friction + crushing, 4 friction + crushing + cohesion, "
                    "5 intact basalt (Benz & Asphaug 1999, at the matrix density)");
@@ -137,7 +138,7 @@ Parameters disruption_parameters() {
                  between(1.0, 3.0));
     par.add_real("bond_check", 1.0, "dx", "the bond of a second seed of the remnant, reported beside it (0: none)",
                  between(0.0, 3.0));
-    add_run_parameters(par, {.t_end = 800.0, .dt_out = 100.0, .out = "output/disruption", .gradient = "normalised"});
+    add_run_parameters(par, {.t_end = 800.0, .dt_out = 100.0, .out = problem_output_dir(), .gradient = "normalised"});
     return par;
 }
 
@@ -147,7 +148,7 @@ int case_number(const std::string& name) {
     for (int k = 0; k < 5; ++k) {
         if (name == case_names[k] || name == std::to_string(k + 1)) return k + 1;
     }
-    throw InputError("disruption: unknown case '" + name + "'");
+    throw InputError("unknown case '" + name + "'");
 }
 
 // The bulk sound speed of the bodies at rest: c_e of the crush curve (porous), c_bulk of the
@@ -173,7 +174,7 @@ typename S::Eos case_eos(const Parameters& par, double rho_bulk, int number) {
     }
     if constexpr (S::porosity) {
         const double alpha_0 = matrix.rho0 / rho_bulk;
-        if (!(alpha_0 > 1.0)) throw InputError("disruption: rho_bulk must be below the matrix density");
+        if (!(alpha_0 > 1.0)) throw InputError("rho_bulk must be below the matrix density");
         return Porous<Tillotson>(Tillotson(matrix), read_crush_curve(par, alpha_0, matrix.rho0));
     } else {
         // "alpha_0 = 1 at the same density": the matrix's form at rho0 = rho_bulk, its A and B
@@ -202,7 +203,7 @@ double equilibrium_density(const typename S::Eos& eos, double P, double rho_bulk
     if constexpr (S::porosity) rho_0 = rho_bulk * eos.initial_distention() / alpha;
     if (!(P > 0.0)) return rho_0;
     if (!(excess(2.0 * rho_0) > 0.0)) {  // self-gravity beyond what the material can carry
-        throw InputError("disruption: the lithostatic pressure " + show(P) + " Pa (setup.hpp L1) would compress the "
+        throw InputError("the lithostatic pressure " + show(P) + " Pa (setup.hpp L1) would compress the "
                          "material beyond twice its density: lower G_newton, rho_bulk or R_t");
     }
     return brent_root(excess, rho_0, 2.0 * rho_0, 0.0, 1e-14, "lithostatic density");
@@ -317,10 +318,10 @@ Spacings impact_spacings(const Parameters& par) {
 // The refusals of an impossible impact (before anything is written).
 void check_impact(const Parameters& par) {
     const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact"), angle = par.real("angle");
-    if (!(R_p < R_t)) throw InputError("disruption: the projectile must be smaller than the target (R_p < R_t)");
-    if (!(v > 0.0)) throw InputError("disruption: the impact speed must be > 0 (v_impact = " + show(v) + ")");
+    if (!(R_p < R_t)) throw InputError("the projectile must be smaller than the target (R_p < R_t)");
+    if (!(v > 0.0)) throw InputError("the impact speed must be > 0 (v_impact = " + show(v) + ")");
     if (!(angle >= 0.0 && angle < 90.0)) {
-        throw InputError("disruption: the impact angle must lie in [0, 90) degrees (angle = " + show(angle) + ")");
+        throw InputError("the impact angle must lie in [0, 90) degrees (angle = " + show(angle) + ")");
     }
 }
 
@@ -328,7 +329,7 @@ void check_impact(const Parameters& par) {
 // of the targets (cohesion only for the intact case 4), the flaws, the distention step.
 template <class S>
 RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos, int number) {
-    RunOptions opt = read_run_options(par, "disruption");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.self_gravity = {.G = par.real("G_newton"), .softening = Softening::kernel, .theta = par.real("theta")};
     opt.gravity_split = read_gravity_split(par);
     double alpha_0 = 1.0;
@@ -338,7 +339,7 @@ RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos, i
     opt.strength.u_melt = par.real("u_melt");
     opt.friction = {.cohesion = S::damage ? par.real("cohesion") : 0.0, .Y_M = par.real("Y_M"),
                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
-    if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("disruption: Y_M must exceed the cohesion");
+    if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("Y_M must exceed the cohesion");
     opt.damage = read_damage_parameters(par);
     // the matrix's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
     if constexpr (S::porosity) {
@@ -390,7 +391,7 @@ int disruption(const Parameters& par, int number) {
     check_impact(par);
     const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
     if (number == basalt_case && par.given("rho_bulk")) {
-        throw InputError("disruption: case 5 is intact basalt at its matrix's density: rho_bulk is not its key");
+        throw InputError("case 5 is intact basalt at its matrix's density: rho_bulk is not its key");
     }
     const double angle_deg = par.real("angle");
     const double rho_bulk =
@@ -417,18 +418,18 @@ int disruption(const Parameters& par, int number) {
     for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : m_p) += p.m[i];
     const double M_tot = M_t + m_p;
     const double Q = specific_impact_energy(m_p, M_t, v), Q_R = reduced_impact_energy(m_p, M_t, v);
-    std::printf("disruption: case %d (%s): target %zu particles (R_t = %.4g km, %.4g kg), projectile %zu particles "
+    std::printf("%s: case %d (%s): target %zu particles (R_t = %.4g km, %.4g kg), projectile %zu particles "
                 "(R_p = %.4g km, %.4g kg) at %.4g m/s, %.4g deg; dx = %.4g km, at the impact site %.4g km\n"
-                "disruption: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
-                number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
-                angle_deg, dx * 1e-3, dx_fine * 1e-3, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
+                "%s: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
+                problem_name, number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
+                angle_deg, dx * 1e-3, dx_fine * 1e-3, problem_name, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
     if constexpr (S::damage) {  // each body its own flaws
-        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "disruption");
+        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
     }
 
     // --- 3. run, with the largest remnant at every snapshot time -------------------------------
     const double bond = par.real("bond") * dx;
-    RemnantHistory<3> history("disruption", opt.dt_out, bond, M_tot, opt.self_gravity, par.real("bond_check") * dx);
+    RemnantHistory<3> history(problem_name, opt.dt_out, bond, M_tot, opt.self_gravity, par.real("bond_check") * dx);
     const Vec<3> site = R_t * balls[0].impact_site;  // from the target's centre
     const RestState rest_0 = rest_state(p, R_t, site);
     double radius_change = 0.0, centre_change = 0.0, site_change = 0.0;  // largest over the snapshots (impact=off)
@@ -470,7 +471,7 @@ int disruption(const Parameters& par, int number) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("disruption", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = disruption_parameters();
         if (!par.parse(argc, argv)) return;
         const int number = case_number(par.text("case"));

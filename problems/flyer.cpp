@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "compare.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "flyer.scenes.hpp"
 #include "friction.hpp"
@@ -42,7 +43,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters flyer_parameters() {
-    Parameters par("flyer");
+    Parameters par(problem_name);
     par.add_int("N", 400, "-", "particles per plate", between(20, 100000));
     par.add_real("L", 0.01, "m", "plate thickness", between(1e-4, 10.0));
     par.add_real("v_impact", 4000.0, "m/s", "impact speed (flyer against target)", between(1000.0, 20000.0));
@@ -60,7 +61,7 @@ Parameters flyer_parameters() {
     par.add_real("damage", 0.0, "1", "collins: damage D of both plates", between(0.0, 1.0));
     par.add_real("run_to", 0.6, "L/U", "end time in units of the shock's transit time L/U", between(0.1, 0.9));
     par.mark_run_control("run_to");  // a restart may run on to another end
-    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = "output/flyer", .gradient = "corrected",
+    add_run_parameters(par, {.t_end = 1.0, .dt_out = 1.0, .out = problem_output_dir(), .gradient = "corrected",
                              .end_time_by = "run_to"});
     return par;
 }
@@ -81,14 +82,14 @@ int flyer(const Parameters& par) {
     const double rho0 = eos.material().rho0, L = par.real("L"), u_p = 0.5 * par.real("v_impact");
     const long N = par.integer("N");
     const double dx = L / static_cast<double>(N);
-    RunOptions opt = read_run_options(par, "flyer");
-    if (par.given("t_end") || par.given("dt_out")) throw InputError("flyer: set the end time with run_to (in L/U)");
+    RunOptions opt = read_run_options(par, problem_name);
+    if (par.given("t_end") || par.given("dt_out")) throw InputError("set the end time with run_to (in L/U)");
     // The published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3).
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.friction = {.cohesion = par.real("cohesion") / std::sqrt(3.0), .Y_M = par.real("Y_M") / std::sqrt(3.0),
                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
     if (S::friction && !(par.real("Y_M") > par.real("cohesion"))) {
-        throw InputError("flyer: the limiting strength Y_M must exceed the cohesion");
+        throw InputError("the limiting strength Y_M must exceed the cohesion");
     }
     const double D = par.real("damage");
     const ShockedState exact =
@@ -101,7 +102,7 @@ int flyer(const Parameters& par) {
                            ? longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0)
                            : eos.sound_speed(rho0, 0.0);
     if (!(exact.U > c_L)) {
-        throw InputError("flyer: at this speed the shock (U = " + show(exact.U) + " m/s) is slower than "
+        throw InputError("at this speed the shock (U = " + show(exact.U) + " m/s) is slower than "
                          "the elastic precursor (c_L = " + show(c_L) + " m/s); use a larger v_impact");
     }
     opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U;
@@ -142,7 +143,7 @@ int flyer(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("flyer", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = flyer_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.text("strength") == "collins") flyer<FlyerFrictionScene>(par);

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "problem_name.hpp"
 #include "gravity.hpp"
 #include "io.hpp"
 #include "parameters.hpp"
@@ -38,7 +39,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters gravity_parameters() {
-    Parameters par("gravity");
+    Parameters par(problem_name);
     par.add_int("N", 10000, "-", "particles", between(10, 1000000));
     par.add_choice("profile", "uniform", {"uniform", "plummer"}, "mass profile");
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the sampling", at_least(0));
@@ -46,7 +47,7 @@ Parameters gravity_parameters() {
     par.add_text("thetas", "0.3,0.5,0.7,1.0", "opening angles of the tree, comma separated (at most 10, each in [0.1, 1.5])");
     par.add_int("leaf_size", 8, "-", "tree: particles per leaf at most", between(1, 64));
     par.add_int("group_size", 64, "-", "tree: particles per group walk at most (0: walk per particle)", between(0, 4096));
-    par.add_text("out", "output/gravity", "output directory");
+    par.add_text("out", problem_output_dir(), "output directory");
     return par;
 }
 
@@ -67,7 +68,7 @@ Sphere make_sphere(long N, bool plummer, unsigned long seed) {
     const double G = 1.0, M = 1.0, R = 1.0, b = 0.25 * R, r_cut = 10.0 * b;
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, seed);
-    std::printf("gravity: sampling with GSL mt19937, seed %lu\n", seed);
+    std::printf("%s: sampling with GSL mt19937, seed %lu\n", problem_name, seed);
     Sphere s;
     const double m = M / static_cast<double>(N);
     // Plummer truncated at r_cut: mass fraction inside r_cut
@@ -227,7 +228,7 @@ int gravity(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("gravity", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = gravity_parameters();
         if (!par.parse(argc, argv)) return;
         gravity(par);

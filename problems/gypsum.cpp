@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "eos.hpp"
+#include "problem_name.hpp"
 #include "fragments.hpp"
 #include "friction.hpp"
 #include "gypsum.scenes.hpp"
@@ -72,7 +73,7 @@ const GypsumShot gypsum_shots[2] = {{0.0121, 0.0288, 0.377, 3330.0, 3.21e3, 5.08
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters gypsum_parameters() {
-    Parameters par("gypsum");
+    Parameters par(problem_name);
     par.add_choice("run", "1", {"1", "2"}, "Okamoto & Arakawa 2009 run (the seed's Table 1)");
     par.add_int("resolution", 15, "-", "particles per target radius (dx = R / resolution)", between(6, 60));
     par.add_choice("matrix", "pumice_Spheral(matrix)", tillotson_material_names(), "Tillotson material of the matrix");
@@ -98,7 +99,7 @@ Parameters gypsum_parameters() {
     par.add_real("projectile_resolution", 2.0, "-", "projectile spacing r_p / this when that is below dx",
                  between(1.0, 8.0));
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
-    add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = "output/gypsum", .gradient = "corrected"});
+    add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = problem_output_dir(), .gradient = "corrected"});
     return par;
 }
 
@@ -139,12 +140,12 @@ int gypsum(const Parameters& par) {
     const double rho_s0 = matrix.material().rho0, alpha_0 = rho_s0 / rho_bulk;
     const PorosityParameters crush = read_crush_curve(par, alpha_0, rho_s0);
     const double c_l = par.real("c_l"), c_e = crush.c_elastic;
-    if (!(c_l > c_e)) throw InputError("gypsum: the longitudinal speed c_l must exceed the bulk elastic speed c_e");
+    if (!(c_l > c_e)) throw InputError("the longitudinal speed c_l must exceed the bulk elastic speed c_e");
     const double G = alpha_0 * 0.75 * rho_bulk * (c_l * c_l - c_e * c_e);  // G/alpha_0 of the porous solid
     const FrictionParameters collins{.cohesion = par.real("cohesion"), .Y_M = par.real("Y_M"),
                                      .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"),
                                      .tension = read_intact_tension(par)};
-    if (!(collins.Y_M > collins.cohesion)) throw InputError("gypsum: Y_M must exceed the cohesion");
+    if (!(collins.Y_M > collins.cohesion)) throw InputError("Y_M must exceed the cohesion");
     // von Mises at Y = Y_M (sqrt(J2)); the projectile's published Y caps sqrt(3 J2): Y/sqrt(3)
     const double Y_p = par.real("Y_projectile") / std::sqrt(3.0);
     const FrictionParameters projectile_strength{.cohesion = Y_p, .Y_M = std::numeric_limits<double>::infinity()};
@@ -157,7 +158,7 @@ int gypsum(const Parameters& par) {
     const double dx = R / static_cast<double>(par.integer("resolution"));
     check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 1000.0, par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
-    RunOptions opt = read_run_options(par, "gypsum");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.damage = read_damage_parameters(par);
     opt.damage.young_modulus = par.real("young_modulus");
     opt.alpha_step = par.real("alpha_step");
@@ -174,15 +175,15 @@ int gypsum(const Parameters& par) {
         if (p.x[i][0] > R - 2.0 * dx) antipode.push_back(i);
     }
     const double M_t = rho_bulk * std::pow(dx, 3) * static_cast<double>(n_target);
-    std::printf("gypsum: run %s: target %zu particles (%.4g kg, alpha_0 = %.4g, alpha_e = %.6g, G/alpha_0 = %.4g Pa), "
+    std::printf("%s: run %s: target %zu particles (%.4g kg, alpha_0 = %.4g, alpha_e = %.6g, G/alpha_0 = %.4g Pa), "
                 "projectile %zu particles (%.3g kg, r = %.3g mm) at %.4g m/s, dx = %.3g mm\n",
-                par.text("run").c_str(), n_target, M_t, alpha_0, alpha_e, G / alpha_0,
+                problem_name, par.text("run").c_str(), n_target, M_t, alpha_0, alpha_e, G / alpha_0,
                 p.size() - n_target, m_p, r_p * 1e3, shot.v_impact, dx * 1e3);
-    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "gypsum");
+    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
 
     // --- 3. run, with the fragments at every snapshot time -----------------------------------
     const double bond = par.real("bond") * dx;
-    FragmentHistory<S> history("gypsum", opt.dt_out, bond, M_t);
+    FragmentHistory<S> history(problem_name, opt.dt_out, bond, M_t);
     const auto observe = [&](double t, const Particles<S>& q) { history.observe(t, q); };
     const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
 
@@ -214,7 +215,7 @@ int gypsum(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("gypsum", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = gypsum_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.text("strength") == "collins") gypsum<GypsumScene>(par);

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "eos.hpp"
+#include "problem_name.hpp"
 #include "fragments.hpp"
 #include "nakamura.scenes.hpp"
 #include "setup.hpp"
@@ -50,7 +51,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters nakamura_parameters() {
-    Parameters par("nakamura");
+    Parameters par(problem_name);
     par.add_int("resolution", 15, "-", "particles per target radius (dx = R / resolution)", between(6, 60));
     par.add_real("R", 0.03, "m", "target radius", between(1e-3, 10.0));
     par.add_real("m_projectile", 2e-4, "kg", "projectile mass", between(1e-7, 1.0));
@@ -69,7 +70,7 @@ Parameters nakamura_parameters() {
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond length of the fragments", between(1.0, 3.0));
     par.add_choice("fracture", "on", {"on", "off"},
                    "tensile damage on, or off (the same scene without it: what damage costs, make bench)");
-    add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = "output/nakamura", .gradient = "corrected"});
+    add_run_parameters(par, {.t_end = 5e-5, .dt_out = 5e-6, .out = problem_output_dir(), .gradient = "corrected"});
     return par;
 }
 
@@ -89,7 +90,7 @@ int nakamura(const Parameters& par) {
     const double angle = par.real("angle") * std::numbers::pi / 180.0, v = par.real("v_impact");
     check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 100.0, par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
-    RunOptions opt = read_run_options(par, "nakamura");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.damage = read_damage_parameters(par);
     // the target's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
     opt.damage.young_modulus = young_modulus(materials[0].eos.material().A, par.real("G"));
@@ -101,15 +102,15 @@ int nakamura(const Parameters& par) {
     auto [p, n_target, body] = impact_particles<S>(R, dx, rho0, r_p, m_p, rho_p, start, Vec<3>(v, 0.0, 0.0));
     const std::size_t n_projectile = p.size() - n_target;
     const double M_t = rho0 * std::pow(dx, 3) * static_cast<double>(n_target);
-    std::printf("nakamura: target %zu particles (%.4g kg), projectile %zu particles (%.3g kg, r = %.3g mm), "
-                "dx = %.3g mm\n", n_target, M_t, n_projectile, m_p, r_p * 1e3, dx * 1e3);
+    std::printf("%s: target %zu particles (%.4g kg), projectile %zu particles (%.3g kg, r = %.3g mm), "
+                "dx = %.3g mm\n", problem_name, n_target, M_t, n_projectile, m_p, r_p * 1e3, dx * 1e3);
     if constexpr (S::damage) {
-        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "nakamura");
+        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
     }
 
     // --- 3. run, with the fragments at every snapshot time ----------------------------------
     const double bond = par.real("bond") * dx;
-    FragmentHistory<S> history("nakamura", opt.dt_out, bond, M_t);
+    FragmentHistory<S> history(problem_name, opt.dt_out, bond, M_t);
     const auto observe = [&](double t, const Particles<S>& q) { history.observe(t, q); };
     const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
 
@@ -138,7 +139,7 @@ int nakamura(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("nakamura", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = nakamura_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.text("fracture") == "on") nakamura<NakamuraScene>(par);

@@ -21,6 +21,7 @@
 //           measured region (the front must be in it, a few particles out).
 // Output:   output/noh/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
 #include "compare.hpp"
+#include "problem_name.hpp"
 #include "gas.scenes.hpp"
 #include "setup.hpp"
 
@@ -28,11 +29,11 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters noh_parameters() {
-    Parameters par("noh");
+    Parameters par(problem_name);
     par.add_int("dim", 2, "-", "dimension (2: cylinder, 3: sphere)", between(2, 3));
     par.add_int("N", 100, "-", "particles per unit length (the ball has radius 1)", between(8, 400));
     par.add_real("gamma", 5.0 / 3.0, "1", "adiabatic index", between(1.01, 3.0));
-    add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.3, .out = "output/noh"});
+    add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.3, .out = problem_output_dir()});
     return par;
 }
 
@@ -43,7 +44,7 @@ using NohScene = GasScene<D>;
 template <int D>
 int noh(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
-    const RunOptions opt = read_run_options(par, "noh");
+    const RunOptions opt = read_run_options(par, problem_name);
     const double dx = 1.0 / par.integer("N"), g = eos.gamma(), t = opt.t_end;
     check_particle_count<NohScene<D>>(std::pow(2.0 * par.integer("N"), D), opt.h_factor,
                                       "N = " + show(par.integer("N")) + ": a lattice of (2N)^" +
@@ -88,7 +89,7 @@ int noh(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("noh", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = noh_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.integer("dim") == 2) noh<2>(par);

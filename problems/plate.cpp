@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "elastic.scenes.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
 #include "strength.hpp"
@@ -41,7 +42,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters plate_parameters() {
-    Parameters par("plate");
+    Parameters par(problem_name);
     par.add_int("ny", 10, "-", "particles across the thickness H", between(4, 400));
     par.add_real("L", 0.2, "m", "free length of the plate (4 to 100 H: a thin plate)", between(1e-3, 1e3));
     par.add_real("H", 0.02, "m", "thickness", between(1e-4, 1e2));
@@ -51,7 +52,7 @@ Parameters plate_parameters() {
     par.add_real("rho0", 1000.0, "kg/m^3", "density", between(1.0, 1e5));
     par.add_real("Vf", 0.05, "1", "tip speed / c0 at t = 0 (small: linear theory)", between(1e-4, 0.2));
     add_artificial_stress_parameters(par, 0.3);
-    add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.05, .out = "output/plate", .h_factor = 1.3,
+    add_run_parameters(par, {.t_end = 0.6, .dt_out = 0.05, .out = problem_output_dir(), .h_factor = 1.3,
                              .gradient = "corrected"});
     return par;
 }
@@ -152,7 +153,7 @@ int plate(const Parameters& par) {
     Box<2> box;  // open
 
     // --- 3. run, recording the tip ----------------------------------------------------
-    RunOptions opt = read_run_options(par, "plate");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.strength = {G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     read_artificial_stress(par, dx)};
     std::vector<double> times{0.0}, tip_y{0.0};
@@ -185,7 +186,7 @@ int plate(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("plate", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = plate_parameters();
         if (!par.parse(argc, argv)) return;
         plate(par);

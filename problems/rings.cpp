@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "elastic.scenes.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
 #include "strength.hpp"
@@ -34,7 +35,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters rings_parameters() {
-    Parameters par("rings");
+    Parameters par(problem_name);
     par.add_real("dx", 1e-3, "m", "particle spacing (2 to 1000 across the ring)", between(1e-6, 1.0));
     par.add_real("r_in", 0.03, "m", "inner radius", between(1e-4, 10.0));
     par.add_real("r_out", 0.04, "m", "outer radius", between(1e-4, 10.0));
@@ -47,7 +48,7 @@ Parameters rings_parameters() {
     par.add_real("speed", 0.059, "1", "speed of each ring / c0", between(1e-4, 0.5));
     par.add_real("bond", 1.5, "1", "bond length / dx for counting bodies", between(1.0, 4.0));
     add_artificial_stress_parameters(par, 0.3);
-    add_run_parameters(par, {.t_end = 4e-4, .dt_out = 4e-5, .out = "output/rings", .h_factor = 1.5,
+    add_run_parameters(par, {.t_end = 4e-4, .dt_out = 4e-5, .out = problem_output_dir(), .h_factor = 1.5,
                              .gradient = "corrected"});
     return par;
 }
@@ -149,7 +150,7 @@ int rings(const Parameters& par) {
     Box<2> box;  // open
 
     // --- 3. run, sampling bodies and ring velocities ---------------------------------
-    RunOptions opt = read_run_options(par, "rings");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.strength = {G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     read_artificial_stress(par, dx)};
     const double bond = par.real("bond") * dx;
@@ -201,7 +202,7 @@ int rings(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("rings", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = rings_parameters();
         if (!par.parse(argc, argv)) return;
         rings(par);

@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "compare.hpp"
+#include "problem_name.hpp"
 #include "gas.scenes.hpp"
 #include "sedov.hpp"
 #include "setup.hpp"
@@ -50,7 +51,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters sedov_parameters() {
-    Parameters par("sedov");
+    Parameters par(problem_name);
     par.add_int("dim", 3, "-", "dimension (2: cylindrical blast, 3: spherical)", between(2, 3));
     par.add_int("N", 32, "-", "particles per side of the unit box", between(8, 100000));
     par.add_real("gamma", 5.0 / 3.0, "1", "adiabatic index", between(1.01, 3.0));
@@ -64,7 +65,7 @@ Parameters sedov_parameters() {
     par.add_real("perturb", 0.0, "dx", "random displacement of the lattice (uniform, +-perturb dx)",
                  between(0.0, 0.5));
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));
-    add_run_parameters(par, {.t_end = 0.05, .dt_out = 0.025, .out = "output/sedov"});
+    add_run_parameters(par, {.t_end = 0.05, .dt_out = 0.025, .out = problem_output_dir()});
     return par;
 }
 
@@ -77,7 +78,7 @@ int sedov(const Parameters& par) {
     const long N = par.integer("N");
     const double rho0 = par.real("rho0"), E = par.real("E");
     const IdealGas eos(par.real("gamma"));
-    const RunOptions opt = read_run_options(par, "sedov");
+    const RunOptions opt = read_run_options(par, problem_name);
     const double dx = 1.0 / N;
     check_particle_count<SedovScene<D>>(std::pow(static_cast<double>(N), D), opt.h_factor,
                                         "N = " + show(N) + ": N^" + show(D) + " lattice points");
@@ -99,7 +100,7 @@ int sedov(const Parameters& par) {
     }
 
     std::vector<Vec<D>> lattice = cubic_lattice<D>(-0.5, N, dx);
-    perturb_lattice(lattice, par.real("perturb"), dx, static_cast<unsigned long>(par.integer("seed")), "sedov");
+    perturb_lattice(lattice, par.real("perturb"), dx, static_cast<unsigned long>(par.integer("seed")), problem_name);
     auto p = uniform_particles<SedovScene<D>>(lattice, dx, rho0, eos.internal_energy(rho0, par.real("p0")));
     deposit_energy(p, E, par.real("deposit_h") * dx);
 
@@ -153,7 +154,7 @@ int sedov(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("sedov", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = sedov_parameters();
         if (!par.parse(argc, argv)) return;
         if (par.integer("dim") == 2) sedov<2>(par);

@@ -28,6 +28,7 @@
 #include <string>
 
 #include "gas.scenes.hpp"
+#include "problem_name.hpp"
 #include "riemann.hpp"
 
 using namespace shatter;
@@ -51,7 +52,7 @@ inline double invert_cumulative_mass(const std::vector<double>& M, double a, dou
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters sod_parameters() {
-    Parameters par("sod");
+    Parameters par(problem_name);
     par.add_int("dim", 1, "-", "dimension (2, 3: planar tube, periodic across)", between(1, 3));
     par.add_int("N", 800, "-", "particles per unit length of the left state along x", between(16, 10000000));
     par.add_int("width", 8, "-", "tube width in right-state lattice spacings (2-D, 3-D)", between(6, 1000));
@@ -63,7 +64,7 @@ Parameters sod_parameters() {
     par.add_int("spacing_ratio", 0, "-", "right / left lattice spacing (0: 8 in 1-D, 2 in 2-D/3-D)",
                 between(0, 16));
     par.add_real("smoothing", 0.5, "dx_right", "width of the smoothed initial jump (0: sharp)", between(0.0, 10.0));
-    add_run_parameters(par, {.t_end = 0.2, .dt_out = 0.05, .out = "output/sod"});
+    add_run_parameters(par, {.t_end = 0.2, .dt_out = 0.05, .out = problem_output_dir()});
     return par;
 }
 
@@ -182,7 +183,7 @@ int sod(const Parameters& par) {
     Particles<SodScene<D>> p = sod_particles<D>(par, l, eos);
 
     // --- 3. run ----------------------------------------------------------------------
-    const RunOptions opt = read_run_options(par, "sod");
+    const RunOptions opt = read_run_options(par, problem_name);
     const RunStats stats = run(p, box, eos, opt, par);
 
     // --- 4. compare with the exact solution on x in [0, 1] -------------------------------
@@ -212,7 +213,7 @@ int sod(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("sod", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = sod_parameters();
         if (!par.parse(argc, argv)) return;
         switch (par.integer("dim")) {

@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "compare.hpp"
+#include "problem_name.hpp"
 #include "eos.hpp"
 #include "fragments.hpp"
 #include "setup.hpp"
@@ -52,7 +53,7 @@ using namespace shatter;
 
 // --- 1. parameters --------------------------------------------------------------
 Parameters tension_parameters() {
-    Parameters par("tension");
+    Parameters par(problem_name);
     par.add_int("N", 200, "-", "particles along the bar", between(40, 20000));
     par.add_int("grip", 4, "-", "held particles at each end (at N; 2 grip at 2N)", between(2, 20));
     par.add_real("L", 0.1, "m", "bar length", between(1e-3, 10.0));
@@ -67,7 +68,7 @@ Parameters tension_parameters() {
     par.add_int("rate_count", 5, "-", "strain rates, log-spaced", between(2, 20));
     par.add_real("strain_end", 20.0, "eps_1", "end strain in units of the weakest flaw's strain", between(1.5, 100.0));
     par.add_int("steps", 5000, "-", "at least this many steps a run (dt_max)", between(10, 1000000));
-    add_run_parameters(par, {.out = "output/tension", .gradient = "corrected"});
+    add_run_parameters(par, {.out = problem_output_dir(), .gradient = "corrected"});
     return par;
 }
 
@@ -123,12 +124,12 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
         p.v[i][0] = rate * p.x[i][0];
         if (static_cast<long>(i) < grip || static_cast<long>(i) >= N - grip) p.fixed[i] = 1, body[i] = -1;
     }
-    RunOptions opt = read_run_options(par, "tension");
+    RunOptions opt = read_run_options(par, problem_name);
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.damage = read_damage_parameters(par);
     const double K0 = rho0 * std::pow(eos.sound_speed(rho0, 0.0), 2);
     opt.damage.young_modulus = young_modulus(K0, opt.strength.shear_modulus);  // the bar's at rest (W2)
-    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), "tension", area);
+    assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name, area);
 
     Pull r;
     r.rate = rate, r.N = N, r.area = area;
@@ -194,7 +195,7 @@ int tension_study(const Parameters& par, const Tillotson& eos, const std::string
     for (long k = 0; k < count; ++k) {
         const double rate = rate_min * std::pow(rate_max / rate_min, static_cast<double>(k) / (count - 1));
         rates.push_back(pull_bar(par, eos, rate, N, area, next_dir()));
-        std::printf("tension: eps_dot = %.3g 1/s: first crack %.4g MPa (E eps_1 = %.4g), peak %.4g MPa\n", rate,
+        std::printf("%s: eps_dot = %.3g 1/s: first crack %.4g MPa (E eps_1 = %.4g), peak %.4g MPa\n", problem_name, rate,
                     rates.back().sigma_first * 1e-6, rates.back().sigma_1_exact * 1e-6, rates.back().sigma_peak * 1e-6);
     }
     sizes.push_back(rates.front());
@@ -237,7 +238,7 @@ int tension_study(const Parameters& par, const Tillotson& eos, const std::string
     for (const auto* set : {&rates, &sizes, &resolutions}) {
         for (const Pull& r : *set) peaked = peaked && r.sigma_end < 0.5 * r.sigma_peak;
     }
-    if (!peaked) std::printf("tension: warning: a run ended before its stress fell below half its peak (raise strain_end)\n");
+    if (!peaked) std::printf("%s: warning: a run ended before its stress fell below half its peak (raise strain_end)\n", problem_name);
     RunStats total;  // of all runs: steps, CPU seconds, updates per second; bytes and pairs at N
     total.N = static_cast<std::size_t>(N);
     total.bytes_per_particle = rates.front().bytes_per_particle;
@@ -248,7 +249,7 @@ int tension_study(const Parameters& par, const Tillotson& eos, const std::string
     }
     total.updates = updates;
     total.updates_per_second = updates / total.cpu_seconds;
-    RunOptions opt = read_run_options(par, "tension");
+    RunOptions opt = read_run_options(par, problem_name);
     print_result(opt, total,
                  {{"slope", slope}, {"slope_grady_kipp", slope_gk}, {"slope_err", slope / slope_gk - 1.0},
                   {"first_crack_err", first_err}, {"size_exponent", size_exponent},
@@ -264,7 +265,7 @@ int tension(const Parameters& par) {
     const Tillotson eos(tillotson_material(par.text("material")));
     const double rate_min = par.real("rate_min"), rate_max = par.real("rate_max");
     const long N = par.integer("N");
-    if (!(rate_max > rate_min)) throw InputError("tension: rate_max must exceed rate_min");
+    if (!(rate_max > rate_min)) throw InputError("rate_max must exceed rate_min");
     check_particle_count<TensionScene>(4.0 * static_cast<double>(N), par.real("h_factor"), "4 N (the finest bar)");
     const std::string out = par.text("out");
     const StudyOutput study_output(out);
@@ -280,7 +281,7 @@ int tension(const Parameters& par) {
 }
 
 int main(int argc, char** argv) {
-    return guarded_main("tension", [&] {
+    return guarded_main(problem_name, [&] {
         Parameters par = tension_parameters();
         if (!par.parse(argc, argv)) return;
         tension(par);

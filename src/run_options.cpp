@@ -144,7 +144,7 @@ void check_run_limits(const RunOptions& opt, long step, double t, double dt, dou
 void print_result(const RunOptions& opt, const RunStats& s,
                   const std::vector<std::pair<std::string, double>>& errors,
                   const std::vector<std::pair<std::string, std::string>>& labels) {
-    char buffer[128];
+    char buffer[256];  // the longest line below is ~150 characters
     std::string line = "result: problem=" + opt.problem;
     for (const auto& [k, v] : labels) line += " " + k + "=" + v;
     for (const auto& [k, v] : errors) {
@@ -152,7 +152,7 @@ void print_result(const RunOptions& opt, const RunStats& s,
         line += buffer;
     }
     std::snprintf(buffer, sizeof buffer,
-                  " N=%zu steps=%ld updates=%.6e cpu_s=%.4f updates_per_s=%.4e bytes_per_particle=%.0f"
+                  " particles=%zu steps=%ld updates=%.6e cpu_s=%.4f updates_per_s=%.4e bytes_per_particle=%.0f"
                   " pairs_per_particle=%.1f", s.N, s.steps, s.updates, s.cpu_seconds, s.updates_per_second,
                   s.bytes_per_particle, s.pairs_per_particle);
     line += buffer;

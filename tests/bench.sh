@@ -81,7 +81,7 @@ fracture() {
     for res in 10 15 20; do for fr in on off; do
         [ $res = 20 ] && [ $fr = off ] && continue
         line=$(./build/nakamura resolution=$res fracture=$fr out=$out/nakamura$res$fr | grep '^result:')
-        echo "nakamura $res $fr $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_fraction_half_time) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
+        echo "nakamura $res $fr $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_fraction_half_time) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done; done
     gnuplot -e "
 set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_nakamura.png';
@@ -120,7 +120,7 @@ porosity() {
         local dir=$out/gypsum$1-$2-$3; [ "$4" = cone ] && dir=$dir-cone
         local extra="${*:5}"; [ -n "$extra" ] && dir=$dir-${extra//[= ]/-}
         line=$(./build/gypsum run=$1 resolution=$2 strength=$3 intact_tension=$4 ${*:5} out=$dir | grep '^result:')
-        echo "gypsum $1 $2 $3 $4 ${extra:--} $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get v_antipodal_fragment) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
+        echo "gypsum $1 $2 $3 $4 ${extra:--} $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get v_antipodal_fragment) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done
     gnuplot -e "dir='$out'" plots/bench_gypsum.gp
 }
@@ -160,7 +160,7 @@ disruption() {
         ./build/disruption case=$c resolution=$r quiet=true out=$dir "$@" > $dir.log 2>&1
         local line
         line=$(grep '^result:' $dir.log)
-        echo "case=$c resolution=$r $* N=$(echo "$line" | get N) | M_lr=$(echo "$line" | get largest_remnant) ($(echo "$line" | get seed_value)) | half_time=$(echo "$line" | get largest_remnant_half_time) | momentum=$(echo "$line" | get momentum_drift) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) steps=$(echo "$line" | get steps) | gravity=$(echo "$line" | get gravity_share) neighbours=$(echo "$line" | get neighbour_share) hydro=$(echo "$line" | get hydro_share)"
+        echo "case=$c resolution=$r $* N=$(echo "$line" | get particles) | M_lr=$(echo "$line" | get largest_remnant) ($(echo "$line" | get seed_value)) | half_time=$(echo "$line" | get largest_remnant_half_time) | momentum=$(echo "$line" | get momentum_drift) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) steps=$(echo "$line" | get steps) | gravity=$(echo "$line" | get gravity_share) neighbours=$(echo "$line" | get neighbour_share) hydro=$(echo "$line" | get hydro_share)"
     }
     for r in 8 12 16; do
         for pair in "1 2" "3 4"; do
@@ -353,7 +353,7 @@ row() {  # problem label args...
     local line
     line=$(./build/$problem "$@" out=$out/run | grep '^result:')
     printf '%-8s %-22s %8s %6s %10s %12s %8s %12s\n' "$problem" "$label" \
-        "$(echo "$line" | get N)" "$(echo "$line" | get steps)" "$(echo "$line" | get cpu_s)" \
+        "$(echo "$line" | get particles)" "$(echo "$line" | get steps)" "$(echo "$line" | get cpu_s)" \
         "$(echo "$line" | get updates_per_s)" "$(echo "$line" | get bytes_per_particle)" \
         "$(echo "$line" | get L1_rho)"
 }
@@ -370,7 +370,7 @@ cat $out/sod.dat >> $out/table.txt
 : > $out/sedov.dat
 for N in 24 32 48; do
     line=$(./build/sedov N=$N out=$out/run | grep '^result:')
-    echo "sedov 3-D N=$N^3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err) $(echo "$line" | get L1_rho_particles)" | tee -a $out/sedov.dat
+    echo "sedov 3-D N=$N^3 $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err) $(echo "$line" | get L1_rho_particles)" | tee -a $out/sedov.dat
 done
 echo "# sedov: label N steps cpu_s updates_per_s bytes_per_particle L1_rho R_err L1_rho_particles" >> $out/table.txt
 cat $out/sedov.dat >> $out/table.txt
@@ -379,12 +379,12 @@ cat $out/sedov.dat >> $out/table.txt
 : > $out/plate.dat
 for ny in 5 7 10 14 20; do
     line=$(./build/plate ny=$ny Vf=0.01 t_end=0.35 out=$out/run | grep '^result:')
-    echo "plate ny=$ny $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get period_err)" | tee -a $out/plate.dat
+    echo "plate ny=$ny $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get period_err)" | tee -a $out/plate.dat
 done
 echo "# plate (Vf=0.01, t_end=0.35): label N steps cpu_s updates_per_s bytes_per_particle pairs_per_particle period_err" >> $out/table.txt
 cat $out/plate.dat >> $out/table.txt
 line=$(./build/rings out=$out/run | grep '^result:')
-echo "rings dx=1e-3 $(echo "$line" | get N) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get energy_drift)" | tee -a $out/table.txt
+echo "rings dx=1e-3 $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get energy_drift)" | tee -a $out/table.txt
 line=$(./build/sod dim=2 N=400 out=$out/run | grep '^result:')
 echo "# hydro-only reference: sod 2-D N=400 updates_per_s=$(echo "$line" | get updates_per_s) pairs_per_particle=$(echo "$line" | get pairs_per_particle)" | tee -a $out/table.txt
 gnuplot -e "
@@ -405,7 +405,7 @@ for n in 14 20 28; do
     : > $out/cliff-runs.dat
     for seed in 1 2 3; do
         line=$(./build/cliff a=2 n=$n perturb=0.1 seed=$seed out=$out/run | grep '^result:')
-        echo "$(echo "$line" | get N) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get runout) $(echo "$line" | get runout_lajeunesse)" >> $out/cliff-runs.dat
+        echo "$(echo "$line" | get particles) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get runout) $(echo "$line" | get runout_lajeunesse)" >> $out/cliff-runs.dat
     done
     awk -v n=$n '{N=$1; cpu+=$2; ups+=$3; r+=$4; r2+=$4*$4; ref=$5; k++}
         END{m=r/k; sd=sqrt((r2/k-m*m)*k/(k-1)); printf "cliff n=%d %d %.3f %.4e %.4f %.4f %.4f\n", n, N, cpu/k, ups/k, m, sd, (m-ref)/ref}' \

@@ -18,6 +18,8 @@ root=$(pwd)
 read -r -d '' MUTANTS <<'EOF'
 signal_speed_no_shear|src/viscosity.hpp|"return std::sqrt(cs * cs + 4.0 * G / (3.0 * rho));"|"return std::sqrt(cs * cs);"
 jaumann_sign|src/strength.hpp|"return 2.0 * G * deviator + omega * S + S * omega.transpose();"|"return 2.0 * G * deviator - omega * S - S * omega.transpose();"
+jaumann_rotation_dropped|src/strength.hpp|"return 2.0 * G * deviator + omega * S + S * omega.transpose();"|"return 2.0 * G * deviator;"
+tillotson_sound_speed_no_thermal_part|src/eos.hpp|"const double c2 = s.dP_drho + s.P / (rho * rho) * s.dP_du;"|"const double c2 = s.dP_drho;"
 tillotson_alpha_beta_swapped|src/eos.hpp|"const double decay_alpha = std::exp(-m_.alpha * z * z);\n        const double decay_beta = std::exp(-m_.beta * z);"|"const double decay_alpha = std::exp(-m_.beta * z * z);\n        const double decay_beta = std::exp(-m_.alpha * z);"
 shear_modulus_scaled|src/strength.hpp|"return 2.0 * G * deviator"|"return 2.0 * (0.8 * G) * deviator"
 von_mises_no_melt|src/strength.hpp|"return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);"|"return m.Y0;"

@@ -70,7 +70,7 @@ TEST(Hostile, AParameterFileMustBeASmallRegularFile) {
     expect_rejected("sod", "params=" + dir + "/big.par", "larger than");
     std::ofstream(dir + "/bom.par") << "\xEF\xBB\xBFN = 160\n";
     const auto r = run_ok("sod", "params=" + dir + "/bom.par t_end=0.02 dt_out=0.02 out=" + dir + "/out");
-    EXPECT_EQ(r.result.at("N"), "180");
+    EXPECT_EQ(r.result.at("particles"), "180");
 }
 
 // 7. An output path that cannot be a directory to write in is refused input (exit 2),

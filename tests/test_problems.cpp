@@ -160,7 +160,7 @@ TEST(Problems, UniformStateWithIndividualStepsIsTheGlobalStep) {
     const auto global = run_ok("sod", args + "timestep=global out=" + global_dir);
     const auto blocks = run_ok("sod", args + "timestep=individual out=" + blocks_dir);
     EXPECT_EQ(blocks.value("steps"), global.value("steps"));
-    EXPECT_EQ(blocks.value("updates"), blocks.value("N") * blocks.value("steps"));
+    EXPECT_EQ(blocks.value("updates"), blocks.value("particles") * blocks.value("steps"));
     const auto text = [](const std::string& path) {
         std::ifstream in(path);
         return std::string(std::istreambuf_iterator<char>(in), {});
@@ -185,7 +185,7 @@ TEST(Problems, SedovEnergyWithIndividualSteps) {
     run_ok("sedov", args + "step_limiter=false out=" + off);
     EXPECT_GT(std::abs(energy_error(off)), 0.03);
     // most particles skip most substeps (were every one updated on each, the ratio would be 1)
-    EXPECT_LT(limited.value("updates"), 0.25 * limited.value("N") * limited.value("steps"));
+    EXPECT_LT(limited.value("updates"), 0.25 * limited.value("particles") * limited.value("steps"));
 }
 
 // A strong planar shock (Toro 1997 test 3: pressure ratio 1e5, one lattice): first order
@@ -294,7 +294,7 @@ TEST(Problems, ParameterFileIsReadAndCommandLineWins) {
         f << "# a parameter file\nN = 160   # comment\nt_end = 0.1\n";
     }
     const auto r = run_ok("sod", "params=" + file + " t_end=0.05 out=" + dir + "/out");
-    EXPECT_EQ(r.result.at("N"), "180");  // 160 + 160/8 particles
+    EXPECT_EQ(r.result.at("particles"), "180");  // 160 + 160/8 particles
     std::ifstream written(dir + "/out/params.txt");
     std::string text((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("t_end = 0.05    # [s]"), std::string::npos) << text;

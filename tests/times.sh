@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# tests/times.sh -- `make times`: every problem's build and run time, measured, for the
+# README's table "Every problem's time" (written between its markers, not by hand).
+#
+# Usage: bash tests/times.sh [NAME ...]   (default: every problem; about 15 minutes)
+# For each problem:
+#   first build   its engine (the scenes header's), its object and the link, with the
+#                 library and the precompiled headers built (make build/NAME, both cores);
+#   after an edit `touch problems/NAME.cpp; make build/NAME`: the object and the link;
+#   make NAME     the default run and its plot (wall and CPU seconds).
+# The times are this machine's, one run each, beside whatever else runs (they drift by
+# 15-30% between runs). Writes output/bench/times.md; with every problem, also README.md.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+out=output/bench
+mkdir -p $out
+make --no-print-directory -s build/libshatter.a build/pch/external.hpp.gch > /dev/null || exit 1
+problems=${*:-$(ls problems/*.cpp | xargs -n1 basename | sed 's/\.cpp$//')}
+engines_of() {  # the engine objects of problem $1, as the Makefile links them
+    make --no-print-directory -s -n -p build/$1 2>/dev/null | sed -n "s|^build/$1: \(.*\)|\1|p" | head -1 |
+        tr ' ' '\n' | grep 'obj/engines/'
+}
+timed() {  # timed COMMAND...: "wall cpu" seconds of COMMAND (its output discarded)
+    /usr/bin/time -f "%e %U %S" -o /tmp/times.$$ "$@" > /dev/null 2>&1 || echo "times: '$*' failed" >&2
+    awk '{printf "%.0f %.0f", $1, $2 + $3}' /tmp/times.$$
+}
+table=$out/times.md
+{
+    echo "| problem | first build: wall / CPU s | after an edit: wall / CPU s | \`make NAME\`: wall / CPU s |"
+    echo "|---|---|---|---|"
+} > $table
+for name in $problems; do
+    rm -f build/$name build/obj/problems/$name.o $(engines_of $name)
+    read -r b_wall b_cpu < <(timed make build/$name)
+    touch problems/$name.cpp
+    read -r e_wall e_cpu < <(timed make build/$name)
+    read -r r_wall r_cpu < <(timed make $name)
+    line="| \`$name\` | $b_wall / $b_cpu | $e_wall / $e_cpu | $r_wall / $r_cpu |"
+    echo "$line" | tee -a $table
+done
+rm -f /tmp/times.$$
+if [ $# -eq 0 ]; then  # the README's table, between its markers
+    awk -v table=$table '/<!-- times:begin/ {print; while ((getline l < table) > 0) print l; skip = 1; next}
+        /<!-- times:end/ {skip = 0} !skip' README.md > README.md.partial && mv README.md.partial README.md
+    echo "times: written to $table and README.md"
+fi
