@@ -5,7 +5,8 @@ if (!exists("dir")) dir = 'output/gravity'
 if (!exists("png")) png = 'plots/gravity.png'
 set terminal pngcairo size 1500,500 font ",11"
 set output png
-set multiplot layout 1,3 title "Self-gravity of a particle sphere: direct summation and the Barnes-Hut tree"
+N = int(system("sed -n 's/.*N = \\([0-9]*\\).*/\\1/p;q' ".dir."/profile.dat"))
+set multiplot layout 1,3 title sprintf("Self-gravity of a sphere of %d particles: direct summation and the Barnes-Hut tree", N)
 set grid
 set xlabel "r"
 set ylabel "|a|"

@@ -3,13 +3,14 @@
 # and its plot script under a new name, `make NAME`, and check that every name is the new one.
 #
 # Usage: bash tests/copy_problem.sh [NAME]      (make copy-problem; part of make check)
-# Copies problems/sod.cpp and plots/sod.gp to NAME (default lax), runs `make NAME` at a low
-# resolution and checks: the run says NAME (progress, result line problem=NAME, an error's
+# Copies problems/sod.cpp and plots/sod.gp to NAME (default student_copy: not lax, the
+# README's own example, which a student may have made), runs `make NAME` at a low resolution
+# and checks: the run says NAME (progress, result line problem=NAME, an error's
 # prefix), writes output/NAME, plots plots/NAME.png and leaves plots/sod.png as it was. The
 # copies and everything built from them are removed afterwards, whatever the outcome.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-name=${1:-lax}
+name=${1:-student_copy}
 [ -e problems/$name.cpp ] && { echo "copy_problem: problems/$name.cpp exists; give another name"; exit 2; }
 cleanup() {
     rm -rf problems/$name.cpp plots/$name.gp plots/$name.png output/$name build/$name \

@@ -22,10 +22,11 @@ mkdir -p $out
 header() {
     echo "# Answer sheet: the exercises of the lecture notes, measured"
     echo
-    echo "Written by \`make exercises\` (tests/exercises.sh) on $(date -u +%Y-%m-%d), commit" \
-        "$(git rev-parse --short HEAD 2>/dev/null || echo unknown). Each exercise: the runs made (the"
-    echo "arguments of the exercise, or the cheaper variant named), the values measured, and the"
-    echo "outcomes checked. The values are this machine's; the CPU times drift by 15-30%."
+    echo "Written by \`make exercises\` (tests/exercises.sh) on $(date -u +%Y-%m-%d) at commit" \
+        "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet HEAD 2>/dev/null || echo ' with changes')."
+    echo "Each exercise: the runs made (the arguments of the exercise, or the cheaper variant"
+    echo "named), the values measured, and the outcomes checked. The values are this machine's;"
+    echo "the CPU times drift by 15-30%."
 }
 if [ $# -eq 0 ]; then  # every note: two halves side by side, their sheets joined in order
     EXERCISE_PART=1 bash "$0" 01 02 03 04 05 06 > $out/part-1.log 2>&1 &
@@ -69,8 +70,10 @@ run() {
     shift 2
     ./$bin/$problem quiet=true out=$out/$ex/$tag "$@" > $out/$ex/$tag.log 2>&1
     echo $? > $out/$ex/$tag.rc
-    echo "  ran     $problem $* ($(key $tag cpu_s) s)"
-    echo "- ran \`build/$problem $*\`" >> $sheet
+    local defaults=""
+    [ $# -eq 0 ] && defaults=" (its defaults)"
+    echo "  ran     $problem $*$defaults ($(key $tag cpu_s) s)"
+    echo "- ran \`build/$problem${*:+ $*}\`$defaults" >> $sheet
 }
 # key TAG KEY: the value of KEY on the result line of run TAG
 key() { grep -h '^result:' $out/$ex/$1.log 2>/dev/null | tail -1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }

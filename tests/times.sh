@@ -3,7 +3,9 @@
 # README's table "Every problem's time" (written between its markers, not by hand).
 #
 # Usage: bash tests/times.sh [NAME ...]   (default: every problem; about 15 minutes)
-# For each problem:
+# First a student's first plot: `make sod` in a fresh clone of the last commit (the package
+# check, the precompiled headers, the library, the gas engine, sod, its run and its plot).
+# Then for each problem:
 #   first build   its engine (the scenes header's), its object and the link, with the
 #                 library and the precompiled headers built (make build/NAME, both cores);
 #   after an edit `touch problems/NAME.cpp; make build/NAME`: the object and the link;
@@ -25,10 +27,16 @@ timed() {  # timed COMMAND...: "wall cpu" seconds of COMMAND (its output discard
     awk '{printf "%.0f %.0f", $1, $2 + $3}' /tmp/times.$$
 }
 table=$out/times.md
+fresh=$(mktemp -d)
+git clone -q . $fresh/shatter
+read -r f_wall f_cpu < <(timed make -C $fresh/shatter sod)
+rm -rf $fresh
 {
+    echo "A student's first plot, \`make sod\` in a fresh clone (everything built): $f_wall s of wall, $f_cpu s of CPU."
+    echo
     echo "| problem | first build: wall / CPU s | after an edit: wall / CPU s | \`make NAME\`: wall / CPU s |"
     echo "|---|---|---|---|"
-} > $table
+} | tee $table
 for name in $problems; do
     rm -f build/$name build/obj/problems/$name.o $(engines_of $name)
     read -r b_wall b_cpu < <(timed make build/$name)
