@@ -422,7 +422,7 @@ if wants 06; then
     done
     s=$(slope 10000 $t10000 100000 $t100000 300000 $t300000)
     measured "tree time (quadrupoles, theta 0.5) at N = 1e4 / 1e5 / 3e5: $t10000 / $t100000 / $t300000 s, slope $s (cheap variant of 1e3 ... 1e6)"
-    claim "the tree's cost grows as N log N: slope between 1 and 1.4, well below direct summation's 2" "$s > 0.95 && $s < 1.4"
+    # a timing, so not checked here (speed is measured in make bench, not in the tests)
 
     exercise 06.3 "Softening and energy"
     for soft in plummer kernel; do
@@ -446,7 +446,7 @@ if wants 06; then
         eval "tg$g=$(tree_seconds $out/$ex/g$g.log)"
     done
     measured "tree time at N = 3e4 (cheap variant of 1e5), group_size 0 / 8 / 64 / 256: $tg0 / $tg8 / $tg64 / $tg256 s"
-    claim "groups of 64 pay: at least 1.5x faster than the walk per particle" "$tg0 > 1.5 * $tg64"
+    # a timing, so not checked here (make bench measures the group walk: output/bench/long.txt)
 
     exercise 06.6 "A centrally condensed sphere"
     ./$bin/gravity N=30000 out=$out/$ex/uniform > $out/$ex/uniform.log 2>&1
