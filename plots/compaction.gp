@@ -6,9 +6,10 @@ if (!exists("dir")) dir = 'output/compaction'
 if (!exists("png")) png = 'plots/compaction.png'
 set terminal pngcairo size 1500,480 font ",11"
 set output png
-t = real(system("sed -n 's/.* at t = \\([^ ]*\\) s.*/\\1/p;q' ".dir."/profile.dat"))
-u_p = real(system("sed -n 's/^u_piston *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
-alpha_0 = real(system("sed -n 's/^alpha_0 *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+load 'plots/lib.gp'
+t = header_time(dir.'/profile.dat')
+u_p = real(param("u_piston"))
+alpha_0 = real(param("alpha_0"))
 set multiplot layout 1,3 title sprintf("Planar compaction (P-alpha, alpha_0 = %g, pistons at %g m/s) at t = %.3g {/Symbol m}s: SPH (points) and the exact precursor + compaction wave (lines)", alpha_0, u_p, t * 1e6)
 set xlabel "x [mm]"
 # the keys where no data lie: above the unshocked plates (P, rho), below alpha_0 (alpha)

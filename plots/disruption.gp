@@ -10,9 +10,8 @@ if (!exists("png")) png = 'plots/disruption.png'
 n = words(cases)
 seed(c) = c == 1 ? 0.10 : c == 2 ? 0.67 : 0.82   # the seed's M_lr/M_tot, cases 1-4
 name(c) = c == 1 ? "1, hydro" : c == 2 ? "2, friction" : c == 3 ? "3, crushing" : "4, cohesion"   # the seed's names
-column_of(snap, field) = int(system("awk '/^# \\[/ {for (i = 1; i <= NF; i++) if ($i == \"".field."\") c = substr($(i-1), 2)} END {print c + 0}' ".snap))
+load 'plots/lib.gp'
 last_snap(d) = sprintf("%s/snap_%04d.dat", d, int(system("ls ".d."/snap_*.dat | wc -l")) - 1)
-time_of(snap) = real(system("sed -n 's/^# time = \\([^ ]*\\) s.*/\\1/p;3q' ".snap))
 
 set terminal pngcairo size 420 * (n + 1), 820 font ",10"
 set output png
@@ -31,7 +30,7 @@ do for [k = 1:n] {
     set xlabel "x [km]"
     set ylabel "y [km]"
     set cbrange [*:*]
-    set title sprintf("case %s at t = %.0f s: density [kg/m^3]", name(c), time_of(snap))
+    set title sprintf("case %s at t = %.0f s: density [kg/m^3]", name(c), snapshot_time(snap))
     plot snap u ($4 > 0 && $4 < column(col_h) ? $2*1e-3 : 1/0):($3*1e-3):(column(col_rho)) w p pt 7 ps 0.5 lc palette
 }
 set size noratio
@@ -58,11 +57,11 @@ do for [k = 1:n] {
     set ylabel "y [km]"
     if (col_D > 0) {
         set cbrange [0:1]
-        set title sprintf("case %d at t = %.0f s: damage D", c, time_of(snap))
+        set title sprintf("case %d at t = %.0f s: damage D", c, snapshot_time(snap))
         plot snap u ($4 > 0 && $4 < column(col_h) ? $2*1e-3 : 1/0):($3*1e-3):(column(col_D)) w p pt 7 ps 0.5 lc palette
     } else {
         set cbrange [*:*]
-        set title sprintf("case %d at t = %.0f s: log10 u [J/kg] (no damage: a fluid)", c, time_of(snap))
+        set title sprintf("case %d at t = %.0f s: log10 u [J/kg] (no damage: a fluid)", c, snapshot_time(snap))
         plot snap u ($4 > 0 && $4 < column(col_h) ? $2*1e-3 : 1/0):($3*1e-3):(log10(column(col_u) + 1.0)) w p pt 7 ps 0.5 lc palette
     }
 }

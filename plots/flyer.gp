@@ -7,8 +7,9 @@ rho_exact = real(system("sed -n 's/.*rho = \\([^,]*\\),.*/\\1/p' ".dir."/profile
 sigma_exact = real(system("sed -n 's/.*sigma_xx = \\([^,]*\\),.*/\\1/p' ".dir."/profile.dat"))
 set terminal pngcairo size 1200,500 font ",11"
 set output png
-t = real(system("sed -n 's/.* at t = \\([^ ;]*\\) s.*/\\1/p;q' ".dir."/profile.dat"))
-v = real(system("sed -n 's/^v_impact *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+load 'plots/lib.gp'
+t = header_time(dir.'/profile.dat')
+v = real(param("v_impact"))
 set multiplot layout 1,2 title sprintf("Flyer plate (basalt on basalt at %g km/s) at t = %.3g {/Symbol m}s: SPH (points) and the jump conditions (dashed)", v * 1e-3, t * 1e6)
 set xlabel "x [mm]"
 set key center right

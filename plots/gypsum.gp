@@ -7,9 +7,10 @@ if (!exists("png")) png = 'plots/gypsum.png'
 last = int(system("ls ".dir."/snap_*.dat | wc -l")) - 1
 snap = sprintf("%s/snap_%04d.dat", dir, last)
 t_us = real(system("awk '/^# time/ {printf \"%.3f\", $4 * 1e6}' ".snap))  # (gnuplot cannot read 1e-05)
-col_h = int(system("awk '/^# \\[/ {for (i = 1; i <= NF; i++) if ($i == \"h\") print substr($(i-1), 2)}' ".snap))
-col_D = int(system("awk '/^# \\[/ {for (i = 1; i <= NF; i++) if ($i == \"damage\") print substr($(i-1), 2)}' ".snap))
-col_a = int(system("awk '/^# \\[/ {for (i = 1; i <= NF; i++) if ($i == \"distention\") print substr($(i-1), 2)}' ".snap))
+load 'plots/lib.gp'
+col_h = column_of(snap, "h")
+col_D = column_of(snap, "damage")
+col_a = column_of(snap, "distention")
 largest = real(system("sed -n 's/.*experiment m_l\\/M_t = \\([0-9.]*\\).*/\\1/p' ".dir."/fragments.dat"))
 set terminal pngcairo size 1500,480 font ",11"
 set output png

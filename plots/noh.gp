@@ -4,8 +4,9 @@ if (!exists("dir")) dir = 'output/noh'
 if (!exists("png")) png = 'plots/noh.png'
 set terminal pngcairo size 1200,500 font ",11"
 set output png
-t = real(system("sed -n 's/.* at t = \\([^ ;]*\\).*/\\1/p;q' ".dir."/profile.dat"))
-N = int(system("sed -n 's/^N *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+load 'plots/lib.gp'
+t = header_time(dir.'/profile.dat')
+N = int(param("N"))
 set multiplot layout 1,2 title sprintf("Noh implosion, N = %d, at t = %g: SPH particles (points) and the exact solution (line)", N, t)
 set xlabel "r"
 set key top right

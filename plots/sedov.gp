@@ -4,8 +4,9 @@ if (!exists("dir")) dir = 'output/sedov'
 if (!exists("png")) png = 'plots/sedov.png'
 set terminal pngcairo size 1200,500 font ",11"
 set output png
-t = real(system("sed -n 's/.* at t = \\([^ ;]*\\).*/\\1/p;q' ".dir."/profile.dat"))
-N = int(system("sed -n 's/^N *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+load 'plots/lib.gp'
+t = header_time(dir.'/profile.dat')
+N = int(param("N"))
 set multiplot layout 1,2 title sprintf("Sedov-Taylor blast, N = %d per side, at t = %g: SPH (points, binned mean) and the exact solution (line)", N, t)
 set xrange [0:0.5]
 set xlabel "r"

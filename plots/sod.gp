@@ -4,7 +4,8 @@ if (!exists("dir")) dir = 'output/sod'
 if (!exists("png")) png = 'plots/sod.png'
 set terminal pngcairo size 1200,900 font ",11"
 set output png
-t = real(system("sed -n 's/.* at t = \\([^ ]*\\) .*/\\1/p;q' ".dir."/profile.dat"))
+load 'plots/lib.gp'
+t = header_time(dir.'/profile.dat')
 N = int(system("awk '!/^#/' ".dir."/profile.dat | wc -l"))
 set multiplot layout 2,2 title sprintf("Sod shock tube at t = %g: SPH particles (points, %d in [0, 1]) and the exact solution (line)", t, N)
 set xrange [0:1]

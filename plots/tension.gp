@@ -3,14 +3,15 @@
 # Usage: gnuplot -e "dir='output/tension'" plots/tension.gp
 if (!exists("dir")) dir = 'output/tension'
 if (!exists("png")) png = 'plots/tension.png'
-m = real(system("sed -n 's/^weibull_m *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt"))
+load 'plots/lib.gp'
+m = real(param("weibull_m"))
 count = int(system("awk '!/^#/ && $1 == 0' ".dir."/tension.dat | wc -l"))
 rate0 = real(system("awk '!/^#/ && $1 == 0 {print $2; exit}' ".dir."/tension.dat"))
 peak0 = real(system("awk '!/^#/ && $1 == 0 {print $7; exit}' ".dir."/tension.dat"))
 first0 = real(system("awk '!/^#/ && $1 == 0 {print $6; exit}' ".dir."/tension.dat"))
 rates = system("awk '!/^#/ && $1 == 0 {printf \"%.3g \", $2}' ".dir."/tension.dat")
 N = int(system("awk '!/^#/ && $1 == 0 {print $3; exit}' ".dir."/tension.dat"))
-law = system("sed -n 's/^growth_law *= *\\([^ ]*\\).*/\\1/p' ".dir."/params.txt")
+law = param("growth_law")
 set terminal pngcairo size 1200,500 font ",11"
 set output png
 set multiplot layout 1,2 title sprintf("Bar in tension, Weibull m = %g, N = %d, growth law %s: Grady-Kipp damage (src/damage.hpp)", m, N, law)

@@ -64,14 +64,26 @@ exercise() {
     printf '\n### %s %s\n\n' "$1" "$2" >> $sheet
     rm -rf $out/$ex && mkdir -p $out/$ex
 }
-# run TAG PROBLEM ARGS...: one run of build/PROBLEM into output/exercises/ID/TAG (log TAG.log)
+# run TAG PROBLEM ARGS...: one run of build/PROBLEM into output/exercises/ID/TAG (log TAG.log).
+# A run made already by an earlier exercise, the same problem and arguments, is copied, not
+# repeated (the runs are deterministic).
+declare -A made  # "PROBLEM ARGS" -> the ID/TAG of its run
 run() {
     local tag=$1 problem=$2
     shift 2
+    local defaults="" earlier=${made["$problem $*"]:-}
+    [ $# -eq 0 ] && defaults=" (its defaults)"
+    if [ -n "$earlier" ]; then
+        cp -r $out/$earlier $out/$ex/$tag
+        cp $out/$earlier.log $out/$ex/$tag.log
+        cp $out/$earlier.rc $out/$ex/$tag.rc
+        echo "  reused  $problem $*$defaults (the run of $earlier)"
+        echo "- ran \`build/$problem${*:+ $*}\`$defaults (the run of $earlier)" >> $sheet
+        return
+    fi
     ./$bin/$problem quiet=true out=$out/$ex/$tag "$@" > $out/$ex/$tag.log 2>&1
     echo $? > $out/$ex/$tag.rc
-    local defaults=""
-    [ $# -eq 0 ] && defaults=" (its defaults)"
+    made["$problem $*"]=$ex/$tag
     echo "  ran     $problem $*$defaults ($(key $tag cpu_s) s)"
     echo "- ran \`build/$problem${*:+ $*}\`$defaults" >> $sheet
 }
