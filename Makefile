@@ -4,8 +4,7 @@
 #   make disruption      the asteroid disruption (case 4; CASES='1 2 3 4' for all four)
 #   make sod             build, run and plot a problem (ARGS='key=value ...' passes overrides)
 #   make build/sod       build one problem binary only; run it as build/sod key=value ...
-#                        (its object, and the engine of the scenes header it includes:
-#                        problems/gas.scenes.hpp -> build/obj/engines/gas.o, built once)
+#                        (its object, linked with the library: build/libshatter.a)
 #   make test            the fast tier: unit, property and short problem tests (TESTS='Sod*': a subset)
 #   make check           the whole suite: the fast tier, the long tests, the exercises (what CI runs)
 #   make exercises       the lecture notes' exercises, run and checked; the answer sheet lecture-notes/answers.md
@@ -39,8 +38,8 @@ DEPFLAGS  = -MMD -MP -MF $@.d
 # every problems/NAME.cpp is a problem: `make NAME` builds, runs and plots it
 PROBLEMS := $(sort $(basename $(notdir $(wildcard problems/*.cpp))))
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
-# the code that does not depend on a scene (parameters, files), compiled once into a
-# library that every problem and the tests link
+# the engine (one file per dimension: src/engine_1d.cpp, ...), the parameters and files,
+# compiled once into a library that every problem and the tests link
 LIB_SOURCES  := $(wildcard src/*.cpp)
 LIB       := build/libshatter.a
 LIB_DEBUG := build-debug/libshatter.a
@@ -102,43 +101,7 @@ build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(PROBLEM_FLAGS) $(DEPFLAGS) -c $< -o $@
 
-# The engine (src/engine.hpp) is compiled once per scenes header, problems/NAME.scenes.hpp,
-# from src/engine/scenes.cpp, into build/obj/engines/NAME.o. A header named in SPLIT_ENGINES
-# is compiled in two halves instead, NAME.0.o and NAME.1.o (the scenes at the even and at the
-# odd places of its list: engine.hpp CompiledEngine), which two cores build side by side.
-# Each half repeats some shared code, so the engines of one to three scenes stay whole (the
-# times of both ways: the README's build table). A problem links the engine of the scenes
-# header it includes (found by grep, so a copied problem finds its engine too).
-SPLIT_ENGINES := disruption
-engine_compile = $(CXX) $(STD) $(WARN) -Winvalid-pch $(1) $(INCLUDE) -include $(2) -Iproblems \
-  -DSCENES='"$*.scenes.hpp"' -DENGINE_PART=$(3) -DENGINE_PARTS=$(4) $(DEPFLAGS) -c $< -o $@
-build/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
-	@mkdir -p $(@D)
-	$(call engine_compile,$(OPT),$(PCH),0,1)
-build/obj/engines/%.0.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
-	@mkdir -p $(@D)
-	$(call engine_compile,$(OPT),$(PCH),0,2)
-build/obj/engines/%.1.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH).gch | build/.deps-ok
-	@mkdir -p $(@D)
-	$(call engine_compile,$(OPT),$(PCH),1,2)
-
-build-debug/obj/engines/%.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
-	@mkdir -p $(@D)
-	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),0,1)
-build-debug/obj/engines/%.0.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
-	@mkdir -p $(@D)
-	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),0,2)
-build-debug/obj/engines/%.1.o: src/engine/scenes.cpp problems/%.scenes.hpp $(PCH_DEBUG).gch | build/.deps-ok
-	@mkdir -p $(@D)
-	$(call engine_compile,$(DEBUG),$(PCH_DEBUG),1,2)
-
-scenes_of = $(shell grep -ho '^\#include "[a-z_0-9]*\.scenes\.hpp"' problems/$(1).cpp | cut -d'"' -f2)
-# the engine objects of scenes header NAME ($(1)) in build directory $(2): whole, or two halves
-engine_objects = $(if $(filter $(1),$(SPLIT_ENGINES)),$(2)/obj/engines/$(1).0.o $(2)/obj/engines/$(1).1.o,$(2)/obj/engines/$(1).o)
-engines_of = $(foreach n,$(patsubst %.scenes.hpp,%,$(call scenes_of,$(1))),$(call engine_objects,$(n),$(2)))
-
-.PRECIOUS: build/obj/%.o build-debug/obj/%.o build/obj/engines/%.o build-debug/obj/engines/%.o \
-  build/obj/engines/%.0.o build/obj/engines/%.1.o build-debug/obj/engines/%.0.o build-debug/obj/engines/%.1.o
+.PRECIOUS: build/obj/%.o build-debug/obj/%.o
 
 # --- the library ----------------------------------------------------------------
 $(LIB): $(patsubst src/%.cpp,build/obj/src/%.o,$(LIB_SOURCES))
@@ -150,11 +113,12 @@ $(LIB_DEBUG): $(patsubst src/%.cpp,build-debug/obj/src/%.o,$(LIB_SOURCES))
 	ar rcs $@ $^
 
 # --- problems -----------------------------------------------------------------
-.SECONDEXPANSION:
-build/%: build/obj/problems/%.o $$(call engines_of,$$*,build) $(LIB)
+# A problem is its own object and the library: its scene is a run-time value, so every
+# problem links the same engine (src/engine_1d.cpp, engine_2d.cpp, engine_3d.cpp).
+build/%: build/obj/problems/%.o $(LIB)
 	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS)
 
-build-debug/%: build-debug/obj/problems/%.o $$(call engines_of,$$*,build-debug) $(LIB_DEBUG)
+build-debug/%: build-debug/obj/problems/%.o $(LIB_DEBUG)
 	$(CXX) $(STD) $(DEBUG) $^ -o $@ $(LIBS)
 
 # make NAME: run with its defaults (plus ARGS) into output/NAME, then plot plots/NAME.png

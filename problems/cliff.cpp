@@ -48,7 +48,6 @@
 
 #include <gsl/gsl_rng.h>
 
-#include "cliff.scenes.hpp"
 #include "problem_name.hpp"
 #include "eos.hpp"
 #include "friction.hpp"
@@ -92,7 +91,8 @@ Parameters cliff_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D (or 3-D slab) damaged solid with friction, under gravity (cliff.scenes.hpp)
+// --- 2. scene: 2-D (or 3-D slab) damaged solid with friction, under gravity
+const Scene cliff_scene{.strength = true, .friction = true, .external_gravity = true};
 
 // Lube et al. (2005) and Lajeunesse et al. (2005) runout laws, and the height law.
 double runout_lube(double a) { return a < 2.3 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0); }
@@ -103,7 +103,7 @@ double height_law(double a) { return a < 1.15 ? a : std::pow(a, 0.4); }
 // Top of the deposit in columns of width dx: the highest particle + dx/2 (0 where empty).
 // (In 3-D the highest over the slab's width.)
 template <int D>
-std::vector<double> surface_profile(const Particles<CliffScene<D>>& p, const std::vector<int>& in_body,
+std::vector<double> surface_profile(const Particles<D>& p, const std::vector<int>& in_body,
                                     double x_max, double dx) {
     std::vector<double> top(static_cast<std::size_t>(std::ceil(x_max / dx)) + 1, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -204,8 +204,8 @@ std::vector<Seed> cliff_section(const CliffGeometry& c, const Parameters& par) {
 // in 3-D, at the lithostatic density of the column above them (the floor under the
 // column carries H0), fully damaged (granular), the walls held.
 template <int D>
-Particles<CliffScene<D>> cliff_particles(const std::vector<Seed>& seeds, const CliffGeometry& c, long width) {
-    Particles<CliffScene<D>> p;
+Particles<D> cliff_particles(const std::vector<Seed>& seeds, const CliffGeometry& c, long width) {
+    Particles<D> p(cliff_scene);
     p.resize(seeds.size() * width);
     p.fixed.assign(p.size(), 0);
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -253,7 +253,7 @@ struct Extent {
 };
 
 template <int D>
-Extent granular_extent(const Particles<CliffScene<D>>& p, double dx, double back, const std::vector<int>* in_body) {
+Extent granular_extent(const Particles<D>& p, double dx, double back, const std::vector<int>* in_body) {
     Extent e{back};
     for (std::size_t k = 0; k < p.size(); ++k) {
         if (p.fixed[k] || (in_body && !(*in_body)[k])) continue;
@@ -266,7 +266,7 @@ Extent granular_extent(const Particles<CliffScene<D>>& p, double dx, double back
 
 // The particles of the largest connected granular body (1) and the others (0).
 template <int D>
-std::vector<int> largest_granular_body(const Particles<CliffScene<D>>& p, double dx, const Box<D>& box) {
+std::vector<int> largest_granular_body(const Particles<D>& p, double dx, const Box<D>& box) {
     std::vector<Vec<D>> moving;  // the granular particles only
     std::vector<std::size_t> slot;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -308,16 +308,15 @@ double flank_slope_deg(const std::vector<double>& profile, const CliffGeometry& 
 
 template <int D>
 int cliff(const Parameters& par) {
-    using Scene = CliffScene<D>;
     const CliffGeometry c = cliff_geometry(par);
     const double dx = c.dx, L0 = c.L0, H0 = c.H0, g = c.g;
     const Murnaghan eos(c.rho0, c.K);
-    check_particle_count<Scene>((3.0 * (c.floor_length / dx + 3.0) + 3.0 * (H0 / dx + 3.0) +
+    check_particle_count<D>(cliff_scene, (3.0 * (c.floor_length / dx + 3.0) + 3.0 * (H0 / dx + 3.0) +
                                  c.base_width * H0 / (dx * dx)) * (D == 3 ? par.integer("width") : 1),
                                 par.real("h_factor"), "n = " + show(par.integer("n")) + ", floor_length = " +
                                 show(c.floor_length / L0) + " L0");
     const long width = D == 3 ? par.integer("width") : 1;
-    Particles<Scene> p = cliff_particles<D>(cliff_section(c, par), c, width);
+    Particles<D> p = cliff_particles<D>(cliff_section(c, par), c, width);
     Box<D> box;  // open, and periodic across the slab in 3-D
     if constexpr (D == 3) {
         box.periodic[1] = true;
@@ -330,7 +329,7 @@ int cliff(const Parameters& par) {
     const RunOptions opt = cliff_run_options(par, c);
     std::vector<double> profile_tau;
     double max_speed = 0.0;
-    const auto observe = [&](double t, const Particles<Scene>& q) {
+    const auto observe = [&](double t, const Particles<D>& q) {
         if (profile_tau.empty() && t >= c.tau) {
             profile_tau = surface_profile<D>(q, std::vector<int>(q.size(), 1), c.floor_length, dx);
         }
@@ -338,7 +337,7 @@ int cliff(const Parameters& par) {
             for (std::size_t i = 0; i < q.size(); ++i) max_speed = std::max(max_speed, q.v[i].norm());
         }
     };
-    const RunStats stats = run(p, box, eos, opt, par, StepObserver<Scene>(observe));
+    const RunStats stats = run(p, box, eos, opt, par, StepObserver<D>(observe));
 
     // --- 4. compare the deposit with the experimental laws ------------------------------
     const std::vector<int> in_body = largest_granular_body<D>(p, dx, box);

@@ -21,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "collapse.scenes.hpp"
 #include "problem_name.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
@@ -45,14 +44,13 @@ Parameters collapse_parameters() {
     return par;
 }
 
-// --- 2. scenes: 3-D gas with self-gravity, by direct summation or a tree (collapse.scenes.hpp)
+// --- 2. scene: 3-D gas with self-gravity, by direct summation or a tree
 
-template <class S>
-int collapse(const Parameters& par) {
+int collapse(const Parameters& par, const Scene& scene) {
     const double G = 1.0, M = 1.0, R = 1.0;
     const long n = par.integer("n");
     const double dx = 2.0 * R / static_cast<double>(n);
-    check_particle_count<S>(std::pow(static_cast<double>(n), 3) * std::numbers::pi / 6.0, par.real("h_factor"),
+    check_particle_count<3>(scene, std::pow(static_cast<double>(n), 3) * std::numbers::pi / 6.0, par.real("h_factor"),
                             "n = " + show(n) + ": the n^3 lattice cut to the sphere");
     std::vector<Vec<3>> lattice;
     for (long i = 0; i < n; ++i)
@@ -61,7 +59,7 @@ int collapse(const Parameters& par) {
                 const Vec<3> x = Vec<3>(i + 0.5, j + 0.5, k + 0.5) * dx - Vec<3>::Constant(R);
                 if (x.norm() < R) lattice.push_back(x);
             }
-    Particles<S> p;
+    Particles<3> p(scene);
     p.resize(lattice.size());
     const double u0 = par.real("u0") * G * M / R;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -86,14 +84,14 @@ int collapse(const Parameters& par) {
     opt.gravity_split = read_gravity_split(par);
     double W_min = 0.0, E_kin_max = 0.0, drift_max = 0.0;
     double E0 = std::nan(""), W0 = 0.0;
-    const auto watch = [&](double t, const Particles<S>& q) {
+    const auto watch = [&](double t, const Particles<3>& q) {
         const Conserved c = conserved_quantities(q, t);
         if (std::isnan(E0)) E0 = c.total(), W0 = c.potential;
         W_min = std::min(W_min, c.potential);
         E_kin_max = std::max(E_kin_max, c.kinetic);
         drift_max = std::max(drift_max, std::abs(c.total() - E0) / std::abs(W0));
     };
-    const RunStats stats = run(p, box, eos, opt, par, StepObserver<S>(watch));
+    const RunStats stats = run(p, box, eos, opt, par, StepObserver<3>(watch));
 
     // --- 4. compare: the analytic initial energies and the conservation of the total ------
     const Conserved& c0 = stats.initial;
@@ -113,7 +111,7 @@ int main(int argc, char** argv) {
     return guarded_main(problem_name, [&] {
         Parameters par = collapse_parameters();
         if (!par.parse(argc, argv)) return;
-        if (par.text("gravity") == "direct") collapse<DirectScene>(par);
-        else collapse<TreeScene>(par);
+        const bool direct = par.text("gravity") == "direct";
+        collapse(par, Scene{.gravity = direct ? GravityModel::direct : GravityModel::tree});
     });
 }

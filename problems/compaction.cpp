@@ -30,7 +30,6 @@
 #include <cmath>
 #include <vector>
 
-#include "compaction.scenes.hpp"
 #include "problem_name.hpp"
 #include "compare.hpp"
 #include "eos.hpp"
@@ -59,12 +58,13 @@ Parameters compaction_parameters() {
     return par;
 }
 
-// --- 2. scene: a 1-D porous fluid, P-alpha over Tillotson (pores=off: the matrix alone) (compaction.scenes.hpp)
+// --- 2. scene: a 1-D porous fluid, P-alpha over Tillotson (pores=off: the matrix alone)
+const Scene porous_fluid{.porosity = true}, matrix_fluid;
 
 // pores=off: the plates of solid matrix at rho_s0, the same N, speed and end time, for the
 // cost of a step without porosity (make bench).
 int matrix_plates(const Parameters& par, const Tillotson& matrix, RunOptions opt, double u_p, double dx, long N) {
-    auto p = uniform_particles<MatrixScene>(cubic_lattice<1>(-par.real("L"), 2 * N, dx), dx, matrix.material().rho0, 0.0);
+    auto p = uniform_particles<1>(matrix_fluid, cubic_lattice<1>(-par.real("L"), 2 * N, dx), dx, matrix.material().rho0, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
     const RunStats stats = run(p, Box<1>(), matrix, opt, par);
     print_result(opt, stats, {}, {{"pores", "off"}});
@@ -79,10 +79,9 @@ int main(int argc, char** argv) {
             throw InputError("alpha_0 = 1 has no pores to crush, so there is no compaction wave to "
                              "measure (pores=off runs the solid matrix alone)");
         }
-        using S = CompactionScene;
         const Tillotson matrix(tillotson_material(par.text("material")));
         const double rho_s0 = matrix.material().rho0;
-        const Porous<Tillotson> eos(matrix, read_crush_curve(par, par.real("alpha_0"), rho_s0));
+        const Porous eos(matrix, read_crush_curve(par, par.real("alpha_0"), rho_s0));
         const double u_p = par.real("u_piston"), L = par.real("L");
         const CompactionWaves exact = compaction_waves(eos, u_p);
         RunOptions opt = read_run_options(par, problem_name);
@@ -97,7 +96,7 @@ int main(int argc, char** argv) {
             matrix_plates(par, matrix, opt, u_p, dx, N);
             return;
         }
-        auto p = uniform_particles<S>(cubic_lattice<1>(-L, 2 * N, dx), dx, exact.rho0, 0.0);
+        auto p = uniform_particles<1>(porous_fluid, cubic_lattice<1>(-L, 2 * N, dx), dx, exact.rho0, 0.0);
         for (std::size_t i = 0; i < p.size(); ++i) {
             p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
             p.distention[i] = eos.initial_distention();

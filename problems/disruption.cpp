@@ -11,7 +11,7 @@
 //           build/disruption case=5 yield=von_mises R_t=1e4 R_p=1375 resolution=8 refine=3 t_end=80
 // Cases:    (the seed's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
 //           bulk density 1300 kg/m^3 (1.3 g/cm^3), mu_d = 0.8, Y_M = 3.5 GPa (3.5e10 dyn/cm^2):
-//           1 hydro     no strength, no crushing: NoTension<Tillotson> (eos.hpp), a fluid of
+//           1 hydro     no strength, no crushing: Tillotson without tension (eos.hpp), a fluid of
 //                       rubble that cannot pull;
 //           2 friction  fully damaged (D = 1): Y = min(mu_d P, Y_i) (friction.hpp F2-F3), no crushing;
 //           3 crushing  as 2, porous: the pumice crush curve (Jutzi et al. 2009; porosity.hpp,
@@ -72,7 +72,6 @@
 #include <string>
 #include <vector>
 
-#include "disruption.scenes.hpp"
 #include "problem_name.hpp"
 #include "eos.hpp"
 #include "fragments.hpp"
@@ -142,7 +141,7 @@ Parameters disruption_parameters() {
     return par;
 }
 
-// --- 2. scenes: 3-D, tree self-gravity, the physics of each case (disruption.scenes.hpp)
+// --- 2. scenes: 3-D, tree self-gravity, the physics of each case
 
 int case_number(const std::string& name) {
     for (int k = 0; k < 5; ++k) {
@@ -165,42 +164,52 @@ double matrix_shear_modulus(const Parameters& par, double alpha_0) {
     return alpha_0 * 3.0 * K * (1.0 - 2.0 * nu) / (2.0 * (1.0 + nu));
 }
 
-// The material of a case: the EOS, and (solid cases) its strength and friction.
-template <class S>
-typename S::Eos case_eos(const Parameters& par, double rho_bulk, int number) {
+// The physics of a case: 1 a fluid; 2 friction; 3 friction and crushing; 4 that with damage
+// (cohesive); 5 intact basalt with damage, its yield pressure dependent or von Mises (no
+// friction: Y -> (1 - D) Y, strength.hpp).
+Scene case_scene(int number, const std::string& yield) {
+    Scene s{.gravity = GravityModel::tree};
+    s.strength = number >= 2;
+    s.friction = number >= 2 && (number < basalt_case || yield != "von_mises");
+    s.porosity = number == 3 || number == 4;
+    s.damage = number >= 4;
+    return s;
+}
+
+// The material of a case: the EOS (its strength and friction are the run options').
+Porous case_eos(const Parameters& par, const Scene& scene, double rho_bulk, int number) {
     TillotsonMaterial matrix = tillotson_material(par.text("matrix"));
-    if constexpr (!S::porosity && S::strength) {
-        if (number == basalt_case) return Tillotson(matrix);  // intact, non-porous: the matrix itself
+    if (!scene.porosity && scene.strength && number == basalt_case) {
+        return Porous(Tillotson(matrix));  // intact, non-porous: the matrix itself
     }
-    if constexpr (S::porosity) {
+    if (scene.porosity) {
         const double alpha_0 = matrix.rho0 / rho_bulk;
         if (!(alpha_0 > 1.0)) throw InputError("rho_bulk must be below the matrix density");
-        return Porous<Tillotson>(Tillotson(matrix), read_crush_curve(par, alpha_0, matrix.rho0));
+        return Porous(Tillotson(matrix), read_crush_curve(par, alpha_0, matrix.rho0));
     } else {
         // "alpha_0 = 1 at the same density": the matrix's form at rho0 = rho_bulk, its A and B
         // scaled to the bulk sound speed sqrt(A/rho0) = c_bulk (0: c_e, the porous targets' speed)
         const double c = bulk_sound_speed(par);
         const double scale = rho_bulk * c * c / matrix.A;
         matrix.rho0 = rho_bulk, matrix.A *= scale, matrix.B *= scale;
-        if constexpr (S::strength) return Tillotson(matrix);
-        else return NoTension<Tillotson>(Tillotson(matrix));
+        if (scene.strength) return Porous(Tillotson(matrix));
+        else return Porous(without_tension(Tillotson(matrix)));
     }
 }
 
 // The density (and distention) of a particle at rest at pressure P, u = 0: the EOS's
 // compression (porous: on the crush curve, alpha(P) and P_s(alpha rho) = alpha P).
-template <class S>
-double equilibrium_density(const typename S::Eos& eos, double P, double rho_bulk, double& alpha) {
+double equilibrium_density(const Scene& scene, const Porous& eos, double P, double rho_bulk, double& alpha) {
     alpha = 1.0;
-    if constexpr (S::porosity) alpha = eos.crush().distention(P);
+    if (scene.porosity) alpha = eos.crush().distention(P);
     const auto excess = [&](double rho) {
         double P_rho, cs;
-        if constexpr (S::porosity) eos.evaluate(rho, 0.0, alpha, P_rho, cs);
+        if (scene.porosity) eos.evaluate(rho, 0.0, alpha, P_rho, cs);
         else eos.evaluate(rho, 0.0, P_rho, cs);
         return P_rho - P;
     };
     double rho_0 = rho_bulk;
-    if constexpr (S::porosity) rho_0 = rho_bulk * eos.initial_distention() / alpha;
+    if (scene.porosity) rho_0 = rho_bulk * eos.initial_distention() / alpha;
     if (!(P > 0.0)) return rho_0;
     if (!(excess(2.0 * rho_0) > 0.0)) {  // self-gravity beyond what the material can carry
         throw InputError("the lithostatic pressure " + show(P) + " Pa (setup.hpp L1) would compress the "
@@ -238,9 +247,8 @@ GradedBall ball_points(const Ball& ball) {
     points.volume.assign(lattice.size(), std::pow(dx_b, 3));
     return points;
 }
-template <class S>
-ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typename S::Eos& eos, double rho_bulk,
-                                    double G) {
+ImpactSetup<3> balls_at_rest_inside(const Scene& scene, const std::vector<Ball>& balls, const Porous& eos,
+                                    double rho_bulk, double G) {
     std::vector<Vec<3>> x;
     std::vector<double> volume;
     std::vector<int> ball_of;
@@ -250,10 +258,11 @@ ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typena
         volume.insert(volume.end(), points.volume.begin(), points.volume.end());
         ball_of.insert(ball_of.end(), points.x.size(), static_cast<int>(b));
     }
-    ImpactSetup<S> s;
+    ImpactSetup<3> s;
+    s.p = Particles<3>(scene);
     s.n_target = static_cast<std::size_t>(std::count(ball_of.begin(), ball_of.end(), 0));
     s.body = ball_of;
-    Particles<S>& p = s.p;
+    Particles<3>& p = s.p;
     p.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
         const Ball& ball = balls[ball_of[i]];
@@ -261,10 +270,10 @@ ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typena
         const double P = lithostatic_pressure((x[i] - ball.centre).norm(), ball.R, rho_bulk, G);
         p.x[i] = x[i];
         p.v[i] = ball.v;
-        p.rho[i] = equilibrium_density<S>(eos, P, rho_bulk, alpha);
+        p.rho[i] = equilibrium_density(scene, eos, P, rho_bulk, alpha);
         p.m[i] = p.rho[i] * volume[i];
-        if constexpr (S::porosity) p.distention[i] = alpha;
-        if constexpr (S::friction) p.damage[i] = S::damage ? 0.0 : 1.0;
+        if (scene.porosity) p.distention[i] = alpha;
+        if (scene.friction) p.damage[i] = scene.damage ? 0.0 : 1.0;
     }
     return s;
 }
@@ -275,16 +284,14 @@ ImpactSetup<S> balls_at_rest_inside(const std::vector<Ball>& balls, const typena
 struct RestState {
     double radius, rho_centre, rho_site;
 };
-template <class S>
-double mean_density_within(const Particles<S>& p, const Vec<3>& point, double radius) {
+double mean_density_within(const Particles<3>& p, const Vec<3>& point, double radius) {
     double rho_sum = 0.0, count = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if ((p.x[i] - point).norm() < radius) rho_sum += p.rho[i], count += 1.0;
     }
     return count > 0.0 ? rho_sum / count : 0.0;
 }
-template <class S>
-RestState rest_state(const Particles<S>& p, double R_t, const Vec<3>& site) {
+RestState rest_state(const Particles<3>& p, double R_t, const Vec<3>& site) {
     Vec<3> centre = Vec<3>::Zero();
     double M = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) centre += p.m[i] * p.x[i], M += p.m[i];
@@ -327,25 +334,24 @@ void check_impact(const Parameters& par) {
 
 // The run options of a case: tree gravity with kernel softening, the strength and friction
 // of the targets (cohesion only for the intact case 4), the flaws, the distention step.
-template <class S>
-RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos, int number) {
+RunOptions case_run_options(const Parameters& par, const Scene& scene, const Porous& eos, int number) {
     RunOptions opt = read_run_options(par, problem_name);
     opt.self_gravity = {.G = par.real("G_newton"), .softening = Softening::kernel, .theta = par.real("theta")};
     opt.gravity_split = read_gravity_split(par);
     double alpha_0 = 1.0;
-    if constexpr (S::porosity) alpha_0 = eos.initial_distention();
+    if (scene.porosity) alpha_0 = eos.initial_distention();
     opt.strength.shear_modulus = number == basalt_case ? par.real("basalt_G") : matrix_shear_modulus(par, alpha_0);
     opt.strength.Y0 = par.real("Y_M");
     opt.strength.u_melt = par.real("u_melt");
-    opt.friction = {.cohesion = S::damage ? par.real("cohesion") : 0.0, .Y_M = par.real("Y_M"),
+    opt.friction = {.cohesion = scene.damage ? par.real("cohesion") : 0.0, .Y_M = par.real("Y_M"),
                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
     if (!(opt.friction.Y_M > opt.friction.cohesion)) throw InputError("Y_M must exceed the cohesion");
     opt.damage = read_damage_parameters(par);
     // the matrix's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
-    if constexpr (S::porosity) {
-        opt.damage.young_modulus = young_modulus(eos.matrix().material().A, opt.strength.shear_modulus);
-    } else if constexpr (S::damage) {
-        opt.damage.young_modulus = young_modulus(eos.material().A, opt.strength.shear_modulus);
+    if (scene.porosity) {
+        opt.damage.young_modulus = young_modulus(eos.matrix().tillotson().material().A, opt.strength.shear_modulus);
+    } else if (scene.damage) {
+        opt.damage.young_modulus = young_modulus(eos.matrix().tillotson().material().A, opt.strength.shear_modulus);
     }
     opt.alpha_step = par.real("alpha_step");
     opt.compaction_damage = read_compaction_damage(par);
@@ -354,8 +360,7 @@ RunOptions case_run_options(const Parameters& par, const typename S::Eos& eos, i
 
 // The outcome of an impact against the seed: the largest remnant at t_end (and at half of
 // it), the impact energies, the universal-law Q*_RD; the tables remnant.dat, fragments.dat.
-template <class S>
-std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& history, const Particles<S>& p,
+std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& history, const Particles<3>& p,
                                                             const RunOptions& opt, int number, double bond_dx,
                                                             double m_p, double M_t, double v) {
     const double M_tot = m_p + M_t, Q_R = reduced_impact_energy(m_p, M_t, v);
@@ -386,8 +391,8 @@ std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& h
     return results;
 }
 
-template <class S>
 int disruption(const Parameters& par, int number) {
+    const Scene scene = case_scene(number, par.text("yield"));
     check_impact(par);
     const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
     if (number == basalt_case && par.given("rho_bulk")) {
@@ -399,10 +404,10 @@ int disruption(const Parameters& par, int number) {
     const bool impact = par.text("impact") == "on";
     const Spacings spacing = impact_spacings(par);
     const double dx = spacing.dx, dx_fine = spacing.fine;
-    check_particle_count<S>(spacing.particle_estimate(R_t, R_p), par.real("h_factor"),
+    check_particle_count<3>(scene, spacing.particle_estimate(R_t, R_p), par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
-    const typename S::Eos eos = case_eos<S>(par, rho_bulk, number);
-    const RunOptions opt = case_run_options<S>(par, eos, number);
+    const Porous eos = case_eos(par, scene, rho_bulk, number);
+    const RunOptions opt = case_run_options(par, scene, eos, number);
     const double G = opt.self_gravity.G;
 
     // the target at rest at the origin; the projectile one spacing short of contact, on the
@@ -413,7 +418,7 @@ int disruption(const Parameters& par, int number) {
     if (impact) {
         balls.push_back({R_p, spacing.projectile, oblique_impact_start(R_t, R_p, theta, dx_fine), Vec<3>(v, 0.0, 0.0)});
     }
-    auto [p, n_target, body] = balls_at_rest_inside<S>(balls, eos, rho_bulk, G);
+    auto [p, n_target, body] = balls_at_rest_inside(scene, balls, eos, rho_bulk, G);
     double M_t = 0.0, m_p = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : m_p) += p.m[i];
     const double M_tot = M_t + m_p;
@@ -423,7 +428,7 @@ int disruption(const Parameters& par, int number) {
                 "%s: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
                 problem_name, number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
                 angle_deg, dx * 1e-3, dx_fine * 1e-3, problem_name, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
-    if constexpr (S::damage) {  // each body its own flaws
+    if (scene.damage) {  // each body its own flaws
         assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
     }
 
@@ -433,14 +438,14 @@ int disruption(const Parameters& par, int number) {
     const Vec<3> site = R_t * balls[0].impact_site;  // from the target's centre
     const RestState rest_0 = rest_state(p, R_t, site);
     double radius_change = 0.0, centre_change = 0.0, site_change = 0.0;  // largest over the snapshots (impact=off)
-    const auto observe = [&](double t, const Particles<S>& q) {
+    const auto observe = [&](double t, const Particles<3>& q) {
         if (impact) return history.observe(t, q);
         const RestState rest = rest_state(q, R_t, site);
         radius_change = std::max(radius_change, std::abs(rest.radius / rest_0.radius - 1.0));
         centre_change = std::max(centre_change, std::abs(rest.rho_centre / rest_0.rho_centre - 1.0));
         site_change = std::max(site_change, std::abs(rest.rho_site / rest_0.rho_site - 1.0));
     };
-    const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<S>(observe));
+    const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<3>(observe));
 
     // --- 4. against the seed ----------------------------------------------------------------------
     const double step = stats.step_cpu_seconds;
@@ -474,12 +479,6 @@ int main(int argc, char** argv) {
     return guarded_main(problem_name, [&] {
         Parameters par = disruption_parameters();
         if (!par.parse(argc, argv)) return;
-        const int number = case_number(par.text("case"));
-        if (number == 1) disruption<HydroTarget>(par, 1);
-        else if (number == 2) disruption<FrictionTarget>(par, 2);
-        else if (number == 3) disruption<CrushingTarget>(par, 3);
-        else if (number == 4) disruption<CohesiveTarget>(par, 4);
-        else if (par.text("yield") == "von_mises") disruption<BasaltVonMisesTarget>(par, basalt_case);
-        else disruption<BasaltTarget>(par, basalt_case);
+        disruption(par, case_number(par.text("case")));
     });
 }

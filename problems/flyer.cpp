@@ -33,7 +33,6 @@
 #include "compare.hpp"
 #include "problem_name.hpp"
 #include "eos.hpp"
-#include "flyer.scenes.hpp"
 #include "friction.hpp"
 #include "hugoniot.hpp"
 #include "setup.hpp"
@@ -66,7 +65,7 @@ Parameters flyer_parameters() {
     return par;
 }
 
-// --- 2. scenes: a 1-D solid with strength (or with pressure-dependent strength), Tillotson (flyer.scenes.hpp)
+// --- 2. scene: a 1-D solid with strength (strength=collins: pressure-dependent), Tillotson
 
 // The reference's pressure-dependent strength (Collins et al. 2004; Jutzi 2015 eqs. as in
 // friction.hpp F1-F3, compression only), written out independently of friction.hpp.
@@ -76,8 +75,7 @@ double collins_yield(const FrictionParameters& f, double D, double u_melt, doubl
     return ((1.0 - D) * intact + D * damaged) * std::max(0.0, 1.0 - u / u_melt);
 }
 
-template <class S>
-int flyer(const Parameters& par) {
+int flyer(const Parameters& par, const Scene& scene) {
     const Tillotson eos(tillotson_material(par.text("material")));
     const double rho0 = eos.material().rho0, L = par.real("L"), u_p = 0.5 * par.real("v_impact");
     const long N = par.integer("N");
@@ -88,17 +86,17 @@ int flyer(const Parameters& par) {
     opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
     opt.friction = {.cohesion = par.real("cohesion") / std::sqrt(3.0), .Y_M = par.real("Y_M") / std::sqrt(3.0),
                     .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"), .tension = read_intact_tension(par)};
-    if (S::friction && !(par.real("Y_M") > par.real("cohesion"))) {
+    if (scene.friction && !(par.real("Y_M") > par.real("cohesion"))) {
         throw InputError("the limiting strength Y_M must exceed the cohesion");
     }
     const double D = par.real("damage");
     const ShockedState exact =
-        S::friction ? hugoniot_state(eos, rho0, u_p, [&](double P, double u) {
+        scene.friction ? hugoniot_state(eos, rho0, u_p, [&](double P, double u) {
                           return collins_yield(opt.friction, D, opt.strength.u_melt, P, u);
                       })
                     : von_mises_hugoniot_state(eos, rho0, u_p, opt.strength);
     // The elastic precursor runs at c_L; a strengthless plate (Y = 0) has none, only sound.
-    const double c_L = par.real("Y") > 0.0 || S::friction
+    const double c_L = par.real("Y") > 0.0 || scene.friction
                            ? longitudinal_speed(eos.sound_speed(rho0, 0.0), opt.strength.shear_modulus, rho0)
                            : eos.sound_speed(rho0, 0.0);
     if (!(exact.U > c_L)) {
@@ -106,9 +104,9 @@ int flyer(const Parameters& par) {
                          "the elastic precursor (c_L = " + show(c_L) + " m/s); use a larger v_impact");
     }
     opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U;
-    auto p = uniform_particles<S>(cubic_lattice<1>(-L, 2 * N, dx), dx, rho0, 0.0);
+    auto p = uniform_particles<1>(scene, cubic_lattice<1>(-L, 2 * N, dx), dx, rho0, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
-    if constexpr (S::friction) p.damage.assign(p.size(), D);
+    if (scene.friction) p.damage.assign(p.size(), D);
 
     // --- 3. run ----------------------------------------------------------------------
     const RunStats stats = run(p, Box<1>(), eos, opt, par);
@@ -146,7 +144,6 @@ int main(int argc, char** argv) {
     return guarded_main(problem_name, [&] {
         Parameters par = flyer_parameters();
         if (!par.parse(argc, argv)) return;
-        if (par.text("strength") == "collins") flyer<FlyerFrictionScene>(par);
-        else flyer<FlyerScene>(par);
+        flyer(par, Scene{.strength = true, .friction = par.text("strength") == "collins"});
     });
 }

@@ -57,7 +57,6 @@
 #include "problem_name.hpp"
 #include "fragments.hpp"
 #include "friction.hpp"
-#include "gypsum.scenes.hpp"
 #include "porosity.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
@@ -103,7 +102,8 @@ Parameters gypsum_parameters() {
     return par;
 }
 
-// --- 2. scenes: 3-D porous solid with damage and Collins strength + friction (or von Mises) (gypsum.scenes.hpp)
+// --- 2. scene: 3-D porous solid with damage and Collins strength + friction (or von Mises),
+// two materials (0: the target, 1: the projectile)
 
 // The target's antipodal cap (its mass and x momentum), its damaged (D = 1) and crushed
 // (beyond the elastic branch, alpha < alpha_e) mass, and the x momentum of all the material
@@ -114,8 +114,7 @@ struct TargetBudget {
     double cap_mass = 0.0, cap_momentum = 0.0, damaged = 0.0, crushed = 0.0, back_momentum = 0.0;
 };
 
-template <class S>
-TargetBudget target_budget(const Particles<S>& p, const std::vector<std::size_t>& antipode, std::size_t n_target,
+TargetBudget target_budget(const Particles<3>& p, const std::vector<std::size_t>& antipode, std::size_t n_target,
                            double alpha_e) {
     TargetBudget b;
     std::vector<char> in_cap(p.size(), 0);
@@ -131,8 +130,7 @@ TargetBudget target_budget(const Particles<S>& p, const std::vector<std::size_t>
     return b;
 }
 
-template <class S>
-int gypsum(const Parameters& par) {
+int gypsum(const Parameters& par, const Scene& scene) {
     const GypsumShot& shot = gypsum_shots[par.text("run") == "2" ? 1 : 0];
     const double R = 0.5 * shot.D_t, rho_bulk = shot.M_t / (std::numbers::pi * std::pow(shot.D_t, 3) / 6.0);
     const double m_p = 2.0 * shot.Q * shot.M_t / (shot.v_impact * shot.v_impact);
@@ -149,14 +147,14 @@ int gypsum(const Parameters& par) {
     // von Mises at Y = Y_M (sqrt(J2)); the projectile's published Y caps sqrt(3 J2): Y/sqrt(3)
     const double Y_p = par.real("Y_projectile") / std::sqrt(3.0);
     const FrictionParameters projectile_strength{.cohesion = Y_p, .Y_M = std::numeric_limits<double>::infinity()};
-    const Materials<Porous<Tillotson>> materials({
-        {"gypsum", Porous<Tillotson>(matrix, crush), {G, par.real("Y_M"), par.real("u_melt"), {}}, collins},
-        {par.text("projectile"), Porous<Tillotson>(Tillotson(tillotson_material(par.text("projectile")))),
+    const Materials materials(std::vector<Material>{
+        {"gypsum", Porous(matrix, crush), {G, par.real("Y_M"), par.real("u_melt"), {}}, collins},
+        {par.text("projectile"), Porous(Tillotson(tillotson_material(par.text("projectile")))),
          {par.real("G_projectile"), Y_p, par.real("u_melt_projectile"), {}}, projectile_strength}});
-    const double rho_p = materials[1].eos.matrix().material().rho0, alpha_e = materials[0].eos.crush().alpha_e();
+    const double rho_p = materials[1].eos.matrix().tillotson().material().rho0, alpha_e = materials[0].eos.crush().alpha_e();
     const double r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho_p));
     const double dx = R / static_cast<double>(par.integer("resolution"));
-    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 1000.0, par.real("h_factor"),
+    check_particle_count<3>(scene, 4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 1000.0, par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
     RunOptions opt = read_run_options(par, problem_name);
     opt.damage = read_damage_parameters(par);
@@ -167,7 +165,7 @@ int gypsum(const Parameters& par) {
     // the target at the origin, at rest, alpha_0 and P = 0; the projectile moves along +x
     // towards its centre, one spacing short of contact
     const double dx_p = std::min(dx, r_p / par.real("projectile_resolution"));
-    auto [p, n_target, body] = impact_particles<S>(R, dx, rho_bulk, r_p, m_p, rho_p, Vec<3>(-(R + r_p + dx), 0.0, 0.0),
+    auto [p, n_target, body] = impact_particles<3>(scene, R, dx, rho_bulk, r_p, m_p, rho_p, Vec<3>(-(R + r_p + dx), 0.0, 0.0),
                                                    Vec<3>(shot.v_impact, 0.0, 0.0), dx_p);
     std::vector<std::size_t> antipode;  // the target's particles within 2 dx of the antipode
     for (std::size_t i = 0; i < n_target; ++i) {
@@ -183,9 +181,9 @@ int gypsum(const Parameters& par) {
 
     // --- 3. run, with the fragments at every snapshot time -----------------------------------
     const double bond = par.real("bond") * dx;
-    FragmentHistory<S> history(problem_name, opt.dt_out, bond, M_t);
-    const auto observe = [&](double t, const Particles<S>& q) { history.observe(t, q); };
-    const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
+    FragmentHistory<3> history(problem_name, opt.dt_out, bond, M_t);
+    const auto observe = [&](double t, const Particles<3>& q) { history.observe(t, q); };
+    const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<3>(observe));
 
     // --- 4. against the experiment -------------------------------------------------------------
     const auto pieces = find_fragments(p, bond, Box<3>());
@@ -218,7 +216,8 @@ int main(int argc, char** argv) {
     return guarded_main(problem_name, [&] {
         Parameters par = gypsum_parameters();
         if (!par.parse(argc, argv)) return;
-        if (par.text("strength") == "collins") gypsum<GypsumScene>(par);
-        else gypsum<GypsumVonMisesScene>(par);
+        const bool collins = par.text("strength") == "collins";
+        gypsum(par, Scene{.strength = true, .friction = collins, .damage = true, .multi_material = true,
+                          .porosity = true});
     });
 }

@@ -43,7 +43,6 @@
 #include "eos.hpp"
 #include "problem_name.hpp"
 #include "fragments.hpp"
-#include "nakamura.scenes.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
 
@@ -74,45 +73,46 @@ Parameters nakamura_parameters() {
     return par;
 }
 
-// --- 2. scene: 3-D solid with strength and damage, Tillotson (fracture=off: no damage) (nakamura.scenes.hpp)
+// --- 2. scene: 3-D solid with strength and damage (fracture=off: no damage), two materials
+// (0: the target, 1: the projectile), Tillotson
 
-template <class S>
-int nakamura(const Parameters& par) {
+int nakamura(const Parameters& par, const Scene& scene) {
     // the published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3)
-    const Materials<Tillotson> materials({
+    const Materials materials(std::vector<Material>{
         {par.text("material"), Tillotson(tillotson_material(par.text("material"))),
          {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}}},
         {par.text("projectile"), Tillotson(tillotson_material(par.text("projectile"))),
          {par.real("G_projectile"), par.real("Y_projectile") / std::sqrt(3.0), par.real("u_melt_projectile"), {}}}});
-    const double rho0 = materials[0].eos.material().rho0, rho_p = materials[1].eos.material().rho0;
+    const double rho0 = materials[0].eos.matrix().tillotson().material().rho0;
+    const double rho_p = materials[1].eos.matrix().tillotson().material().rho0;
     const double R = par.real("R"), dx = R / static_cast<double>(par.integer("resolution"));
     const double m_p = par.real("m_projectile"), r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho_p));
     const double angle = par.real("angle") * std::numbers::pi / 180.0, v = par.real("v_impact");
-    check_particle_count<S>(4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 100.0, par.real("h_factor"),
+    check_particle_count<3>(scene, 4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 100.0, par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
     RunOptions opt = read_run_options(par, problem_name);
     opt.damage = read_damage_parameters(par);
     // the target's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
-    opt.damage.young_modulus = young_modulus(materials[0].eos.material().A, par.real("G"));
+    opt.damage.young_modulus = young_modulus(materials[0].eos.matrix().tillotson().material().A, par.real("G"));
 
     // target at the origin; the projectile moves along +x, its path b = R sin(angle) above
     // the target's centre, starting one spacing short of contact; 0.2 g at its rho0
     const double b = R * std::sin(angle), reach = R + r_p + dx;
     const Vec<3> start(-std::sqrt(reach * reach - b * b), b, 0.0);
-    auto [p, n_target, body] = impact_particles<S>(R, dx, rho0, r_p, m_p, rho_p, start, Vec<3>(v, 0.0, 0.0));
+    auto [p, n_target, body] = impact_particles<3>(scene, R, dx, rho0, r_p, m_p, rho_p, start, Vec<3>(v, 0.0, 0.0));
     const std::size_t n_projectile = p.size() - n_target;
     const double M_t = rho0 * std::pow(dx, 3) * static_cast<double>(n_target);
     std::printf("%s: target %zu particles (%.4g kg), projectile %zu particles (%.3g kg, r = %.3g mm), "
                 "dx = %.3g mm\n", problem_name, n_target, M_t, n_projectile, m_p, r_p * 1e3, dx * 1e3);
-    if constexpr (S::damage) {
+    if (scene.damage) {
         assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
     }
 
     // --- 3. run, with the fragments at every snapshot time ----------------------------------
     const double bond = par.real("bond") * dx;
-    FragmentHistory<S> history(problem_name, opt.dt_out, bond, M_t);
-    const auto observe = [&](double t, const Particles<S>& q) { history.observe(t, q); };
-    const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<S>(observe));
+    FragmentHistory<3> history(problem_name, opt.dt_out, bond, M_t);
+    const auto observe = [&](double t, const Particles<3>& q) { history.observe(t, q); };
+    const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<3>(observe));
 
     // --- 4. the fragments at t_end -----------------------------------------------------------
     const auto pieces = find_fragments(p, bond, Box<3>());
@@ -121,7 +121,7 @@ int nakamura(const Parameters& par) {
                              " dx, particles with D < 1)");
     history.write(opt.out + "/largest.dat");
     double damaged = 0.0;
-    if constexpr (S::damage) {
+    if (scene.damage) {
         for (std::size_t i = 0; i < n_target; ++i) damaged += p.damage[i] >= 1.0 ? p.m[i] : 0.0;
     }
     const auto bodies = find_fragments(p, bond, Box<3>(), 2.0);  // every particle, by distance only
@@ -142,7 +142,6 @@ int main(int argc, char** argv) {
     return guarded_main(problem_name, [&] {
         Parameters par = nakamura_parameters();
         if (!par.parse(argc, argv)) return;
-        if (par.text("fracture") == "on") nakamura<NakamuraScene>(par);
-        else nakamura<IntactScene>(par);
+        nakamura(par, Scene{.strength = true, .damage = par.text("fracture") == "on", .multi_material = true});
     });
 }

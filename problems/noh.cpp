@@ -21,9 +21,10 @@
 //           measured region (the front must be in it, a few particles out).
 // Output:   output/noh/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
 #include "compare.hpp"
+#include "eos.hpp"
 #include "problem_name.hpp"
-#include "gas.scenes.hpp"
 #include "setup.hpp"
+#include "simulation.hpp"
 
 using namespace shatter;
 
@@ -37,16 +38,15 @@ Parameters noh_parameters() {
     return par;
 }
 
-// --- 2. scene: hydrodynamics only, ideal gas (gas.scenes.hpp) ---------------------------
-template <int D>
-using NohScene = GasScene<D>;
+// --- 2. scene: hydrodynamics only, an ideal gas ---------------------------------------
+const Scene noh_scene;
 
 template <int D>
 int noh(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
     const RunOptions opt = read_run_options(par, problem_name);
     const double dx = 1.0 / par.integer("N"), g = eos.gamma(), t = opt.t_end;
-    check_particle_count<NohScene<D>>(std::pow(2.0 * par.integer("N"), D), opt.h_factor,
+    check_particle_count<D>(noh_scene, std::pow(2.0 * par.integer("N"), D), opt.h_factor,
                                       "N = " + show(par.integer("N")) + ": a lattice of (2N)^" +
                                       show(D) + " points cut to the ball");
     // The measured region is the unshocked gas that has not yet left r < 0.9 (1 - t)
@@ -57,7 +57,7 @@ int noh(const Parameters& par) {
                          show(0.5 * (g - 1.0) * t) + " must be at least 4 dx = " + show(4.0 * dx) +
                          " and inside the measured region r < 0.81 (1 - t_end) = " + show(0.81 * (1.0 - t)));
     }
-    auto p = uniform_particles<NohScene<D>>(lattice_ball<D>(1.0, dx), dx, 1.0, eos.internal_energy(1.0, 1e-6));
+    auto p = uniform_particles<D>(noh_scene, lattice_ball<D>(1.0, dx), dx, 1.0, eos.internal_energy(1.0, 1e-6));
     for (std::size_t i = 0; i < p.size(); ++i) p.v[i] = -p.x[i].normalized();
 
     // --- 3. run ----------------------------------------------------------------------

@@ -32,7 +32,6 @@
 #include <string>
 #include <vector>
 
-#include "elastic.scenes.hpp"
 #include "problem_name.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
@@ -57,8 +56,8 @@ Parameters plate_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (elastic.scenes.hpp)
-using PlateScene = ElasticScene;
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS
+const Scene plate_scene{.strength = true};
 
 // First bending mode of a clamped-free beam, normalised to 1 at the tip (x = L).
 double mode_shape(double x, double L) {
@@ -83,14 +82,14 @@ double period_from_crossings(const std::vector<double>& t, const std::vector<dou
 
 // The plate and its clamp on one lattice: the clamped part (x < 0) held, the free part
 // moving in the first mode at Vf c0 at its tip. `tip` gets the ids of the last column.
-Particles<PlateScene> plate_particles(const Parameters& par, double c0, std::set<long>& tip) {
+Particles<2> plate_particles(const Parameters& par, double c0, std::set<long>& tip) {
     const double L = par.real("L"), H = par.real("H"), clamp = par.real("clamp"), rho0 = par.real("rho0");
     const long ny = par.integer("ny");
     const double dx = H / ny;
     const long nx = static_cast<long>(std::llround((clamp + L) / dx));
-    check_particle_count<PlateScene>(static_cast<double>(nx) * ny, par.real("h_factor"),
+    check_particle_count<2>(plate_scene, static_cast<double>(nx) * ny, par.real("h_factor"),
                                      "ny = " + show(ny) + ", (clamp + L) / H = " + show((clamp + L) / H));
-    Particles<PlateScene> p;
+    Particles<2> p(plate_scene);
     p.resize(nx * ny);
     p.fixed.assign(nx * ny, 0);
     for (long i = 0; i < nx; ++i) {
@@ -149,7 +148,7 @@ int plate(const Parameters& par) {
     }
 
     std::set<long> tip;  // ids of the last column
-    Particles<PlateScene> p = plate_particles(par, c0, tip);
+    Particles<2> p = plate_particles(par, c0, tip);
     Box<2> box;  // open
 
     // --- 3. run, recording the tip ----------------------------------------------------
@@ -157,7 +156,7 @@ int plate(const Parameters& par) {
     opt.strength = {G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     read_artificial_stress(par, dx)};
     std::vector<double> times{0.0}, tip_y{0.0};
-    const auto record_tip = [&](double t, const Particles<PlateScene>& q) {
+    const auto record_tip = [&](double t, const Particles<2>& q) {
         double sum = 0.0;
         for (std::size_t i = 0; i < q.size(); ++i) {
             if (tip.count(q.id[i])) sum += q.x[i][1];
@@ -165,7 +164,7 @@ int plate(const Parameters& par) {
         times.push_back(t);
         tip_y.push_back(sum / static_cast<double>(tip.size()));
     };
-    const RunStats stats = run(p, box, eos, opt, par, StepObserver<PlateScene>(record_tip));
+    const RunStats stats = run(p, box, eos, opt, par, StepObserver<2>(record_tip));
 
     // --- 4. compare with thin-plate theory ---------------------------------------------
     const double T = period_from_crossings(times, tip_y);

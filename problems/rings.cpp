@@ -25,7 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "elastic.scenes.hpp"
 #include "problem_name.hpp"
 #include "eos.hpp"
 #include "simulation.hpp"
@@ -53,8 +52,8 @@ Parameters rings_parameters() {
     return par;
 }
 
-// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS (elastic.scenes.hpp)
-using RingsScene = ElasticScene;
+// --- 2. scene: 2-D solid with strength, linear (Murnaghan n = 1) EOS
+const Scene rings_scene{.strength = true};
 
 // One ring on concentric circles of spacing dx, centred at c: positions and masses.
 struct Ring {
@@ -97,14 +96,14 @@ void check_rings(const Parameters& par) {
     if (!(par.real("offset_y") < 2.0 * r_out)) {
         throw InputError("offset_y must be below 2 r_out: the rings would miss");
     }
-    check_particle_count<RingsScene>(4.0 * std::numbers::pi * (r_out * r_out - r_in * r_in) / (dx * dx),
+    check_particle_count<2>(rings_scene, 4.0 * std::numbers::pi * (r_out * r_out - r_in * r_in) / (dx * dx),
                                      par.real("h_factor"), "two rings of thickness " + show(across) + " dx");
 }
 
 // The particles of both rings, the left one (first) moving at +speed, the right at -speed.
-Particles<RingsScene> two_rings(const Ring& left, const Ring& right, double speed, double rho0) {
+Particles<2> two_rings(const Ring& left, const Ring& right, double speed, double rho0) {
     const std::size_t n_left = left.x.size();
-    Particles<RingsScene> p;
+    Particles<2> p(rings_scene);
     p.resize(n_left + right.x.size());
     for (std::size_t i = 0; i < p.size(); ++i) {
         const bool is_left = i < n_left;
@@ -146,7 +145,7 @@ int rings(const Parameters& par) {
     const Ring left = ring_particles(Vec<2>(-offset, 0.5 * offset_y), r_in, r_out, dx, rho0);
     const Ring right = ring_particles(Vec<2>(offset, -0.5 * offset_y), r_in, r_out, dx, rho0);
     const std::size_t n_left = left.x.size();
-    Particles<RingsScene> p = two_rings(left, right, speed, rho0);
+    Particles<2> p = two_rings(left, right, speed, rho0);
     Box<2> box;  // open
 
     // --- 3. run, sampling bodies and ring velocities ---------------------------------
@@ -156,7 +155,7 @@ int rings(const Parameters& par) {
     const double bond = par.real("bond") * dx;
     std::vector<RingsSample> samples;
     double next_sample = 0.0;
-    const auto sample = [&](double t, const Particles<RingsScene>& q) {
+    const auto sample = [&](double t, const Particles<2>& q) {
         if (t < next_sample) return;
         next_sample = t + opt.t_end / 200.0;
         const Bodies bodies = find_bodies<2>(q.x, bond, box);
@@ -169,7 +168,7 @@ int rings(const Parameters& par) {
         samples.push_back({t, bodies.count, bodies.closest, momentum[0] / mass[0], momentum[1] / mass[1]});
     };
     sample(0.0, p);
-    const RunStats stats = run(p, box, eos, opt, par, StepObserver<RingsScene>(sample));
+    const RunStats stats = run(p, box, eos, opt, par, StepObserver<2>(sample));
     next_sample = 0.0;
     sample(opt.t_end, p);
 

@@ -42,10 +42,11 @@
 #include <vector>
 
 #include "compare.hpp"
+#include "eos.hpp"
 #include "problem_name.hpp"
-#include "gas.scenes.hpp"
 #include "sedov.hpp"
 #include "setup.hpp"
+#include "simulation.hpp"
 
 using namespace shatter;
 
@@ -69,9 +70,8 @@ Parameters sedov_parameters() {
     return par;
 }
 
-// --- 2. scene: hydrodynamics only, ideal gas (gas.scenes.hpp) ---------------------------
-template <int D>
-using SedovScene = GasScene<D>;
+// --- 2. scene: hydrodynamics only, an ideal gas ---------------------------------------
+const Scene sedov_scene;
 
 template <int D>
 int sedov(const Parameters& par) {
@@ -80,7 +80,7 @@ int sedov(const Parameters& par) {
     const IdealGas eos(par.real("gamma"));
     const RunOptions opt = read_run_options(par, problem_name);
     const double dx = 1.0 / N;
-    check_particle_count<SedovScene<D>>(std::pow(static_cast<double>(N), D), opt.h_factor,
+    check_particle_count<D>(sedov_scene, std::pow(static_cast<double>(N), D), opt.h_factor,
                                         "N = " + show(N) + ": N^" + show(D) + " lattice points");
     // The similarity solution holds for a point blast in a cold gas: the shock at t_end
     // must lie a few particles out, inside the box with room for the measured 1.2 R, and
@@ -101,7 +101,7 @@ int sedov(const Parameters& par) {
 
     std::vector<Vec<D>> lattice = cubic_lattice<D>(-0.5, N, dx);
     perturb_lattice(lattice, par.real("perturb"), dx, static_cast<unsigned long>(par.integer("seed")), problem_name);
-    auto p = uniform_particles<SedovScene<D>>(lattice, dx, rho0, eos.internal_energy(rho0, par.real("p0")));
+    auto p = uniform_particles<D>(sedov_scene, lattice, dx, rho0, eos.internal_energy(rho0, par.real("p0")));
     deposit_energy(p, E, par.real("deposit_h") * dx);
 
     // --- 3. run ----------------------------------------------------------------------

@@ -27,9 +27,10 @@
 #include <vector>
 #include <string>
 
-#include "gas.scenes.hpp"
+#include "eos.hpp"
 #include "problem_name.hpp"
 #include "riemann.hpp"
+#include "simulation.hpp"
 
 using namespace shatter;
 
@@ -68,9 +69,8 @@ Parameters sod_parameters() {
     return par;
 }
 
-// --- 2. scene: hydrodynamics only, ideal gas (gas.scenes.hpp) ---------------------------
-template <int D>
-using SodScene = GasScene<D>;
+// --- 2. scene: hydrodynamics only, an ideal gas ---------------------------------------
+const Scene sod_scene;
 
 // The tube's two lattices: N layers of spacing dx_L on the left, N/s of spacing s dx_L on
 // the right, each layer `across` particles (nt^(D-1)) wide.
@@ -92,7 +92,7 @@ SodLattice sod_lattice(const Parameters& par) {
     l.nxR = l.N / l.s;
     l.across_L = D == 1 ? 1 : (D == 2 ? l.nL : l.nL * l.nL);
     l.across_R = D == 1 ? 1 : (D == 2 ? l.nR : l.nR * l.nR);
-    check_particle_count<SodScene<D>>(static_cast<double>(l.N) * l.across_L + static_cast<double>(l.nxR) * l.across_R,
+    check_particle_count<D>(sod_scene, static_cast<double>(l.N) * l.across_L + static_cast<double>(l.nxR) * l.across_R,
                                       par.real("h_factor"), "N = " + show(l.N) + ", width = " + show(l.nR));
     return l;
 }
@@ -114,7 +114,7 @@ void check_window(const RiemannSolution& exact, double t_end) {
 // with a density that does not match their spacing, and under the continuity equation
 // the first light particles are blown off the interface.
 template <int D>
-Particles<SodScene<D>> sod_particles(const Parameters& par, const SodLattice& l, const IdealGas& eos) {
+Particles<D> sod_particles(const Parameters& par, const SodLattice& l, const IdealGas& eos) {
     const double rhoL = par.real("rho_left"), rhoR = par.real("rho_right");
     const double pL = par.real("p_left"), pR = par.real("p_right");
     const double w = par.real("smoothing") * l.dxR;
@@ -128,7 +128,7 @@ Particles<SodScene<D>> sod_particles(const Parameters& par, const SodLattice& l,
     const std::vector<double> grid_mass = cumulative_mass(rho_at, -0.5, 1.5, 200000);
     const double mu_L = rhoL * l.dxL, mu_R = rhoR * l.dxR;  // layer mass per unit cross-section
     const double scale = grid_mass.back() / (l.N * mu_L + l.nxR * mu_R);
-    Particles<SodScene<D>> p;
+    Particles<D> p(sod_scene);
     p.resize(l.N * l.across_L + l.nxR * l.across_R);
     long k = 0;
     double mass_before = 0.0;  // per unit cross-section, left of the current layer
@@ -180,7 +180,7 @@ int sod(const Parameters& par) {
     box.hi.setConstant(l.width);
     box.hi[0] = 1.5;
     box.periodic.fill(true);
-    Particles<SodScene<D>> p = sod_particles<D>(par, l, eos);
+    Particles<D> p = sod_particles<D>(par, l, eos);
 
     // --- 3. run ----------------------------------------------------------------------
     const RunOptions opt = read_run_options(par, problem_name);

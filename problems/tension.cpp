@@ -47,7 +47,6 @@
 #include "fragments.hpp"
 #include "setup.hpp"
 #include "simulation.hpp"
-#include "tension.scenes.hpp"
 
 using namespace shatter;
 
@@ -72,7 +71,8 @@ Parameters tension_parameters() {
     return par;
 }
 
-// --- 2. scene: a 1-D solid with strength and damage, Tillotson (tension.scenes.hpp)
+// --- 2. scene: a 1-D solid with strength and damage, Tillotson
+const Scene tension_scene{.strength = true, .damage = true};
 
 struct Pull {
     double rate = 0.0, area = 0.0, volume = 0.0;
@@ -85,18 +85,17 @@ struct Pull {
 
 // How close the bar is to its first crack: the largest local strain (damage.hpp W2) over
 // a flawed particle's weakest threshold, max_i eps_i / eps_i,1 (>= 1: a flaw is active).
-double crack_ratio(const Particles<TensionScene>& p, const DamageParameters& d, const StrengthParameters& strength,
-                   const Tillotson& eos) {
+double crack_ratio(const Particles<1>& p, const DamageParameters& d, const StrengthParameters& strength) {
     double g = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.fixed[i] || p.flaws.count(p.id[i]) == 0) continue;
-        g = std::max(g, particle_local_strain(p, i, d, strength, eos) / p.flaws.of(p.id[i])[0]);
+        g = std::max(g, particle_local_strain(p, i, d, strength) / p.flaws.of(p.id[i])[0]);
     }
     return g;
 }
 
 // The mean sigma_xx and D of the flawed (not held) particles.
-void bar_state(const Particles<TensionScene>& p, double& sigma, double& damage, int& cracked) {
+void bar_state(const Particles<1>& p, double& sigma, double& damage, int& cracked) {
     double s = 0.0, d = 0.0;
     int n = 0;
     cracked = 0;
@@ -114,10 +113,9 @@ void bar_state(const Particles<TensionScene>& p, double& sigma, double& damage, 
 // The grips scale with N (grip particles at the base N), so that every N pulls the same
 // flawed volume.
 Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, double area, const std::string& out) {
-    using S = TensionScene;
     const double L = par.real("L"), rho0 = eos.material().rho0, dx = L / static_cast<double>(N);
     const long grip = par.integer("grip") * N / par.integer("N");
-    auto p = uniform_particles<S>(cubic_lattice<1>(-0.5 * L, N, dx), dx, rho0, 0.0);
+    auto p = uniform_particles<1>(tension_scene, cubic_lattice<1>(-0.5 * L, N, dx), dx, rho0, 0.0);
     p.fixed.assign(p.size(), 0);
     std::vector<int> body(p.size(), 0);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -143,13 +141,13 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
 
     std::string rows;  // the stress history, written whole after the run
     double sigma_before = 0.0, ratio_before = 0.0;  // the step before: stress and crack ratio
-    const auto observe = [&](double t, const Particles<S>& q) {
+    const auto observe = [&](double t, const Particles<1>& q) {
         double sigma, damage;
         int cracked;
         bar_state(q, sigma, damage, cracked);
         // the first crack: the stress where the crack ratio reaches 1, interpolated within the
         // step that crosses it (both rise linearly with t before any damage)
-        const double ratio = crack_ratio(q, opt.damage, opt.strength, eos);
+        const double ratio = crack_ratio(q, opt.damage, opt.strength);
         if (ratio >= 1.0 && std::isnan(r.sigma_first)) {
             r.sigma_first = sigma_before + (1.0 - ratio_before) / (ratio - ratio_before) * (sigma - sigma_before);
         }
@@ -162,7 +160,7 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
     };
 
     // --- 3. run --------------------------------------------------------------------
-    const RunStats stats = run(p, Box<1>(), eos, opt, par, StepObserver<S>(observe));
+    const RunStats stats = run(p, Box<1>(), eos, opt, par, StepObserver<1>(observe));
     r.cpu = stats.cpu_seconds, r.steps = stats.steps, r.bytes_per_particle = stats.bytes_per_particle;
     r.pairs_per_particle = stats.pairs_per_particle;
     r.updates = stats.updates;
@@ -266,7 +264,7 @@ int tension(const Parameters& par) {
     const double rate_min = par.real("rate_min"), rate_max = par.real("rate_max");
     const long N = par.integer("N");
     if (!(rate_max > rate_min)) throw InputError("rate_max must exceed rate_min");
-    check_particle_count<TensionScene>(4.0 * static_cast<double>(N), par.real("h_factor"), "4 N (the finest bar)");
+    check_particle_count<1>(tension_scene, 4.0 * static_cast<double>(N), par.real("h_factor"), "4 N (the finest bar)");
     const std::string out = par.text("out");
     const StudyOutput study_output(out);
     try {

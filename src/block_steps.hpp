@@ -65,15 +65,14 @@ inline int step_level(double dt, double T, int max_level) {
     return std::min(L, max_level + 1);
 }
 
-template <class Scene>
+template <int D>
 class BlockSteps {
 public:
-    static constexpr int D = Scene::dim;
     static constexpr int max_level = 52;
     using Tick = long long;
     static constexpr Tick block_ticks = Tick{1} << max_level;
 
-    BlockSteps(const Leapfrog<Scene>& finish, BlockOptions options) : finish_(finish), options_(options) {}
+    BlockSteps(const Leapfrog<D>& finish, BlockOptions options) : finish_(finish), options_(options) {}
 
     // Stage: the block's length from every particle's own step (`cut` shortens it to end at
     // a snapshot), and each particle's level in it, the limiter (1) applied across `pairs`.
@@ -100,7 +99,7 @@ public:
     }
 
     // Stage: every particle begins its first step of the block (the first half kick).
-    void start_block(Particles<Scene>& p) {
+    void start_block(Particles<D>& p) {
         begin_.assign(p.size(), 0);
         end_.resize(p.size());
         active_.assign(p.size(), 1);
@@ -113,7 +112,7 @@ public:
 
     // Stage: every particle drifts to `to` and its evolved fields are predicted there;
     // those whose step ends at `to` are the active ones.
-    void drift_predict(Particles<Scene>& p, Tick to, const Box<D>& box) {
+    void drift_predict(Particles<D>& p, Tick to, const Box<D>& box) {
         const double dt = static_cast<double>(to - now_) * tick_;
         offset_.resize(p.size());
         for (std::size_t i = 0; i < p.size(); ++i) {
@@ -138,7 +137,7 @@ public:
 
     // Stage, after the rates of the active particles: the inactive ones get the rates of
     // their step's start back, the active ones the kick to the end of their step.
-    void end_kick(Particles<Scene>& p) {
+    void end_kick(Particles<D>& p) {
         for_each_evolved(p, [&](auto& q, auto& rate, const auto& half, const auto& rate0) {
             for (std::size_t i = 0; i < q.size(); ++i) {
                 if (active_[i]) q[i] = half[i] + (0.5 * step_seconds(i)) * rate[i];
@@ -152,7 +151,7 @@ public:
     // once to a smaller level, one level up where the time allows it; the limiter (1) and
     // the wake-ups (2) across `pairs` (every pair of an active particle); the half kick.
     // Returns the slot of a particle whose step fell below T / 2^52, or -1.
-    long start_active_steps(Particles<Scene>& p, const std::vector<TimeStep>& dt, const PairList& pairs,
+    long start_active_steps(Particles<D>& p, const std::vector<TimeStep>& dt, const PairList& pairs,
                             const Box<D>& box) {
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (!active_[i]) continue;
@@ -200,7 +199,7 @@ private:
     // (2): an inactive neighbour j of an active particle on level L with L_j < L - 2 ends its
     // step at the next boundary of level L - 2 (2 = limiter_levels); its half kick and its
     // drift so far become those of the shorter step.
-    void wake_neighbours(Particles<Scene>& p, const PairList& pairs, const Box<D>& box) {
+    void wake_neighbours(Particles<D>& p, const PairList& pairs, const Box<D>& box) {
         woken_.clear();
         const auto wake = [&](std::size_t j, int level) {
             if (active_[j] || level_[j] >= level) return;
@@ -228,7 +227,7 @@ private:
     }
 
     // The first half kick of the active particles' new steps, the rates they start with held.
-    void half_kick_active(Particles<Scene>& p) {
+    void half_kick_active(Particles<D>& p) {
         for_each_evolved(p, [&](auto& q, const auto& rate, auto& half, auto& rate0) {
             half.resize(q.size());
             rate0.resize(q.size());
@@ -243,7 +242,7 @@ private:
 
     // f(q, rate, half, rate at the step's start) for every evolved field (v first).
     template <class F>
-    void for_each_evolved(Particles<Scene>& p, F&& f) {
+    void for_each_evolved(Particles<D>& p, F&& f) {
         half_.restart();
         rate0_.restart();
         p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
@@ -260,7 +259,7 @@ private:
         Tick end;
         int level;
     };
-    const Leapfrog<Scene>& finish_;
+    const Leapfrog<D>& finish_;
     BlockOptions options_;
     double T_ = 0.0, tick_ = 0.0;
     Tick now_ = 0;

@@ -72,6 +72,7 @@
 
 #include "errors.hpp"
 #include "flaws.hpp"
+#include "material.hpp"
 #include "strength.hpp"
 
 namespace shatter {
@@ -214,14 +215,16 @@ inline double local_strain(double sigma_t, double damage, double E) { return sig
 
 // (W2) of particle i: the tensile local strain it carries (0 in compression), with the E
 // the options choose (W3: the matrix's constant, or its state's) and its tensile damage D_t.
-template <class Particles, class Eos = void*>
+// `materials`: the run's (material.hpp), or none where every particle has `strength`.
+template <class Particles>
 double particle_local_strain(const Particles& p, std::size_t i, const DamageParameters& d,
-                             const StrengthParameters& strength, const Eos& eos = nullptr) {
+                             const StrengthParameters& strength, const Materials* materials = nullptr) {
     const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
     if (!(sigma_t > 0.0)) return 0.0;  // compression: no crack grows
-    const double E = d.matrix_modulus ? d.young_modulus
-                                      : young_modulus(p.rho[i] * p.cs[i] * p.cs[i],
-                                                      particle_shear_modulus(p, i, eos, strength));
+    const double G = materials ? particle_shear_modulus(p, i, *materials, strength)
+                     : p.distention.empty() ? strength.shear_modulus
+                                            : strength.shear_modulus / p.distention[i];
+    const double E = d.matrix_modulus ? d.young_modulus : young_modulus(p.rho[i] * p.cs[i] * p.cs[i], G);
     const double s = p.damage_cbrt[i];
     return local_strain(sigma_t, s * s * s, E);
 }
@@ -252,9 +255,9 @@ inline double volume_growth_rate(double damage_cbrt, double A2, int n_active, do
 // (and the crack moments of the volume law). Reads the stress the particle carries (P, S
 // after the yield limit), h, rho, cs and c_signal of the rate evaluation that just ran
 // (hydro.hpp).
-template <class Particles, class Eos = void*>
+template <class Particles>
 void damage_rates(Particles& p, const DamageParameters& d, const StrengthParameters& strength,
-                  const Eos& eos = nullptr, const std::vector<char>* active = nullptr) {
+                  const Materials* materials = nullptr, const std::vector<char>* active = nullptr) {
     const bool volume = d.law == GrowthLaw::volume;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (active && !(*active)[i]) continue;  // individual time steps: its step's rates stay
@@ -263,7 +266,7 @@ void damage_rates(Particles& p, const DamageParameters& d, const StrengthParamet
         const long id = p.id[i];
         const int n_tot = p.flaws.count(id);
         if (n_tot == 0 || p.damage_cbrt[i] >= 1.0) continue;
-        const double eps = particle_local_strain(p, i, d, strength, eos);
+        const double eps = particle_local_strain(p, i, d, strength, materials);
         if (!(eps > 0.0)) continue;  // compression: no crack grows
         const int n = p.flaws.active(id, eps);
         p.flaws_active[i] = std::max(p.flaws_active[i], n);

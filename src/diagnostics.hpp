@@ -40,11 +40,11 @@ struct Conserved {
 
 // gravity: a uniform external field g [m/s^2] along -y (2-D) or -z (3-D), whose potential
 // energy sum_i m_i g x_i,last counts in the total.
-template <class Scene>
-Conserved conserved_quantities(const Particles<Scene>& p, double time, double gravity = 0.0) {
-    constexpr int D = Scene::dim;
+template <int D>
+Conserved conserved_quantities(const Particles<D>& p, double time, double gravity = 0.0) {
     Conserved c;
     c.time = time;
+    const bool self_gravity = p.scene.self_gravity();
     for (std::size_t i = 0; i < p.size(); ++i) {
         c.mass += p.m[i];
         c.momentum.head<D>() += p.m[i] * p.v[i];
@@ -52,7 +52,7 @@ Conserved conserved_quantities(const Particles<Scene>& p, double time, double gr
         c.kinetic += 0.5 * p.m[i] * p.v[i].squaredNorm();
         c.internal += p.m[i] * p.u[i];
         if constexpr (D >= 2) c.potential += p.m[i] * gravity * p.x[i][D - 1];
-        if constexpr (Scene::gravity != GravityModel::none) c.potential += 0.5 * p.m[i] * p.phi[i];
+        if (self_gravity) c.potential += 0.5 * p.m[i] * p.phi[i];
     }
     return c;
 }
@@ -107,8 +107,8 @@ Bodies find_bodies(const std::vector<Vec<D>>& x, double bond, const Box<D>& box)
 // Throws NonFiniteError at the first NaN/inf in any field, naming particle and field; with
 // `only`, of the particles it marks (individual time steps: the others' states are
 // predicted from values already checked).
-template <class Scene>
-void check_finite(Particles<Scene>& p, double time, long step, const std::vector<char>* only = nullptr) {
+template <int D>
+void check_finite(Particles<D>& p, double time, long step, const std::vector<char>* only = nullptr) {
     const auto finite = [](const auto& value) {
         if constexpr (std::is_arithmetic_v<std::decay_t<decltype(value)>>) {
             return std::isfinite(static_cast<double>(value));
@@ -181,19 +181,18 @@ void put_snapshot_values(std::string& row, const T& value) {
 }
 
 // The snapshot's columns: the fields particles.hpp declares as snapshot columns, in order.
-template <class Scene>
-std::vector<std::string> snapshot_columns(const Particles<Scene>& p) {
+template <int D>
+std::vector<std::string> snapshot_columns(const Particles<D>& p) {
     std::vector<std::string> names;
     p.for_each_field([&](const FieldSpec& s, const auto& field, const auto&...) {
-        if (s.snapshot && s.on) add_snapshot_columns<Scene::dim>(names, s, field);
+        if (s.snapshot && s.on) add_snapshot_columns<D>(names, s, field);
     });
     return names;
 }
 
-template <class Scene>
-void write_snapshot(const std::string& path, const Particles<Scene>& p, double time,
+template <int D>
+void write_snapshot(const std::string& path, const Particles<D>& p, double time,
                     const std::string& problem) {
-    constexpr int D = Scene::dim;
     AtomicFile file(path);
     auto& out = file.stream();
     out << "# shatter snapshot of " << problem << "\n# time = " << time << " s\n# N = " << p.size()
@@ -212,9 +211,8 @@ void write_snapshot(const std::string& path, const Particles<Scene>& p, double t
 // The same snapshot for ParaView: a VTK legacy ASCII polydata file, the positions as points
 // (z = 0 in 2-D), one vertex per particle, and every other snapshot column as a point-data
 // scalar named as its column (without the unit), with the snapshot's ten digits.
-template <class Scene>
-void write_vtk_snapshot(const std::string& path, const Particles<Scene>& p, double time, const std::string& problem) {
-    constexpr int D = Scene::dim;
+template <int D>
+void write_vtk_snapshot(const std::string& path, const Particles<D>& p, double time, const std::string& problem) {
     const std::size_t n = p.size();
     std::vector<std::string> names;
     std::vector<std::vector<double>> columns;  // per column, the values of every particle

@@ -1,22 +1,15 @@
 // engine.hpp -- the engine itself: run() (the checks) and evolve() (the steps from t = 0 to
 // t_end, with every stage it runs): the definitions behind simulation.hpp's declarations.
 //
-// A problem file includes simulation.hpp, which only declares run() and evolve(), and lists its
-// scenes in problems/NAME.scenes.hpp; the Makefile compiles the engine for those scenes
-// once, from src/engine/scenes.cpp, into build/obj/engines/NAME.o (the disruption's in two
-// halves, NAME.0.o and NAME.1.o, built side by side), which every problem including that
-// header links. So an edit of a problem file recompiles the problem, not the engine, and an
-// edit of a module recompiles the engines, not the problems' set-up.
-// A test (or a problem without a scenes header) includes this file instead, and the compiler
-// instantiates the engine for its scenes in place.
+// A problem file includes simulation.hpp, which only declares run() and evolve(); the engine
+// is compiled once per dimension, into the library every problem links (src/engine_1d.cpp,
+// engine_2d.cpp, engine_3d.cpp, built side by side), whatever physics the problem's scene
+// switches on: the scene is a run-time value (scene.hpp). So an edit of a problem file
+// recompiles the problem alone, and an edit of a module recompiles the three engine files.
 //   rates.hpp         one evaluation of every rate
 //   run_output.hpp    params.txt, the snapshots, conserved.dat
 //   run_loop.hpp      the starting state and the steps to t_end
 #pragma once
-
-#include <cstddef>
-#include <tuple>
-#include <utility>
 
 #include "rates.hpp"
 #include "run_loop.hpp"
@@ -25,21 +18,21 @@
 
 namespace shatter {
 
-template <class Scene>
-RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
+template <int D>
+RunStats evolve(Particles<D>& p, const Box<D>& box, const Materials& materials, const RunOptions& opt,
+                const Parameters& par, const StepObserver<D>& observe) {
     const double cpu_start = cpu_seconds_now();
     p.configure(run_field_options(p, box, opt));
-    Leapfrog<Scene> integrator(opt.h_factor, opt.strength, opt.friction, &eos);
-    RateEvaluation<Scene> rates(box, eos, opt);
+    Leapfrog<D> integrator(opt.h_factor, opt.strength, opt.friction, &materials);
+    RateEvaluation<D> rates(box, materials, opt);
     RunStats stats;
     stats.N = p.size();
     stats.bytes_per_particle = p.bytes_per_particle();
     const bool restarting = !opt.restart.empty();
     const RunState resumed = starting_state(p, integrator, rates, opt, par);
     // Every check on the input is above this line: only now is anything written.
-    RunOutput<Scene> output(opt, par, restarting ? &resumed : nullptr);
-    RunLoop<Scene> loop(p, box, opt, integrator, rates, output, resumed, observe);
+    RunOutput<D> output(p.scene, opt, par, restarting ? &resumed : nullptr);
+    RunLoop<D> loop(p, box, opt, integrator, rates, output, resumed, observe);
     if (restarting) {
         stats.initial = resumed.initial;
     } else {
@@ -63,44 +56,20 @@ RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename 
 
 // Evolves the scene with the kernel named in the options (params.txt is written once the
 // input has passed every check).
-template <class Scene>
-RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-             const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe) {
-    check_scene<Scene>();
-    check_particle_count<Scene>(static_cast<double>(p.size()), opt.h_factor, "the scene");
+template <int D>
+RunStats run(Particles<D>& p, const Box<D>& box, const Materials& materials, const RunOptions& opt,
+             const Parameters& par, const StepObserver<D>& observe) {
+    check_scene(p.scene, D);
+    check_particle_count<D>(p.scene, static_cast<double>(p.size()), opt.h_factor, "the scene");
     check_initial_state(p);
-    check_physics_input(p, eos, opt);  // each module's checks (physics.hpp)
+    check_physics_input(p, materials, opt);  // each module's checks (physics.hpp)
     check_snapshot_count(opt);
-    if (opt.individual_steps && Scene::gravity != GravityModel::none && !opt.gravity_split.on()) {
+    if (opt.individual_steps && p.scene.self_gravity() && !opt.gravity_split.on()) {
         throw InputError("timestep=individual with self-gravity needs gravity on its own step (gravity_step > 0, "
                          "gravity_split.hpp): the tree would be walked for every particle on every substep; "
                          "or use timestep=global");
     }
-    return evolve<Scene>(p, box, eos, opt, par, observe);
+    return evolve<D>(p, box, materials, opt, par, observe);
 }
-
-// The engine compiled for the scenes of a list (src/engine/scenes.cpp): its explicit
-// instantiation, `template struct CompiledEngine<Scenes, part, parts>;`, emits run() and
-// evolve() for the scenes whose place k in the list has k % parts == part: parts = 1 is the
-// whole list in one object; the Makefile builds the largest list (SPLIT_ENGINES) in two
-// parts, the even and the odd places, so that two cores compile them side by side.
-template <bool compiled_here, class S>
-constexpr auto entry_point() {
-    if constexpr (compiled_here) return std::tuple<decltype(&run<S>)>{&run<S>};
-    else return std::tuple<>{};
-}
-
-template <class List, std::size_t part = 0, std::size_t parts = 1>
-struct CompiledEngine;
-
-template <class... S, std::size_t part, std::size_t parts>
-struct CompiledEngine<SceneList<S...>, part, parts> {
-    static_assert(part < parts, "CompiledEngine: the part must be below the number of parts");
-    template <std::size_t... k>
-    static constexpr auto entry_points_at(std::index_sequence<k...>) {
-        return std::tuple_cat(entry_point<k % parts == part, S>()...);
-    }
-    static constexpr auto entry_points = entry_points_at(std::index_sequence_for<S...>{});
-};
 
 }  // namespace shatter

@@ -1,9 +1,9 @@
 // eos.hpp -- equations of state P(rho, u) and sound speeds c(rho, u).
 //
-// Interface of every EOS type (a scene names one: `using Eos = IdealGas;`; a scene of
-// several materials names Materials<Tillotson> of strength.hpp, each member's EOS used per
-// particle; a porous one Porous<Tillotson> of porosity.hpp, whose evaluate() also takes
-// the distention):
+// Interface of every EOS form (IdealGas, Murnaghan, Tillotson; a material holds one as an
+// Eos, the run-time choice at the end of this file, material.hpp; a porous material its
+// matrix's, with a crush curve, porosity.hpp Porous, whose evaluate() also takes the
+// distention):
 //   double pressure(double rho, double u) const;       // [Pa]
 //   double sound_speed(double rho, double u) const;    // [m/s]
 //   void   evaluate(double rho, double u, double& P, double& cs) const;  // both at once
@@ -38,7 +38,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 #include "errors.hpp"
 #include "materials.hpp"
@@ -60,6 +63,11 @@ public:
     }
     // u from P: for setting up a state given in pressure.
     double internal_energy(double rho, double P) const { return P / ((gamma_ - 1.0) * rho); }
+    // P and its partial derivatives (the matrix of a porous material, porosity.hpp eq. P4).
+    struct State {
+        double P, dP_drho, dP_du;
+    };
+    State state(double rho, double u) const { return {pressure(rho, u), (gamma_ - 1.0) * u, (gamma_ - 1.0) * rho}; }
 
 private:
     double gamma_;
@@ -185,26 +193,64 @@ private:
     double cs_min_;
 };
 
-// A fluid that cannot pull: the EOS of `Inner` with its tension cut, P -> max(P, 0) (the
-// sound speed kept). Fully damaged rock without friction is such a fluid (Benz & Asphaug
-// 1994 sec. 3.3: a damaged particle carries (1 - D) P in tension, 0 at D = 1); the
+// The EOS of a material, chosen at run time: one of the forms above (a per-particle branch,
+// outside the pair loop), and optionally without tension.
+// A fluid that cannot pull (without_tension): the EOS with its tension cut, P -> max(P, 0)
+// (the sound speed kept). Fully damaged rock without friction is such a fluid (Benz &
+// Asphaug 1994 sec. 3.3: a damaged particle carries (1 - D) P in tension, 0 at D = 1); the
 // hydrodynamic target of the disruption (problems/disruption.cpp) is made of it, so that a
 // scene without strength still has rubble, not a liquid that holds together in tension.
-template <class Inner>
-class NoTension {
+class Eos {
 public:
-    static constexpr const char* name = "no_tension";
-    explicit NoTension(Inner inner) : inner_(std::move(inner)) {}
-    const Inner& inner() const { return inner_; }
-    double pressure(double rho, double u) const { return std::max(inner_.pressure(rho, u), 0.0); }
-    double sound_speed(double rho, double u) const { return inner_.sound_speed(rho, u); }
+    using Form = std::variant<IdealGas, Murnaghan, Tillotson>;
+    Eos(IdealGas e) : form_(e) {}
+    Eos(Murnaghan e) : form_(e) {}
+    Eos(Tillotson e) : form_(std::move(e)) {}
+
+    const char* name() const {
+        if (no_tension_) return "no_tension";
+        return std::visit([](const auto& e) { return std::decay_t<decltype(e)>::name; }, form_);
+    }
+    bool no_tension() const { return no_tension_; }
+    // The form, where it is that one (nullptr otherwise); tillotson() refuses another.
+    template <class Form>
+    const Form* as() const { return std::get_if<Form>(&form_); }
+    const Tillotson& tillotson() const {
+        if (const Tillotson* t = as<Tillotson>()) return *t;
+        throw InputError(std::string("a Tillotson EOS was expected, not ") + name());
+    }
+
+    double pressure(double rho, double u) const {
+        const double P = std::visit([&](const auto& e) { return e.pressure(rho, u); }, form_);
+        return no_tension_ ? std::max(P, 0.0) : P;
+    }
+    double sound_speed(double rho, double u) const {
+        return std::visit([&](const auto& e) { return e.sound_speed(rho, u); }, form_);
+    }
     void evaluate(double rho, double u, double& P, double& cs) const {
-        inner_.evaluate(rho, u, P, cs);
-        P = std::max(P, 0.0);
+        std::visit([&](const auto& e) { e.evaluate(rho, u, P, cs); }, form_);
+        if (no_tension_) P = std::max(P, 0.0);
+    }
+    // P and its partial derivatives (the form's, tension kept): the matrix of a porous material.
+    Tillotson::State state(double rho, double u) const {
+        return std::visit([&](const auto& e) {
+            const auto s = e.state(rho, u);
+            return Tillotson::State{s.P, s.dP_drho, s.dP_du};
+        }, form_);
+    }
+    // The same EOS with its tension cut.
+    Eos without_tension() const {
+        Eos e = *this;
+        e.no_tension_ = true;
+        return e;
     }
 
 private:
-    Inner inner_;
+    Form form_;
+    bool no_tension_ = false;
 };
+
+// A fluid that cannot pull: `eos` with P -> max(P, 0).
+inline Eos without_tension(const Eos& eos) { return eos.without_tension(); }
 
 }  // namespace shatter

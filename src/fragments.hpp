@@ -33,10 +33,9 @@ struct Fragment {
 
 // The fragments of a scene's particles, largest first. Particles with D >= damage_max are
 // left out (they are rubble, in no fragment); damage_max > 1 keeps every particle.
-template <class Scene>
-std::vector<Fragment<Scene::dim>> find_fragments(const Particles<Scene>& p, double bond, const Box<Scene::dim>& box,
+template <int D>
+std::vector<Fragment<D>> find_fragments(const Particles<D>& p, double bond, const Box<D>& box,
                                                  double damage_max = 1.0) {
-    constexpr int D = Scene::dim;
     std::vector<int> members;
     std::vector<Vec<D>> x;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -110,7 +109,7 @@ void write_fragment_table(const std::string& path, const std::vector<Fragment<D>
 
 // The largest fragment and the fragment count at every dt_out of a run: a step observer
 // (run_loop.hpp StepObserver) that prints each entry, and the table largest.dat.
-template <class Scene>
+template <int D>
 class FragmentHistory {
 public:
     struct Entry {
@@ -119,10 +118,10 @@ public:
     FragmentHistory(std::string problem, double dt_out, double bond, double target_mass)
         : problem_(std::move(problem)), dt_out_(dt_out), next_(dt_out), bond_(bond), target_mass_(target_mass) {}
 
-    void observe(double t, const Particles<Scene>& q) {
+    void observe(double t, const Particles<D>& q) {
         if (t < next_ * (1.0 - 1e-9)) return;
         next_ += dt_out_;
-        const auto pieces = find_fragments(q, bond_, Box<Scene::dim>());
+        const auto pieces = find_fragments(q, bond_, Box<D>());
         entries_.push_back({t, largest_fragment_fraction(pieces, target_mass_), static_cast<double>(pieces.size())});
         std::printf("%s: t = %.3g us: largest fragment %.4f M_t, %zu fragments\n", problem_.c_str(), t * 1e6,
                     entries_.back().largest, pieces.size());

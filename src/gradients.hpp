@@ -94,10 +94,9 @@ Mat<D> gradient_correction(const Mat<D>& K) {
 
 // K_i = sum_j (m_j/rho_i) grad_i W_ij (x) (x_j - x_i) and L_i = K_i^-1 for every particle,
 // in a pass over the pairs of its own.
-template <class Scene, class Kernel>
-std::vector<Mat<Scene::dim>> gradient_corrections(const Particles<Scene>& p, const PairList& pairs,
-                                                 const Box<Scene::dim>& box) {
-    constexpr int D = Scene::dim;
+template <int D, class Kernel>
+std::vector<Mat<D>> gradient_corrections(const Particles<D>& p, const PairList& pairs,
+                                                 const Box<D>& box) {
     std::vector<Mat<D>> K(p.size(), Mat<D>::Zero());
     for (const Pair& pr : pairs) {
         const int i = pr.i, j = pr.j;

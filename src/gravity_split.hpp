@@ -79,8 +79,8 @@ struct GravityKickWeights {
 };
 
 // (G8) the longest gravity step the criterion admits: eta_g (G rho_max)^(-1/2).
-template <class Scene>
-double gravity_step_limit(const Particles<Scene>& p, double eta, double G) {
+template <int D>
+double gravity_step_limit(const Particles<D>& p, double eta, double G) {
     const double rho_max = *std::max_element(p.rho.begin(), p.rho.end());
     return eta / std::sqrt(G * rho_max);
 }
@@ -111,8 +111,8 @@ inline GravityKickWeights gravity_kick_weights(GravityKick kick, double Delta, d
 
 // The opening or closing kick of a gravity step taken on its own, v += (Delta/2) a_grav:
 // with individual time steps (block_steps.hpp), at the blocks' synchronisation points.
-template <class Scene>
-void gravity_kick(Particles<Scene>& p, double Delta) {
+template <int D>
+void gravity_kick(Particles<D>& p, double Delta) {
     for (std::size_t i = 0; i < p.size(); ++i) p.v[i] += (0.5 * Delta) * p.a_grav[i];
 }
 

@@ -120,7 +120,7 @@ void compaction_wave(const PorousEos& eos, double u_p, double rho_a, double u_a,
 
 // The two-wave solution above (one wave if the compaction wave would overtake the
 // precursor: then U_e = U_1 and the "precursor" state is the compacted one); eos is
-// Porous<Matrix> (porosity.hpp).
+// Porous (porosity.hpp).
 template <class PorousEos>
 CompactionWaves compaction_waves(const PorousEos& eos, double u_p) {
     const CrushCurve& curve = eos.crush();

@@ -15,7 +15,7 @@
 //   dv_i/dt += -sum_j m_j (gamma_i + gamma_j) grad_i W_ij, added in the same pair loop
 //   (the gradients of H1, so that they return to the kinetic energy exactly what the
 //   change of h with rho takes from W).
-// Strength scenes (Scene::strength, strength.hpp) use the full stress sigma = -P I + S:
+// Strength scenes (scene.strength, strength.hpp) use the full stress sigma = -P I + S:
 //   momentum   dv_i/dt += sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij          (H9)
 //   gradient   (grad v)_i = -(1/rho_i) sum_j m_j (v_i - v_j) (x) grad_i W_ij            (H10)
 //   stress     dS_i/dt from (grad v)_i (strength.hpp eq. S3)
@@ -39,10 +39,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "friction.hpp"
 #include "gradients.hpp"
+#include "kernels.hpp"
+#include "material.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
 #include "strength.hpp"
@@ -57,24 +60,16 @@ struct HydroOptions {
 
 // --- per-particle terms ------------------------------------------------------------
 
-// The EOS of particle i: its material's in a scene of several, else the scene's.
-template <class Scene>
-const auto& particle_eos(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i) {
-    if constexpr (Scene::multi_material) return eos[p.material[i]].eos;
-    else return eos;
-}
-
 // The pressure a particle carries: its (material's) EOS, then (friction and damage scenes) the damaged
 // tension rule of friction.hpp, (1 - D) P for P < 0 (damage.hpp eq. W6). The one place every
 // module takes P from.
 // Porosity scenes: the P-alpha pressure of the particle's distention (porosity.hpp eq. P1).
-template <class Scene>
-void particle_pressure(const Particles<Scene>& p, const typename Scene::Eos& eos, std::size_t i,
-                       double& P, double& cs) {
-    const auto& e = particle_eos<Scene>(p, eos, i);
-    if constexpr (Scene::porosity) e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
+template <int D>
+void particle_pressure(const Particles<D>& p, const Materials& materials, std::size_t i, double& P, double& cs) {
+    const Porous& e = particle_eos(p, materials, i);
+    if (p.scene.porosity) e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
     else e.evaluate(p.rho[i], p.u[i], P, cs);
-    if constexpr (Scene::friction || Scene::damage) P = damaged_pressure(P, p.damage[i]);
+    if (p.scene.damaged_pressure()) P = damaged_pressure(P, p.damage[i]);
 }
 
 // --- the pair terms of (H1)-(H3), (H7), (H9), (H10) and the artificial stress --------------------
@@ -154,16 +149,15 @@ struct ParticleTerms {
 
 // Stage 1: P, cs and the signal speeds of every particle; P/rho^2, V = m/rho, S/rho^2 and
 // the artificial stress R (strength.hpp eq. S7); the rates set to zero.
-template <class Scene>
-void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const HydroOptions& opt,
-                    const StrengthParameters& strength, ParticleTerms<Scene::dim>& w) {
-    constexpr int D = Scene::dim;
+template <int D>
+void particle_terms(Particles<D>& p, const Materials& materials, const HydroOptions& opt,
+                    const StrengthParameters& strength, ParticleTerms<D>& w) {
     const std::size_t n = p.size();
     w.pressure_over_rho2.resize(n);
     w.volume.resize(n);
     w.norm_sum.assign(opt.gradient == GradientForm::normalised ? n : 0, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-        particle_pressure(p, eos, i, p.P[i], p.cs[i]);
+        particle_pressure(p, materials, i, p.P[i], p.cs[i]);
         w.pressure_over_rho2[i] = p.P[i] / (p.rho[i] * p.rho[i]);
         w.volume[i] = p.m[i] / p.rho[i];
         p.drho_dt[i] = 0.0;
@@ -172,7 +166,7 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
         p.dv_dt[i].setZero();
     }
     std::fill(p.c_neighbours.begin(), p.c_neighbours.end(), 0.0);
-    if constexpr (Scene::strength) {
+    if (p.scene.strength) {
         const ArtificialStress& as = strength.artificial_stress;
         w.S_over_rho2.resize(n);
         w.grad_v_sum.assign(n, Mat<D>::Zero());
@@ -183,16 +177,16 @@ void particle_terms(Particles<Scene>& p, const typename Scene::Eos& eos, const H
             if (as.on()) {
                 w.R[i] = artificial_stress<D>(Mat<D>(S_i - p.P[i] * Mat<D>::Identity()), p.rho[i], as.epsilon);
             }
-            p.c_signal[i] = longitudinal_speed(p.cs[i], particle_shear_modulus(p, i, eos, strength), p.rho[i]);
+            p.c_signal[i] = longitudinal_speed(p.cs[i], particle_shear_modulus(p, i, materials, strength), p.rho[i]);
         }
     }
 }
 
 // The viscosity's sound speed (H4, H13) of every particle: a solid's c_L or its bulk
 // speed (ViscositySpeed), a gas's cs.
-template <class Scene>
-const std::vector<double>& viscosity_sound_speed(const Particles<Scene>& p, const ViscosityOptions& visc) {
-    const bool longitudinal = Scene::strength && visc.speed == ViscositySpeed::longitudinal;
+template <int D>
+const std::vector<double>& viscosity_sound_speed(const Particles<D>& p, const ViscosityOptions& visc) {
+    const bool longitudinal = p.scene.strength && visc.speed == ViscositySpeed::longitudinal;
     return longitudinal ? p.c_signal : p.cs;
 }
 
@@ -211,11 +205,11 @@ struct OwnTerms {
 // Stage 4, every pair: the viscosity Pi (H4, H5; with the switch, H13, the pair's mean
 // alpha), with the largest mu of each side and (individual time steps, `c_neighbours` not
 // null) each side's fastest neighbouring wave.
-template <class Scene>
-inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, const double* c,
+template <int D>
+inline double pair_viscosity(Particles<D>& p, const ViscosityOptions& visc, const double* c,
                              double* c_neighbours, const double* c_wave, int i, int j,
-                             const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
-                             OwnTerms<Scene::dim>& own) {
+                             const PairGeometry<D>& geo, const Vec<D>& dv,
+                             OwnTerms<D>& own) {
     double mu;
     const double alpha = visc.alpha_switch ? 0.5 * (own.alpha + p.alpha_visc[j]) : own.alpha;
     double Pi = artificial_viscosity(dv.dot(geo.dx), geo.r2, geo.hbar, 0.5 * (own.c + c[j]),
@@ -232,11 +226,10 @@ inline double pair_viscosity(Particles<Scene>& p, const ViscosityOptions& visc, 
 
 // Stage 4, every pair: continuity, pressure and viscous force, PdV and viscous heat
 // (H1)-(H3), and (self-gravity with h-terms) the gravitational h-term (softening.hpp G7).
-template <class Scene, bool Corrected>
-inline void pressure_pair_terms(Particles<Scene>& p, const ParticleTerms<Scene::dim>& w, int i, int j, double Pi,
-                                const Vec<Scene::dim>& dv, const PairGradients<Scene::dim>& g,
-                                OwnTerms<Scene::dim>& own) {
-    constexpr int D = Scene::dim;
+template <int D, bool Corrected>
+inline void pressure_pair_terms(Particles<D>& p, const ParticleTerms<D>& w, int i, int j, double Pi,
+                                const Vec<D>& dv, const PairGradients<D>& g,
+                                OwnTerms<D>& own) {
     const double m_j = p.m[j];
     PairRates<D> pair;
     pressure_viscosity_terms<Corrected>(dv, own.pr2, w.pressure_over_rho2[j], Pi, g, pair);
@@ -246,22 +239,19 @@ inline void pressure_pair_terms(Particles<Scene>& p, const ParticleTerms<Scene::
     p.dv_dt[j] -= own.m * pair.force;
     own.du += m_j * pair.du_i;
     p.du_dt[j] += own.m * pair.du_j;
-    if constexpr (Scene::gravity != GravityModel::none) {
-        if (w.gravity_h) {  // along the gradients of (H1)
-            const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);
-            own.dv += m_j * f_h;
-            p.dv_dt[j] -= own.m * f_h;
-        }
+    if (w.gravity_h) {  // along the gradients of (H1)
+        const Vec<D> f_h = -(w.gravity_h[i] * g.i + w.gravity_h[j] * g.j);
+        own.dv += m_j * f_h;
+        p.dv_dt[j] -= own.m * f_h;
     }
 }
 
 // Stage 4, a solid pair: the stress force (H9), the velocity gradient (H10) and the
 // artificial stress (strength.hpp S8-S10) with its heat.
-template <class Scene, class Kernel>
-inline void solid_pair_terms(Particles<Scene>& p, ParticleTerms<Scene::dim>& w, const ArtificialStress& as, int j,
-                             const PairGeometry<Scene::dim>& geo, const Vec<Scene::dim>& dv,
-                             const PairGradients<Scene::dim>& g, OwnTerms<Scene::dim>& own) {
-    constexpr int D = Scene::dim;
+template <int D, class Kernel>
+inline void solid_pair_terms(Particles<D>& p, ParticleTerms<D>& w, const ArtificialStress& as, int j,
+                             const PairGeometry<D>& geo, const Vec<D>& dv,
+                             const PairGradients<D>& g, OwnTerms<D>& own) {
     const double m_j = p.m[j];
     const Vec<D> f_S = stress_force<D>(own.S_over_rho2, w.S_over_rho2[j], g);  // (H9)
     own.dv += m_j * f_S;
@@ -281,10 +271,10 @@ inline void solid_pair_terms(Particles<Scene>& p, ParticleTerms<Scene::dim>& w, 
 }
 
 // Stage 4, particle i's data for its run of pairs.
-template <class Scene, bool Corrected>
-inline OwnTerms<Scene::dim> own_terms(const Particles<Scene>& p, const ParticleTerms<Scene::dim>& w,
+template <int D, bool Solid, bool Corrected>
+inline OwnTerms<D> own_terms(const Particles<D>& p, const ParticleTerms<D>& w,
                                       const HydroOptions& opt, const ArtificialStress& as, const double* c, int i) {
-    OwnTerms<Scene::dim> own;
+    OwnTerms<D> own;
     own.x = p.x[i], own.v = p.v[i];
     own.h = p.h[i], own.c = c[i], own.rho = p.rho[i], own.pr2 = w.pressure_over_rho2[i], own.m = p.m[i];
     own.V = w.volume[i];
@@ -293,7 +283,7 @@ inline OwnTerms<Scene::dim> own_terms(const Particles<Scene>& p, const ParticleT
     own.alpha = opt.viscosity.alpha_switch ? p.alpha_visc[i] : opt.viscosity.alpha;
     own.mu_max = p.mu_max[i];
     if constexpr (Corrected) own.L = w.L[i];
-    if constexpr (Scene::strength) {
+    if constexpr (Solid) {
         own.S_over_rho2 = w.S_over_rho2[i];
         if (as.on()) own.R = w.R[i];
     }
@@ -303,23 +293,22 @@ inline OwnTerms<Scene::dim> own_terms(const Particles<Scene>& p, const ParticleT
 // Stage 4: every pair's terms, in one pass. The search emits the pairs of one particle i
 // together: its data and its sums stay in registers for that run of pairs (OwnTerms), and
 // only the partners j are updated in memory.
-template <class Scene, class Kernel, bool Corrected>
-void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box,
+template <int D, class Kernel, bool Solid, bool Corrected>
+void accumulate_pair_rates(Particles<D>& p, const PairList& pairs, const Box<D>& box,
                            const HydroOptions& opt, const StrengthParameters& strength,
-                           ParticleTerms<Scene::dim>& w) {
-    constexpr int D = Scene::dim;
+                           ParticleTerms<D>& w) {
     const ViscosityOptions& visc = opt.viscosity;
     const bool normalised = opt.gradient == GradientForm::normalised;
     const ArtificialStress& as = strength.artificial_stress;
     const double* c = viscosity_sound_speed(p, visc).data();
     const double *V = w.volume.data(), *norm = p.grad_norm.data();
     // individual time steps: the neighbours' fastest wave (a solid's c_L, a gas's cs)
-    const double* c_wave = Scene::strength ? p.c_signal.data() : p.cs.data();
+    const double* c_wave = Solid ? p.c_signal.data() : p.cs.data();
     double* c_neighbours = p.c_neighbours.empty() ? nullptr : p.c_neighbours.data();
     const std::size_t n_pairs = pairs.size();
     for (std::size_t k = 0; k < n_pairs;) {
         const int i = pairs[k].i;
-        OwnTerms<D> own = own_terms<Scene, Corrected>(p, w, opt, as, c, i);
+        OwnTerms<D> own = own_terms<D, Solid, Corrected>(p, w, opt, as, c, i);
         for (; k < n_pairs && pairs[k].i == i; ++k) {
             const int j = pairs[k].j;
             PairGeometry<D> geo = pair_geometry<Kernel, D>(own.x, p.x[j], own.h, p.h[j], box);
@@ -335,8 +324,8 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
             if constexpr (Corrected) g.i = own.L * g.plain, g.j = w.L[j] * g.plain;
             const Vec<D> dv = own.v - p.v[j];
             const double Pi = pair_viscosity(p, visc, c, c_neighbours, c_wave, i, j, geo, dv, own);
-            pressure_pair_terms<Scene, Corrected>(p, w, i, j, Pi, dv, g, own);
-            if constexpr (Scene::strength) solid_pair_terms<Scene, Kernel>(p, w, as, j, geo, dv, g, own);
+            pressure_pair_terms<D, Corrected>(p, w, i, j, Pi, dv, g, own);
+            if constexpr (Solid) solid_pair_terms<D, Kernel>(p, w, as, j, geo, dv, g, own);
             if (visc.alpha_u > 0.0) {  // (H7)
                 const double flux = conductivity_flux(visc.alpha_u, p.P[i], p.P[j], p.u[i], p.u[j],
                                                       0.5 * (own.rho + p.rho[j]), geo.dW);
@@ -349,7 +338,7 @@ void accumulate_pair_rates(Particles<Scene>& p, const PairList& pairs, const Box
         p.du_dt[i] += own.du;
         p.mu_max[i] = own.mu_max;
         if (normalised) w.norm_sum[i] += own.norm_sum;
-        if constexpr (Scene::strength) w.grad_v_sum[i] += own.grad_v;
+        if constexpr (Solid) w.grad_v_sum[i] += own.grad_v;
     }
 }
 
@@ -368,10 +357,9 @@ inline bool is_active(const ActiveSubset* subset, std::size_t i) { return subset
 // Stage 5: the normalisation of the next evaluation (H6), dh/dt (H8) and the switch's
 // dalpha/dt (H13, from drho/dt and the viscosity's sound speed); of the active particles
 // only (an inactive one's sum holds only its active neighbours).
-template <class Scene>
-void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTerms<Scene::dim>& w,
+template <int D>
+void finish_rates(Particles<D>& p, const HydroOptions& opt, const ParticleTerms<D>& w,
                   const ActiveSubset* subset = nullptr) {
-    constexpr int D = Scene::dim;
     const ViscosityOptions& visc = opt.viscosity;
     if (visc.alpha_switch) {
         const std::vector<double>& c = viscosity_sound_speed(p, visc);
@@ -394,14 +382,13 @@ void finish_rates(Particles<Scene>& p, const HydroOptions& opt, const ParticleTe
 // Stage 6, solids: from the velocity gradient (H10), dS/dt (strength.hpp eq. S3), the work
 // (H11) and the shear rate of mu(I). After drho/dt and du/dt are complete (a porous solid's
 // dS/dt will need them).
-template <class Scene>
-void solid_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const StrengthParameters& strength,
-                 const ParticleTerms<Scene::dim>& w, const ActiveSubset* subset = nullptr) {
-    constexpr int D = Scene::dim;
+template <int D>
+void solid_rates(Particles<D>& p, const Materials& materials, const StrengthParameters& strength,
+                 const ParticleTerms<D>& w, const ActiveSubset* subset = nullptr) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!is_active(subset, i)) continue;
         const Tensor3 grad_v = embed<D>(Mat<D>(-w.grad_v_sum[i] / p.rho[i]));  // (H10)
-        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_shear_modulus(p, i, eos, strength));
+        p.dS_dt[i] = deviatoric_stress_rate(p.S[i], grad_v, particle_shear_modulus(p, i, materials, strength));
         if (!p.shear_rate.empty()) p.shear_rate[i] = shear_rate(grad_v);  // for mu(I)
         p.du_dt[i] += deviatoric_work_rate(p.S[i], grad_v, p.rho[i]);     // (H11)
     }
@@ -410,26 +397,39 @@ void solid_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const Stre
 // All rates: drho/dt, dv/dt, du/dt (and dh/dt, dS/dt), in named stages. With a subset,
 // those of its active particles (the others' rates are partial sums: the integrator puts
 // back the rates of their steps).
-template <class Scene, class Kernel>
-void compute_hydro_rates(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box,
-                         const typename Scene::Eos& eos, const HydroOptions& opt,
+template <int D, class Kernel>
+void compute_hydro_rates(Particles<D>& p, const PairList& pairs, const Box<D>& box,
+                         const Materials& materials, const HydroOptions& opt,
                          const StrengthParameters& strength = {}, const std::vector<double>& gravity_h = {},
                          const ActiveSubset* subset = nullptr) {
-    ParticleTerms<Scene::dim> w;
-    particle_terms(p, eos, opt, strength, w);                               // 1
+    ParticleTerms<D> w;
+    particle_terms(p, materials, opt, strength, w);                         // 1
     if (!gravity_h.empty()) w.gravity_h = gravity_h.data();
-    const bool corrected = Scene::strength && opt.gradient == GradientForm::corrected;
+    const bool solid = p.scene.strength;
+    const bool corrected = solid && opt.gradient == GradientForm::corrected;
     const PairList& whole = subset ? subset->neighbour_pairs : pairs;      // every neighbour's pairs
-    if (corrected) w.L = gradient_corrections<Scene, Kernel>(p, whole, box);  // 2
-    if (opt.viscosity.balsara) update_balsara<Scene, Kernel>(p, whole, box);   // 3
-    if constexpr (Scene::strength) {                                        // 4 (solids only: eq. H12)
-        if (corrected) accumulate_pair_rates<Scene, Kernel, true>(p, pairs, box, opt, strength, w);
-        else accumulate_pair_rates<Scene, Kernel, false>(p, pairs, box, opt, strength, w);
-    } else {
-        accumulate_pair_rates<Scene, Kernel, false>(p, pairs, box, opt, strength, w);
-    }
+    if (corrected) w.L = gradient_corrections<D, Kernel>(p, whole, box);  // 2
+    if (opt.viscosity.balsara) update_balsara<D, Kernel>(p, whole, box);   // 3
+    if (corrected) accumulate_pair_rates<D, Kernel, true, true>(p, pairs, box, opt, strength, w);  // 4 (H12: solids)
+    else if (solid) accumulate_pair_rates<D, Kernel, true, false>(p, pairs, box, opt, strength, w);
+    else accumulate_pair_rates<D, Kernel, false, false>(p, pairs, box, opt, strength, w);
     finish_rates(p, opt, w, subset);                                        // 5
-    if constexpr (Scene::strength) solid_rates(p, eos, strength, w, subset);  // 6
+    if (solid) solid_rates(p, materials, strength, w, subset);              // 6
 }
+
+// compute_hydro_rates with the kernel of that name (kernels.hpp with_kernel): the pair
+// loops of every kernel, compiled once per dimension into the library (src/hydro_1d.cpp,
+// hydro_2d.cpp, hydro_3d.cpp), beside the engine that calls them (rates.hpp).
+template <int D>
+using HydroRates = void (*)(Particles<D>&, const PairList&, const Box<D>&, const Materials&, const HydroOptions&,
+                            const StrengthParameters&, const std::vector<double>&, const ActiveSubset*);
+
+template <int D>
+HydroRates<D> hydro_rates_with_kernel(const std::string& kernel) {
+    return with_kernel<D>(kernel, [](auto k) -> HydroRates<D> { return &compute_hydro_rates<D, decltype(k)>; });
+}
+extern template HydroRates<1> hydro_rates_with_kernel<1>(const std::string&);
+extern template HydroRates<2> hydro_rates_with_kernel<2>(const std::string&);
+extern template HydroRates<3> hydro_rates_with_kernel<3>(const std::string&);
 
 }  // namespace shatter

@@ -71,26 +71,23 @@ private:
     std::size_t next_vec_ = 0, next_scalar_ = 0, next_tensor_ = 0;
 };
 
-template <class Scene>
+template <int D>
 class Leapfrog {
 public:
-    static constexpr int D = Scene::dim;
 
-    // h_factor: h = h_factor (m/rho)^(1/D) when h is not evolved. Friction scenes also give
-    // the friction parameters and the EOS (the yield strength depends on the pressure of
-    // the state just reached).
-    explicit Leapfrog(double h_factor, const StrengthParameters& strength = {},
-                      const FrictionParameters& friction = {}, const typename Scene::Eos* eos = nullptr)
-        : h_factor_(h_factor), strength_(strength), friction_(friction), eos_(eos) {
-        if ((Scene::friction || Scene::multi_material || Scene::porosity) && eos == nullptr) {
-            throw std::invalid_argument("Leapfrog: a friction, porous or multi-material scene needs its EOS");
-        }
-    }
+    // h_factor: h = h_factor (m/rho)^(1/D) when h is not evolved. The strength, friction and
+    // materials are those of the stage closure (the yield strength depends on the pressure
+    // of the state just reached).
+    // A scene with friction, porosity or several materials needs the materials (its EOS at
+    // least); the others may give none.
+    explicit Leapfrog(double h_factor, const StrengthParameters& strength = {}, const FrictionParameters& friction = {},
+                      const Materials* materials = nullptr)
+        : h_factor_(h_factor), strength_(strength), friction_(friction), materials_(materials) {}
 
     // First half kick, drift, and prediction of the end-of-step state. With `slow` (gravity
     // on its own step, gravity_split.hpp) the velocity's rate is dv_dt + w a_grav, w the
     // weight of the opening kick and of the prediction.
-    void kick_drift_predict(Particles<Scene>& p, double dt, const Box<D>& box,
+    void kick_drift_predict(Particles<D>& p, double dt, const Box<D>& box,
                             const GravityKickWeights* slow = nullptr) {
         for_each_evolved(p, [&](auto& q, const auto& rate, auto& half) {
             half.resize(q.size());
@@ -106,14 +103,14 @@ public:
     }
 
     // Second half kick with the rates at the new positions (with `slow`: its closing weight).
-    void kick(Particles<Scene>& p, double dt, const GravityKickWeights* slow = nullptr) {
+    void kick(Particles<D>& p, double dt, const GravityKickWeights* slow = nullptr) {
         half_kick(p, dt, slow ? slow->close : 0.0, slow != nullptr);
     }
 
     // The clamps the fields declare (density floor, bounds of an evolved h), h from the
     // density, then each module's closure (physics.hpp: the damage cap, the crush curve, the
     // yield limit). Also applied by the driver to the initial state.
-    void finish_stage(Particles<Scene>& p) const {
+    void finish_stage(Particles<D>& p) const {
         apply_field_clamps(p);
         if (!p.options.evolve_h) {
             for (std::size_t i = 0; i < p.size(); ++i) {
@@ -121,13 +118,13 @@ public:
                                     p.options.h_max);
             }
         }
-        close_physics_stage(p, eos_, strength_, friction_);
+        close_physics_stage(p, materials_, strength_, friction_);
     }
 
 private:
     // q = q_half + dt/2 dq/dt for every evolved field (with the split, w a_grav added to the
     // velocity's rate), then the stage is finished.
-    void half_kick(Particles<Scene>& p, double dt, double w, bool split) {
+    void half_kick(Particles<D>& p, double dt, double w, bool split) {
         for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
             if (kick_velocity_with_gravity(p, q, rate, half, q, dt, w, split)) return;
             for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
@@ -138,9 +135,9 @@ private:
     // With gravity on its own step, the velocity's kick: out = from + dt/2 (dv/dt + w a_grav).
     // Returns whether q was the velocity and so kicked (the other fields: false, untouched).
     template <class Q, class R, class From, class Out>
-    static bool kick_velocity_with_gravity(const Particles<Scene>& p, const Q& q, const R& rate, const From& from,
+    static bool kick_velocity_with_gravity(const Particles<D>& p, const Q& q, const R& rate, const From& from,
                                            Out& out, double dt, double w, bool split) {
-        if constexpr (std::is_same_v<Q, std::vector<Vec<D>>> && Scene::gravity != GravityModel::none) {
+        if constexpr (std::is_same_v<Q, std::vector<Vec<D>>>) {
             if (!split || &q != &p.v) return false;
             for (std::size_t i = 0; i < q.size(); ++i) out[i] = from[i] + 0.5 * dt * (rate[i] + w * p.a_grav[i]);
             return true;
@@ -149,7 +146,7 @@ private:
         }
     }
 
-    static void apply_field_clamps(Particles<Scene>& p) {
+    static void apply_field_clamps(Particles<D>& p) {
         p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
             using T = typename std::decay_t<decltype(q)>::value_type;
             if constexpr (sizeof...(rate) == 1 && std::is_same_v<T, double>) {
@@ -164,7 +161,7 @@ private:
     // f(q, rate, half) for every evolved field of this run, in the order of particles.hpp
     // (v first).
     template <class F>
-    void for_each_evolved(Particles<Scene>& p, F&& f) {
+    void for_each_evolved(Particles<D>& p, F&& f) {
         halves_.restart();
         p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
             if constexpr (sizeof...(rate) == 1) {
@@ -179,7 +176,7 @@ private:
     double h_factor_;
     StrengthParameters strength_;
     FrictionParameters friction_;
-    const typename Scene::Eos* eos_;
+    const Materials* materials_;
     HalfSteps<D> halves_;
 };
 

@@ -34,7 +34,7 @@
 //                     starts at alpha_min, clamped to [alpha_min, alpha_max]
 //   grad_norm [-]     kernel-gradient normalisation c_i (gradients.hpp eq. H6), when it is on;
 //                     lagged by one evaluation, so it is part of the state
-//   material [-]      the material index into the scene's Materials set (strength.hpp):
+//   material [-]      the material index into the run's Materials (material.hpp):
 //                     multi_material scenes only
 //   fixed   [-]       1 for a particle held in place (a clamped boundary: it takes part
 //                     in every sum, but its acceleration is zero); set by the problem,
@@ -78,7 +78,7 @@
 
 namespace shatter {
 
-// Who sizes a field: the scene's compile-time physics, a run option, or the problem.
+// Who sizes a field: the scene's physics, a run option, or the problem.
 enum class Sizing { scene, option, problem };
 
 // What the code knows of one per-particle field.
@@ -161,10 +161,15 @@ struct FieldOptions {
     double delta_alpha = 0.01;   // the largest change of the distention in a step (porosity.hpp)
 };
 
-template <class Scene>
+template <int Dim>
 struct Particles {
-    static constexpr int D = Scene::dim;
+    static_assert(Dim >= 1 && Dim <= 3, "particles live in 1, 2 or 3 dimensions");
+    static constexpr int D = Dim;
     using V = Vec<D>;
+
+    // The physics of the run (scene.hpp): which fields are sized.
+    explicit Particles(const Scene& s = {}) : scene(s) {}
+    Scene scene;
 
     std::vector<long> id;
     std::vector<V> x, v, dv_dt;
@@ -194,10 +199,7 @@ struct Particles {
     std::size_t size() const { return x.size(); }
 
     // The fastest wave of particle i: the longitudinal speed of a solid, cs of a gas.
-    double signal_speed(std::size_t i) const {
-        if constexpr (Scene::strength) return c_signal[i];
-        else return cs[i];
-    }
+    double signal_speed(std::size_t i) const { return scene.strength ? c_signal[i] : cs[i]; }
 
     // Every per-particle field, declared once. f(spec, field) for a field, f(spec, q, rate)
     // for an evolved one. The order is the snapshot's column order.
@@ -209,8 +211,9 @@ struct Particles {
 private:
     template <class Self, class F>
     static void declare_fields(Self& p, F&& f) {
-        constexpr bool strength = Scene::strength, friction = Scene::friction, damage = Scene::damage;
-        constexpr bool self_gravity = Scene::gravity != GravityModel::none;
+        const Scene& scene = p.scene;
+        const bool strength = scene.strength, friction = scene.friction, damage = scene.damage;
+        const bool self_gravity = scene.self_gravity();
         const FieldOptions& o = p.options;
         const double inf = std::numeric_limits<double>::infinity();
         f(state_field("id", "1"), p.id);
@@ -244,7 +247,7 @@ private:
             f(state_field("damage", "1", Sizing::scene, friction).allowed(0.0, 1.0), p.damage);
         }
         // alpha in [1, alpha_0] (porosity.hpp); a change of at most delta_alpha per step
-        f(evolved_field("distention", "1", "ddistention_dt", Sizing::scene, Scene::porosity)
+        f(evolved_field("distention", "1", "ddistention_dt", Sizing::scene, scene.porosity)
               .allowed(1.0, inf).starting(1.0).clamped(1.0, inf).limited_change("rate:alpha", o.delta_alpha),
           p.distention, p.ddistention_dt);
         f(state_field("distention_start", "1", Sizing::option, o.compaction_damage, false)
@@ -261,7 +264,7 @@ private:
         // c_i and the shear rate are lagged by one evaluation: part of the state
         f(state_field("grad_norm", "1", Sizing::option, o.grad_norm, false).starting(1.0), p.grad_norm);
         f(state_field("fixed", "1", Sizing::problem, true, false), p.fixed);
-        f(state_field("material", "1", Sizing::scene, Scene::multi_material), p.material);
+        f(state_field("material", "1", Sizing::scene, scene.multi_material), p.material);
         f(state_field("shear_rate", "1/s", Sizing::option, o.shear_rate, false), p.shear_rate);
         f(derived_field("phi", "J/kg", Sizing::scene, self_gravity), p.phi);
         f(FieldSpec{"a_grav", "m/s^2", Sizing::scene, self_gravity, o.gravity_split}, p.a_grav);

@@ -9,8 +9,8 @@
 //   close_physics_stage   after each integration stage, once the fields' own clamps are
 //                         applied: what brings a module's state back to where it is allowed
 //                         (Leapfrog::finish_stage in leapfrog.hpp)
-// Each is a list of `if constexpr (Scene::module)` lines, in the order the physics needs;
-// a scene pays only for the modules it switches on. A new module adds its lines here (and
+// Each is a list of `if (scene.module)` lines, in the order the physics needs; a scene
+// pays only for the modules it switches on (a branch per call, none per particle or pair). A new module adds its lines here (and
 // its fields in particles.hpp); rates.hpp, leapfrog.hpp and engine.hpp stay as they are.
 // Hydrodynamics itself (hydro.hpp) and self-gravity (gravity.hpp, whose h-terms join the
 // hydrodynamic pair loop) are called by RateEvaluation directly. `RunOptions` is the run's
@@ -19,12 +19,14 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "damage.hpp"
 #include "errors.hpp"
 #include "friction.hpp"
 #include "hydro.hpp"
+#include "material.hpp"
 #include "particles.hpp"
 #include "porosity.hpp"
 #include "strength.hpp"
@@ -32,8 +34,8 @@
 namespace shatter {
 
 // Refuses a particle whose material index is not in the scene's set of materials.
-template <class Scene>
-void check_materials(const Particles<Scene>& p, const typename Scene::Eos& materials) {
+template <int D>
+void check_materials(const Particles<D>& p, const Materials& materials) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.material[i] >= materials.size()) {
             throw InputError("particle " + show(p.id[i]) + " has material " + show(static_cast<long>(p.material[i])) +
@@ -44,10 +46,10 @@ void check_materials(const Particles<Scene>& p, const typename Scene::Eos& mater
 
 // Refuses a porous particle whose state lies beyond its crush curve (more distended than
 // the curve allows at its pressure; porosity.hpp), or beyond alpha_0.
-template <class Scene>
-void check_distention(const Particles<Scene>& p, const typename Scene::Eos& eos) {
+template <int D>
+void check_distention(const Particles<D>& p, const Materials& materials) {
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const auto& e = particle_eos<Scene>(p, eos, i);
+        const Porous& e = particle_eos(p, materials, i);
         double P, cs;
         e.evaluate(p.rho[i], p.u[i], p.distention[i], P, cs);
         const double allowed = e.porous() ? e.crush().distention(P) : 1.0;
@@ -60,16 +62,17 @@ void check_distention(const Particles<Scene>& p, const typename Scene::Eos& eos)
 
 // Before the run: the flaws (damage.hpp), the material indices, the distention against its
 // crush curve, and the options that only a solid can use.
-template <class Scene, class RunOptions>
-void check_physics_input(const Particles<Scene>& p, const typename Scene::Eos& eos, const RunOptions& opt) {
-    if constexpr (Scene::damage) check_flaws(p, opt.damage);
-    if constexpr (Scene::multi_material) check_materials(p, eos);
-    if constexpr (Scene::porosity) check_distention(p, eos);
-    if (opt.hydro.gradient == GradientForm::corrected && !Scene::strength) {
+template <int D, class RunOptions>
+void check_physics_input(const Particles<D>& p, const Materials& materials, const RunOptions& opt) {
+    const Scene& scene = p.scene;
+    if (scene.damage) check_flaws(p, opt.damage);
+    if (scene.multi_material) check_materials(p, materials);
+    if (scene.porosity) check_distention(p, materials);
+    if (opt.hydro.gradient == GradientForm::corrected && !scene.strength) {
         throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or "
                          "standard");
     }
-    if (Scene::strength && opt.strength.artificial_stress.on() &&
+    if (scene.strength && opt.strength.artificial_stress.on() &&
         !(opt.strength.artificial_stress.spacing > 0.0)) {
         throw InputError("artificial stress needs the initial particle spacing (> 0)");
     }
@@ -77,59 +80,65 @@ void check_physics_input(const Particles<Scene>& p, const typename Scene::Eos& e
 
 // Before the first stage of a new run: the distention that compaction damage counts from
 // (porosity.hpp eq. P8).
-template <class Scene>
-void start_physics(Particles<Scene>& p) {
-    if constexpr (Scene::porosity) {
+template <int D>
+void start_physics(Particles<D>& p) {
+    if (p.scene.porosity) {
         if (!p.distention_start.empty()) p.distention_start = p.distention;
     }
 }
 
 // A uniform external field: g along -y in 2-D, -z in 3-D.
-template <class Scene>
-void add_uniform_gravity(Particles<Scene>& p, double g) {
-    for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i][Scene::dim - 1] -= g;
+template <int D>
+void add_uniform_gravity(Particles<D>& p, double g) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i][D - 1] -= g;
 }
 
 // After the hydrodynamic rates: damage growth (damage.hpp), the distention's rate
 // (porosity.hpp), the external field. With `active` (individual time steps) only the
 // active particles' rates.
-template <class Scene, class RunOptions>
-void physics_rates(Particles<Scene>& p, const typename Scene::Eos& eos, const RunOptions& opt,
+template <int D, class RunOptions>
+void physics_rates(Particles<D>& p, const Materials& materials, const RunOptions& opt,
                    const std::vector<char>* active) {
-    if constexpr (Scene::damage) damage_rates(p, opt.damage, opt.strength, eos, active);
-    if constexpr (Scene::porosity) {
-        distention_rates(p, [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, eos, i); }, active);
+    const Scene& scene = p.scene;
+    if (scene.damage) damage_rates(p, opt.damage, opt.strength, &materials, active);
+    if (scene.porosity) {
+        distention_rates(p, [&](std::size_t i) -> const Porous& { return particle_eos(p, materials, i); }, active);
     }
-    if constexpr (Scene::external_gravity) add_uniform_gravity(p, opt.external_g);
+    if (scene.external_gravity) add_uniform_gravity(p, opt.external_g);
 }
 
 // After a stage: the damage cap (damage.hpp eq. W5), the distention returned to its crush
 // curve (porosity.hpp eq. P7; before the yield limit, which takes P), the damage from
 // compaction added (eq. P8, where that option is on), then the yield limit
 // (strength.hpp eq. S5; with friction.hpp's strength in friction scenes, reduced by the
-// damage; each material's Y0 and u_melt in a scene of several). `eos` may be null only in
-// a scene without friction, porosity or materials (Leapfrog refuses that).
-template <class Scene>
-void close_physics_stage(Particles<Scene>& p, const typename Scene::Eos* eos, const StrengthParameters& strength,
+// damage; each material's Y0 and u_melt in a scene of several).
+// `materials` may be null only in a scene without friction, porosity or several materials.
+template <int D>
+void close_physics_stage(Particles<D>& p, const Materials* materials, const StrengthParameters& strength,
                          const FrictionParameters& friction) {
-    if constexpr (Scene::damage) apply_damage_cap(p);
-    if constexpr (Scene::porosity) {
-        const auto eos_of = [&](std::size_t i) -> const auto& { return particle_eos<Scene>(p, *eos, i); };
-        return_to_crush_curves(p, eos_of);
-        if constexpr (Scene::damage) add_compaction_damage(p, eos_of);
+    const Scene& scene = p.scene;
+    if ((scene.friction || scene.porosity || scene.multi_material) && materials == nullptr) {
+        throw std::invalid_argument("close_physics_stage: a friction, porous or multi-material scene needs its "
+                                    "materials");
     }
-    if constexpr (Scene::friction) {
+    if (scene.damage) apply_damage_cap(p);
+    if (scene.porosity) {
+        const auto eos_of = [&](std::size_t i) -> const Porous& { return particle_eos(p, *materials, i); };
+        return_to_crush_curves(p, eos_of);
+        if (scene.damage) add_compaction_damage(p, eos_of);
+    }
+    if (scene.friction) {
         for (std::size_t i = 0; i < p.size(); ++i) {
             double P, cs;
-            particle_pressure(p, *eos, i, P, cs);
+            particle_pressure(p, *materials, i, P, cs);
             const double rate = p.shear_rate.empty() ? 0.0 : p.shear_rate[i];
-            const double u_melt = particle_strength(p, i, *eos, strength).u_melt;
-            limit_to_yield_surface(p.S[i], yield_strength(particle_friction(p, i, *eos, friction), P, p.u[i],
+            const double u_melt = particle_strength(p, i, *materials, strength).u_melt;
+            limit_to_yield_surface(p.S[i], yield_strength(particle_friction(p, i, *materials, friction), P, p.u[i],
                                                           u_melt, p.damage[i], rate));
         }
-    } else if constexpr (Scene::multi_material) {
-        limit_stresses(p, strength, *eos);
-    } else if constexpr (Scene::strength) {
+    } else if (scene.multi_material) {
+        limit_stresses(p, [&](std::size_t i) -> const StrengthParameters& { return materials->strength(p.material[i]); });
+    } else if (scene.strength) {
         limit_stresses(p, strength);
     }
 }

@@ -3,7 +3,7 @@
 //
 // The distention alpha = rho_s / rho >= 1 relates the bulk density rho of the porous
 // material to the density rho_s of its solid matrix (porosity 1 - 1/alpha). The matrix
-// obeys the scene's EOS P_s(rho_s, u) (Tillotson, Murnaghan); the bulk pressure is
+// obeys its material's EOS P_s(rho_s, u) (Tillotson, Murnaghan); the bulk pressure is
 //   P = P_s(alpha rho, u) / alpha                                                  (P1)
 // (u per unit mass is the same in bulk and matrix: the pores carry no mass).
 // The crush curve alpha(P) says how far a pressure P has crushed the pores:
@@ -71,9 +71,11 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "eos.hpp"
 #include "errors.hpp"
 #include "roots.hpp"
 
@@ -302,21 +304,25 @@ void distention_rates(Particles& p, EosOf&& eos_of, const std::vector<char>* act
     }
 }
 
-// The EOS of a porous material: the matrix EOS (any type with evaluate() and state(), eos.hpp)
-// and its crush curve. A solid of the same matrix (a projectile among porous targets) is
-// Porous(matrix) without a curve: its distention stays 1. A porosity scene names it as its
-// Eos (or Materials<Porous<...>>); evaluate() then takes the particle's distention.
-template <class Matrix>
+// The EOS of a material in a porosity scene: its matrix EOS (eos.hpp Eos, whose state()
+// gives the derivatives of P4) and its crush curve. A solid of the same matrix (a
+// projectile among porous targets) is Porous(matrix) without a curve: its distention stays
+// 1. Every material's EOS is one (material.hpp); evaluate() with a distention is the P-alpha
+// pressure (P1), without one the matrix's own (scenes without porosity).
 class Porous {
 public:
     static constexpr const char* name = "p_alpha";
-    Porous(Matrix matrix, const PorosityParameters& q) : matrix_(std::move(matrix)), crush_(q), porous_(true) {}
-    explicit Porous(Matrix matrix) : matrix_(std::move(matrix)) {}
-    const Matrix& matrix() const { return matrix_; }
+    Porous(Eos matrix, const PorosityParameters& q) : matrix_(std::move(matrix)), crush_(q), porous_(true) {}
+    Porous(Eos matrix) : matrix_(std::move(matrix)) {}  // compact: no crush curve
+    template <class Form>
+    Porous(Form matrix) requires std::is_constructible_v<Eos, Form> : matrix_(Eos(std::move(matrix))) {}
+    const Eos& matrix() const { return matrix_; }
     const CrushCurve& crush() const { return crush_; }
     bool porous() const { return porous_; }
     double initial_distention() const { return porous_ ? crush_.parameters().alpha_0 : 1.0; }
 
+    // The matrix's own P and cs (a scene without porosity).
+    void evaluate(double rho, double u, double& P, double& cs) const { matrix_.evaluate(rho, u, P, cs); }
     // (P1) and (P5) at bulk density rho and distention alpha.
     void evaluate(double rho, double u, double alpha, double& P, double& cs) const {
         double P_s, c_matrix;
@@ -351,7 +357,7 @@ public:
     }
 
 private:
-    Matrix matrix_;
+    Eos matrix_;
     CrushCurve crush_;
     bool porous_ = false;
 };

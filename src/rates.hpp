@@ -21,8 +21,8 @@
 namespace shatter {
 
 // A clamp: fixed particles keep v = 0 and so their position (they start at rest).
-template <class Scene>
-void hold_fixed_particles(Particles<Scene>& p) {
+template <int D>
+void hold_fixed_particles(Particles<D>& p) {
     for (std::size_t i = 0; i < p.fixed.size(); ++i) {
         if (p.fixed[i]) p.dv_dt[i].setZero();
     }
@@ -30,9 +30,8 @@ void hold_fixed_particles(Particles<Scene>& p) {
 
 // Stage: the bounds of the run from the initial state (h from the density first), and
 // the run options that size fields. The periodic box must hold the kernel diameter.
-template <class Scene>
-FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, const RunOptions& opt) {
-    constexpr int D = Scene::dim;
+template <int D>
+FieldOptions run_field_options(Particles<D>& p, const Box<D>& box, const RunOptions& opt) {
     double h_lo = std::numeric_limits<double>::infinity(), h_hi = 0.0;
     double rho_lo = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -59,12 +58,13 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
     f.alpha_min = opt.hydro.viscosity.alpha_min;
     f.alpha_max = opt.hydro.viscosity.alpha;
     f.grad_norm = opt.hydro.gradient == GradientForm::normalised;
-    f.shear_rate = Scene::friction && opt.friction.law == FrictionLaw::inertial;
-    f.crack_moments = Scene::damage && opt.damage.law == GrowthLaw::volume;
-    f.compaction_damage = Scene::damage && Scene::porosity && opt.compaction_damage;
+    const Scene& scene = p.scene;
+    f.shear_rate = scene.friction && opt.friction.law == FrictionLaw::inertial;
+    f.crack_moments = scene.damage && opt.damage.law == GrowthLaw::volume;
+    f.compaction_damage = scene.damage && scene.porosity && opt.compaction_damage;
     f.evolve_h = opt.evolve_h;
     f.individual_steps = opt.individual_steps;
-    f.gravity_split = Scene::gravity != GravityModel::none && opt.gravity_split.on();
+    f.gravity_split = scene.self_gravity() && opt.gravity_split.on();
     f.gravity_h_terms = opt.self_gravity.softening == Softening::kernel && opt.self_gravity.h_terms;
     f.rho_floor = opt.rho_min_ratio * rho_lo;
     f.h_min = opt.h_min_ratio * h_lo;
@@ -77,21 +77,16 @@ FieldOptions run_field_options(Particles<Scene>& p, const Box<Scene::dim>& box, 
 // Stage: one evaluation of every rate at the current state: neighbours, hydrodynamics
 // (and strength), damage growth, external and self-gravity, the clamp. The kernel is
 // chosen once, here: only the pair loops (hydro.hpp) are compiled per kernel, so that
-// they inline it, and the rest of the driver once per scene.
-template <class Scene>
+// they inline it, and the rest of the driver once per dimension.
+template <int D>
 struct RateEvaluation {
-    static constexpr int D = Scene::dim;
-    using HydroRates = void (*)(Particles<Scene>&, const PairList&, const Box<D>&, const typename Scene::Eos&,
-                                const HydroOptions&, const StrengthParameters&, const std::vector<double>&,
-                                const ActiveSubset*);
-    RateEvaluation(const Box<D>& b, const typename Scene::Eos& e, const RunOptions& o)
-        : box(b), eos(e), opt(o), hydro_rates(with_kernel<D>(o.kernel, [](auto kernel) -> HydroRates {
-              return &compute_hydro_rates<Scene, decltype(kernel)>;
-          })) {}
+    RateEvaluation(const Box<D>& b, const Materials& m, const RunOptions& o)
+        : box(b), materials(m), opt(o), hydro_rates(hydro_rates_with_kernel<D>(o.kernel)) {}
+    RateEvaluation(const Box<D>&, Materials&&, const RunOptions&) = delete;  // it keeps a reference
     const Box<D>& box;
-    const typename Scene::Eos& eos;
+    const Materials& materials;
     const RunOptions& opt;
-    HydroRates hydro_rates;  // compute_hydro_rates with the run's kernel
+    HydroRates<D> hydro_rates;  // compute_hydro_rates with the run's kernel (hydro.hpp)
     NeighbourSearch<D> search;
     std::vector<double> h_terms;  // self-gravity with kernel softening: gamma of (G7)
     // Gravity on its own step (gravity_split.hpp): whether the next evaluation includes the
@@ -106,7 +101,7 @@ struct RateEvaluation {
 
     // Every particle's rates, or with `active` (individual time steps) those of the active
     // particles only, from the pairs that have an active particle in them.
-    void operator()(Particles<Scene>& p, const std::vector<char>* active = nullptr) {
+    void operator()(Particles<D>& p, const std::vector<char>* active = nullptr) {
         const double t0 = cpu_seconds_now();
         std::optional<ActiveSubset> subset;
         if (active) {
@@ -120,16 +115,17 @@ struct RateEvaluation {
         particle_evaluations += active ? static_cast<double>(std::count(active->begin(), active->end(), 1))
                                        : static_cast<double>(p.size());
         // self-gravity first: its h-terms (G7) join the hydrodynamic pair loop
-        if constexpr (Scene::gravity != GravityModel::none) {
+        const bool self_gravitating = p.scene.self_gravity();
+        if (self_gravitating) {
             const double g0 = cpu_seconds_now();
             const bool field_due = gravity_due || !opt.gravity_split.on();
             if (field_due) self_gravity(p);
             gravity_h_terms(p);
             gravity_cpu += cpu_seconds_now() - g0;
         }
-        hydro_rates(p, last_pairs, box, eos, opt.hydro, opt.strength, h_terms, subset ? &*subset : nullptr);
-        physics_rates(p, eos, opt, active);  // damage, distention, external field (physics.hpp)
-        if constexpr (Scene::gravity != GravityModel::none) {
+        hydro_rates(p, last_pairs, box, materials, opt.hydro, opt.strength, h_terms, subset ? &*subset : nullptr);
+        physics_rates(p, materials, opt, active);  // damage, distention, external field (physics.hpp)
+        if (self_gravitating) {
             // with the split the integrator kicks with a_grav itself (gravity_split.hpp)
             if (!opt.gravity_split.on()) {
                 for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += p.a_grav[i];
@@ -145,13 +141,13 @@ struct RateEvaluation {
     // The pairs with an active particle (in the search's order, so each particle's pairs
     // stay together for the pair loop) and, for the sums of eqs. H12 and H5, the pairs
     // with an active particle or a neighbour of one. Returns the second list.
-    PairList find_active_pairs(const Particles<Scene>& p, const std::vector<char>& active) {
+    PairList find_active_pairs(const Particles<D>& p, const std::vector<char>& active) {
         search.build_active(p.x, p.h, box, active);
         active_pairs.assign(search.pairs().begin(), search.pairs().end());
         last_pairs = {active_pairs.data(), active_pairs.size()};
         near_active.assign(active.begin(), active.end());
         for (const Pair& pr : active_pairs) near_active[pr.i] = near_active[pr.j] = 1;
-        const bool whole_sums = (Scene::strength && opt.hydro.gradient == GradientForm::corrected) ||
+        const bool whole_sums = (p.scene.strength && opt.hydro.gradient == GradientForm::corrected) ||
                                 opt.hydro.viscosity.balsara;
         if (!whole_sums) return last_pairs;
         search.build_active(p.x, p.h, box, near_active);
@@ -160,11 +156,11 @@ struct RateEvaluation {
 
     // a, phi and, with kernel softening and h-terms on, zeta (G6) of every particle (fixed
     // ones: a = 0, their clamp).
-    void self_gravity(Particles<Scene>& p) {
+    void self_gravity(Particles<D>& p) {
         const GravityOptions& g = opt.self_gravity;
         std::vector<double>* z = p.options.gravity_h_terms ? &p.zeta : nullptr;
         ++gravity_evaluations;
-        if constexpr (Scene::gravity == GravityModel::direct) {
+        if (p.scene.gravity == GravityModel::direct) {
             direct_gravity<D>(p.x, p.m, p.h, g, p.a_grav, p.phi, z);
         } else {
             tree_gravity<D>(p.x, p.m, p.h, g, p.a_grav, p.phi, tree, z);
@@ -176,7 +172,7 @@ struct RateEvaluation {
 
     // gamma of (G7) from zeta at the current h and rho (with the split: zeta of the last
     // evaluation of the field).
-    void gravity_h_terms(const Particles<Scene>& p) {
+    void gravity_h_terms(const Particles<D>& p) {
         h_terms.clear();
         if (!p.options.gravity_h_terms) return;
         h_terms.resize(p.size());

@@ -183,14 +183,14 @@ inline void check_same_parameters(const std::map<std::string, std::string>& stor
 
 // Writes the state of a run at a snapshot: the particles, what the run carries, and the
 // parameters.
-template <class Scene>
-void write_state(const std::string& path, const Particles<Scene>& p, const RunState& s, const Parameters& par,
+template <int D>
+void write_state(const std::string& path, const Particles<D>& p, const RunState& s, const Parameters& par,
                  const std::string& problem) {
     using namespace state_io;
     std::string out = magic;
     put_text(out, problem);
     put_text(out, par.to_text());
-    put(out, static_cast<std::int32_t>(Scene::dim));
+    put(out, static_cast<std::int32_t>(D));
     put(out, static_cast<std::uint64_t>(p.size()));
     put(out, s.t);
     put(out, s.scheduled);
@@ -226,8 +226,8 @@ inline std::string read_state_bytes(const std::string& path) {
 
 // Reads a state into p (sized by the problem's own set-up, with the run's options) after
 // checking that it is a state of this problem, scene and parameters.
-template <class Scene>
-RunState read_state(const std::string& snapshot, Particles<Scene>& p, const Parameters& par,
+template <int D>
+RunState read_state(const std::string& snapshot, Particles<D>& p, const Parameters& par,
                     const std::string& problem) {
     using namespace state_io;
     const std::string path = state_path(snapshot);
@@ -238,7 +238,7 @@ RunState read_state(const std::string& snapshot, Particles<Scene>& p, const Para
     const std::string stored_problem = in.get_text();
     if (stored_problem != problem) in.fail("it is a state of '" + stored_problem + "', not of '" + problem + "'");
     check_same_parameters(parameter_values(in.get_text()), par, path);
-    if (in.get<std::int32_t>() != Scene::dim) in.fail("another dimension");
+    if (in.get<std::int32_t>() != D) in.fail("another dimension");
     const auto n = in.get<std::uint64_t>();
     if (n != p.size()) {
         in.fail("it holds " + std::to_string(n) + " particles, the set-up " + std::to_string(p.size()));

@@ -23,8 +23,8 @@ namespace shatter {
 
 // Checks what the physics needs of the initial state, before anything is written: every
 // state field that particles.hpp declares is finite and within its allowed values.
-template <class Scene>
-void check_initial_state(const Particles<Scene>& p) {
+template <int D>
+void check_initial_state(const Particles<D>& p) {
     if (p.size() == 0) throw InputError("the scene has no particles");
     p.for_each_field([&](const FieldSpec& s, const auto& q, const auto&...) {
         if (!s.state || !s.on) return;
@@ -53,10 +53,9 @@ void check_initial_state(const Particles<Scene>& p) {
 // The memory of one particle of this scene, in bytes: every field it may carry (all
 // options on), and its share of the neighbour list: half the particles within 2h, twice
 // over (the list grows by doubling), 8 bytes a pair.
-template <class Scene>
-double bytes_per_particle_needed(double h_factor) {
-    constexpr int D = Scene::dim;
-    Particles<Scene> q;
+template <int D>
+double bytes_per_particle_needed(const Scene& scene, double h_factor) {
+    Particles<D> q(scene);
     q.resize(1);
     FieldOptions all;
     all.balsara = all.grad_norm = all.shear_rate = all.evolve_h = all.crack_moments = all.compaction_damage = true;
@@ -74,10 +73,10 @@ inline double flaw_bytes_per_particle(double count) {
 // Refuses, before any particle is made, a count that the pair list cannot index (int) or
 // that needs more than half of this machine's memory; `what` says where the count comes
 // from ("N = 400: 400^3 lattice points").
-template <class Scene>
-void check_particle_count(double count, double h_factor, const std::string& what) {
-    const double per_particle = bytes_per_particle_needed<Scene>(h_factor) +
-                                (Scene::damage ? flaw_bytes_per_particle(count) : 0.0);
+template <int D>
+void check_particle_count(const Scene& scene, double count, double h_factor, const std::string& what) {
+    const double per_particle = bytes_per_particle_needed<D>(scene, h_factor) +
+                                (scene.damage ? flaw_bytes_per_particle(count) : 0.0);
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
     const double limit = std::min(0.5 * memory, per_particle * 1e9);  // and at most 1e9 particles
     if (count >= 1.0 && count * per_particle <= limit) return;
@@ -95,8 +94,8 @@ void check_particle_count(double count, double h_factor, const std::string& what
 }
 
 // The state of the particle that set a time step, for the messages below.
-template <class Scene>
-std::string limiting_particle(const Particles<Scene>& p, const TimeStep& ts) {
+template <int D>
+std::string limiting_particle(const Particles<D>& p, const TimeStep& ts) {
     const std::size_t i = ts.particle;
     std::ostringstream s;
     s << "limited by " << ts.limited_by << " of particle id " << p.id[i] << " at x = " << p.x[i].transpose()
@@ -106,8 +105,8 @@ std::string limiting_particle(const Particles<Scene>& p, const TimeStep& ts) {
 }
 
 // Why the step collapsed, with the state of the particle that set it.
-template <class Scene>
-std::string step_collapse_message(const Particles<Scene>& p, const TimeStep& ts, double dt_first, double t,
+template <int D>
+std::string step_collapse_message(const Particles<D>& p, const TimeStep& ts, double dt_first, double t,
                                   long step) {
     std::ostringstream s;
     s << "time step collapsed to dt = " << ts.dt << " s (the first step was " << dt_first << " s) at t = " << t
@@ -117,8 +116,8 @@ std::string step_collapse_message(const Particles<Scene>& p, const TimeStep& ts,
 
 // Stage: refuses, before anything is written, a run that its first time step shows
 // cannot reach t_end within max_steps.
-template <class Scene>
-void check_step_count(const Particles<Scene>& p, const TimeStep& ts, const RunOptions& opt) {
+template <int D>
+void check_step_count(const Particles<D>& p, const TimeStep& ts, const RunOptions& opt) {
     const double needed = opt.t_end / ts.dt;
     if (needed <= static_cast<double>(opt.max_steps)) return;
     std::ostringstream s;
@@ -131,8 +130,8 @@ void check_step_count(const Particles<Scene>& p, const TimeStep& ts, const RunOp
 // Stage: the checks that the first evaluation of the rates makes possible, before anything
 // is written: a NaN from the set-up is refused input, and so is a run too long for
 // max_steps. Returns the first time step, dt_1.
-template <class Scene>
-double check_first_rates(Particles<Scene>& p, const RunOptions& opt) {
+template <int D>
+double check_first_rates(Particles<D>& p, const RunOptions& opt) {
     try {
         check_finite(p, 0.0, 0);
     } catch (const NonFiniteError& e) {

@@ -30,8 +30,8 @@ namespace shatter {
 // finishes its initial state (the same floor, yield and h bounds) and evaluates the first
 // rates, after a warm-up evaluation that gathers c_i of eq. H6 (gradients.hpp) for the first
 // real one.
-template <class Scene>
-RunState starting_state(Particles<Scene>& p, const Leapfrog<Scene>& integrator, RateEvaluation<Scene>& rates,
+template <int D>
+RunState starting_state(Particles<D>& p, const Leapfrog<D>& integrator, RateEvaluation<D>& rates,
                         const RunOptions& opt, const Parameters& par) {
     RunState s;
     if (!opt.restart.empty()) {
@@ -53,13 +53,12 @@ RunState starting_state(Particles<Scene>& p, const Leapfrog<Scene>& integrator, 
 // The loop of a run: steps from the starting state to t_end, with the global step or
 // with individual (block) steps (integrator.hpp), and what follows each (sub)step: the
 // guard, the observer, the progress line, conserved.dat and the snapshot due.
-template <class Scene>
+template <int D>
 class RunLoop {
 public:
-    static constexpr int D = Scene::dim;
-    RunLoop(Particles<Scene>& p, const Box<D>& box, const RunOptions& opt, Leapfrog<Scene>& integrator,
-            RateEvaluation<Scene>& rates, RunOutput<Scene>& output, const RunState& resumed,
-            const StepObserver<Scene>& observe)
+    RunLoop(Particles<D>& p, const Box<D>& box, const RunOptions& opt, Leapfrog<D>& integrator,
+            RateEvaluation<D>& rates, RunOutput<D>& output, const RunState& resumed,
+            const StepObserver<D>& observe)
         : p_(p), box_(box), opt_(opt), integrator_(integrator), rates_(rates), output_(output), observe_(observe),
           blocks_(integrator, opt.blocks), t_(resumed.t), step_(resumed.step), dt_first_(resumed.dt_first),
           pending_order_(resumed.order), next_out_(std::min(resumed.scheduled + opt.dt_out, opt.t_end)),
@@ -276,14 +275,14 @@ private:
         }
     }
 
-    Particles<Scene>& p_;
+    Particles<D>& p_;
     const Box<D>& box_;
     const RunOptions& opt_;
-    Leapfrog<Scene>& integrator_;
-    RateEvaluation<Scene>& rates_;
-    RunOutput<Scene>& output_;
-    const StepObserver<Scene>& observe_;
-    BlockSteps<Scene> blocks_;
+    Leapfrog<D>& integrator_;
+    RateEvaluation<D>& rates_;
+    RunOutput<D>& output_;
+    const StepObserver<D>& observe_;
+    BlockSteps<D> blocks_;
     double t_;
     long step_;
     double dt_first_;

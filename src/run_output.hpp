@@ -17,11 +17,11 @@ namespace shatter {
 // Stage: what a run writes: params.txt once, the snapshots, conserved.dat (rewritten
 // whole with every snapshot and at the end, or at a failure up to the last good step).
 // A restarted run continues the snapshot numbers and conserved.dat of the state.
-template <class Scene>
+template <int D>
 class RunOutput {
 public:
-    RunOutput(const RunOptions& opt, const Parameters& par, const RunState* resumed = nullptr)
-        : opt_(opt), par_(par), gravity_(Scene::external_gravity ? opt.external_g : 0.0),
+    RunOutput(const Scene& scene, const RunOptions& opt, const Parameters& par, const RunState* resumed = nullptr)
+        : opt_(opt), par_(par), gravity_(scene.external_gravity ? opt.external_g : 0.0),
           conserved_text_("# shatter conserved quantities of " + opt.problem + "\n" +
                           column_legend(conserved_columns())) {
         prepare_output_directory(opt.out);
@@ -32,16 +32,16 @@ public:
             initial_ = resumed->initial;
         }
     }
-    Conserved record(const Particles<Scene>& p, double t) {
+    Conserved record(const Particles<D>& p, double t) {
         const Conserved c = conserved_quantities(p, t, gravity_);
         conserved_text_ += conserved_row(c);
         return c;
     }
     // A new run's first row, which the energy drift refers to (a restart brings its own).
-    Conserved record_initial(const Particles<Scene>& p) { return initial_ = record(p, 0.0); }
+    Conserved record_initial(const Particles<D>& p) { return initial_ = record(p, 0.0); }
     void write_conserved() const { write_file_atomically(opt_.out + "/conserved.dat", conserved_text_); }
     // The snapshot (text, VTK) and the state beside it; `state` brings the run's clock.
-    void snapshot(const Particles<Scene>& p, double t, RunState state) {
+    void snapshot(const Particles<D>& p, double t, RunState state) {
         char name[64];
         std::snprintf(name, sizeof name, "/snap_%04d", number_++);
         write_snapshot(opt_.out + name + ".dat", p, t, opt_.problem);

@@ -78,14 +78,15 @@ void perturb_lattice(std::vector<Vec<D>>& x, double amplitude, double dx, unsign
     gsl_rng_free(rng);
 }
 
-// Particles of density rho and specific energy u on lattice points of spacing dx, at rest.
-template <class Scene>
-Particles<Scene> uniform_particles(const std::vector<Vec<Scene::dim>>& x, double dx, double rho, double u) {
-    Particles<Scene> p;
+// Particles of a scene, of density rho and specific energy u on lattice points of spacing dx,
+// at rest.
+template <int D>
+Particles<D> uniform_particles(const Scene& scene, const std::vector<Vec<D>>& x, double dx, double rho, double u) {
+    Particles<D> p(scene);
     p.resize(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
         p.x[i] = x[i];
-        p.m[i] = rho * std::pow(dx, Scene::dim);
+        p.m[i] = rho * std::pow(dx, D);
         p.rho[i] = rho;
         p.u[i] = u;
     }
@@ -98,29 +99,28 @@ Particles<Scene> uniform_particles(const std::vector<Vec<Scene::dim>>& x, double
 // radius), centred at `start`, its
 // particles sharing the mass m_p at density rho_p, moving at v (flaw body -1: no flaws;
 // material 1 in a scene of several). The projectile's particles follow the target's.
-template <class Scene>
+template <int D>
 struct ImpactSetup {
-    Particles<Scene> p;
+    Particles<D> p;
     std::size_t n_target = 0;
     std::vector<int> body;  // for damage.hpp assign_weibull_flaws
 };
 
-template <class Scene>
-ImpactSetup<Scene> impact_particles(double R, double dx, double rho, double r_p, double m_p, double rho_p,
-                                    const Vec<Scene::dim>& start, const Vec<Scene::dim>& v,
-                                    double projectile_dx = 0.0) {
-    ImpactSetup<Scene> s;
-    std::vector<Vec<Scene::dim>> x = lattice_ball<Scene::dim>(R, dx);
+template <int D>
+ImpactSetup<D> impact_particles(const Scene& scene, double R, double dx, double rho, double r_p, double m_p,
+                                double rho_p, const Vec<D>& start, const Vec<D>& v, double projectile_dx = 0.0) {
+    ImpactSetup<D> s;
+    std::vector<Vec<D>> x = lattice_ball<D>(R, dx);
     s.n_target = x.size();
-    const std::vector<Vec<Scene::dim>> projectile = lattice_ball<Scene::dim>(r_p, projectile_dx > 0.0 ? projectile_dx : std::min(dx, 0.5 * r_p), 0.0, start);
+    const std::vector<Vec<D>> projectile = lattice_ball<D>(r_p, projectile_dx > 0.0 ? projectile_dx : std::min(dx, 0.5 * r_p), 0.0, start);
     x.insert(x.end(), projectile.begin(), projectile.end());
-    s.p = uniform_particles<Scene>(x, dx, rho, 0.0);
+    s.p = uniform_particles<D>(scene, x, dx, rho, 0.0);
     s.body.assign(s.p.size(), 0);
     for (std::size_t i = s.n_target; i < s.p.size(); ++i) {
         s.p.m[i] = m_p / static_cast<double>(projectile.size());
         s.p.rho[i] = rho_p;
         s.p.v[i] = v;
-        if constexpr (Scene::multi_material) s.p.material[i] = 1;
+        if (scene.multi_material) s.p.material[i] = 1;
         s.body[i] = -1;
     }
     return s;
@@ -139,12 +139,12 @@ Box<D> periodic_box(double lo, double hi) {
 // Adds the energy E [J] (per length in 2-D) to the particles near `centre`, weighted by the
 // cubic-spline kernel of smoothing length h (those within 2h): a point explosion
 // resolved over the kernel, the usual SPH start of a blast.
-template <class Scene>
-void deposit_energy(Particles<Scene>& p, double E, double h, const Vec<Scene::dim>& centre = Vec<Scene::dim>::Zero()) {
+template <int D>
+void deposit_energy(Particles<D>& p, double E, double h, const Vec<D>& centre = Vec<D>::Zero()) {
     std::vector<double> weight(p.size());
     double weight_sum = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        weight[i] = CubicSpline<Scene::dim>::W((p.x[i] - centre).norm(), h);
+        weight[i] = CubicSpline<D>::W((p.x[i] - centre).norm(), h);
         weight_sum += weight[i];
     }
     for (std::size_t i = 0; i < p.size(); ++i) p.u[i] += E * weight[i] / (weight_sum * p.m[i]);

@@ -3,10 +3,11 @@
 //
 // A problem file (problems/*.cpp) declares its parameters (add_run_parameters adds the
 // common ones, run_options.hpp), builds particles and a box, calls run(), compares the final
-// state with its reference and calls print_result(). This header only declares the engine
-// (run() and evolve()); engine.hpp defines them, compiled once per scene list
-// (problems/NAME.scenes.hpp, see engine.hpp), not in every problem file. Within it only
-// the pair loops are compiled per kernel (rates.hpp), so that they inline it. The driver
+// state with its reference and calls print_result(). Its scene (scene.hpp), the physics it
+// switches on, is a value the particles carry. This header only declares the engine (run()
+// and evolve()); engine.hpp defines them, compiled once per dimension into the library, not
+// in every problem file. Within it only the pair loops are compiled per kernel (rates.hpp),
+// so that they inline it, and for fluids and solids (hydro.hpp). The driver
 // names no physics: each module brings its parameters, rates and checks, and the stages live in
 //   run_options.hpp   the common parameters, the run's limits, the progress and result lines
 //   run_checks.hpp    what is refused before anything is written
@@ -23,6 +24,7 @@
 #include <functional>
 
 #include "errors.hpp"
+#include "material.hpp"
 #include "parameters.hpp"
 #include "particles.hpp"
 #include "run_checks.hpp"
@@ -32,24 +34,34 @@
 namespace shatter {
 
 // Called after every step with (t, particles): for a problem's time series (a plate's tip).
-template <class Scene>
-using StepObserver = std::function<void(double, const Particles<Scene>&)>;
-
-// The scenes a problem runs (problems/NAME.scenes.hpp: `using Scenes = SceneList<A, B>;`):
-// the engine is compiled for each of them once (engine.hpp, CompiledEngine).
-template <class... S>
-struct SceneList {};
+template <int D>
+using StepObserver = std::function<void(double, const Particles<D>&)>;
 
 // Evolves the particles from t = 0 (or the restart's snapshot) to t_end and writes the
-// output, without run()'s checks: defined in engine.hpp.
-template <class Scene>
-RunStats evolve(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-                const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe);
+// output, without run()'s checks: defined in engine.hpp, compiled for D = 1, 2, 3 into the
+// library (src/engine_1d.cpp, ...).
+template <int D>
+RunStats evolve(Particles<D>& p, const Box<D>& box, const Materials& materials, const RunOptions& opt,
+                const Parameters& par, const StepObserver<D>& observe);
 
-// Checks the input, then evolves the scene with the kernel named in the options (params.txt
-// is written once the input has passed every check): defined in engine.hpp.
-template <class Scene>
-RunStats run(Particles<Scene>& p, const Box<Scene::dim>& box, const typename Scene::Eos& eos,
-             const RunOptions& opt, const Parameters& par, const StepObserver<Scene>& observe = {});
+// Checks the input (the scene p.scene, the particles, each module's parameters), then
+// evolves the particles with the kernel named in the options (params.txt is written once
+// the input has passed every check): defined in engine.hpp.
+template <int D>
+RunStats run(Particles<D>& p, const Box<D>& box, const Materials& materials, const RunOptions& opt,
+             const Parameters& par, const StepObserver<D>& observe = {});
+
+extern template RunStats evolve<1>(Particles<1>&, const Box<1>&, const Materials&, const RunOptions&,
+                                   const Parameters&, const StepObserver<1>&);
+extern template RunStats run<1>(Particles<1>&, const Box<1>&, const Materials&, const RunOptions&, const Parameters&,
+                                const StepObserver<1>&);
+extern template RunStats evolve<2>(Particles<2>&, const Box<2>&, const Materials&, const RunOptions&,
+                                   const Parameters&, const StepObserver<2>&);
+extern template RunStats run<2>(Particles<2>&, const Box<2>&, const Materials&, const RunOptions&, const Parameters&,
+                                const StepObserver<2>&);
+extern template RunStats evolve<3>(Particles<3>&, const Box<3>&, const Materials&, const RunOptions&,
+                                   const Parameters&, const StepObserver<3>&);
+extern template RunStats run<3>(Particles<3>&, const Box<3>&, const Materials&, const RunOptions&, const Parameters&,
+                                const StepObserver<3>&);
 
 }  // namespace shatter

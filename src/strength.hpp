@@ -52,6 +52,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <limits>
 #include <string>
 #include <vector>
@@ -100,60 +101,6 @@ struct StrengthParameters {
     ArtificialStress artificial_stress;                      // eqs. (S7)-(S9); off by default
 };
 
-// The materials of a scene with several (Scene::multi_material): each one's EOS, strength
-// and (friction scenes) friction. It is the scene's Eos: evaluate(k, rho, u, P, cs) is
-// material k's EOS, strength(k) its G, Y0 and u_melt (RunOptions::strength then keeps only
-// the artificial stress, which acts on all), friction(k) its cohesion and friction
-// (RunOptions::friction is then unused).
-template <class Eos>
-class Materials {
-public:
-    static constexpr const char* name = Eos::name;
-    struct Material {
-        std::string name;
-        Eos eos;
-        StrengthParameters strength;
-        FrictionParameters friction = {};  // friction scenes only
-    };
-    explicit Materials(std::vector<Material> members) : members_(std::move(members)) {}
-    std::size_t size() const { return members_.size(); }
-    const Material& operator[](std::size_t k) const { return members_[k]; }
-    void evaluate(std::size_t k, double rho, double u, double& P, double& cs) const {
-        members_[k].eos.evaluate(rho, u, P, cs);
-    }
-    const StrengthParameters& strength(std::size_t k) const { return members_[k].strength; }
-    const FrictionParameters& friction(std::size_t k) const { return members_[k].friction; }
-
-private:
-    std::vector<Material> members_;
-};
-
-// The strength parameters of particle i: its material's in a set of materials, else the
-// scene's one set.
-template <class Particles, class Eos>
-const StrengthParameters& particle_strength(const Particles& p, std::size_t i, const Eos& eos,
-                                            const StrengthParameters& strength) {
-    if constexpr (requires { eos.strength(std::size_t{0}); }) return eos.strength(p.material[i]);
-    else return strength;
-}
-
-// The shear modulus particle i carries: its material's G, over its distention alpha in a
-// porous solid (porosity.hpp eq. P6; the distention is sized in porosity scenes only).
-template <class Particles, class Eos>
-double particle_shear_modulus(const Particles& p, std::size_t i, const Eos& eos, const StrengthParameters& strength) {
-    const double G = particle_strength(p, i, eos, strength).shear_modulus;
-    return p.distention.empty() ? G : G / p.distention[i];
-}
-
-// The friction parameters of particle i: its material's in a set of materials, else the
-// scene's one set.
-template <class Particles, class Eos>
-const FrictionParameters& particle_friction(const Particles& p, std::size_t i, const Eos& eos,
-                                            const FrictionParameters& friction) {
-    if constexpr (requires { eos.friction(std::size_t{0}); }) return eos.friction(p.material[i]);
-    else return friction;
-}
-
 // A D x D velocity gradient in the upper-left block of a 3 x 3 one.
 template <int D>
 Tensor3 embed(const Mat<D>& grad_v) {
@@ -199,16 +146,23 @@ inline double limit_to_yield_surface(Tensor3& S, double Y) {
 // (1 - D) Y, and 0 at D = 1 whatever Y (an infinite Y, no yield, too).
 inline double damaged_yield_strength(double Y, double damage) { return damage >= 1.0 ? 0.0 : (1.0 - damage) * Y; }
 
-// (S5) and (S6) for every particle of a container with fields S and u (with its material's
-// strength, given a set of materials as eos); where it carries a damage D (damage scenes),
-// with Y -> (1 - D) Y (Benz & Asphaug 1994; damage.hpp eq. W7).
-template <class Particles, class Eos = void*>
-void limit_stresses(Particles& p, const StrengthParameters& m, const Eos& eos = nullptr) {
+// (S5) and (S6) for every particle of a container with fields S and u, each with the
+// strength strength_of(i) (its material's, material.hpp); where it carries a damage D
+// (damage scenes), with Y -> (1 - D) Y (Benz & Asphaug 1994; damage.hpp eq. W7).
+template <class Particles, class StrengthOf>
+    requires std::invocable<StrengthOf, std::size_t>
+void limit_stresses(Particles& p, StrengthOf&& strength_of) {
     const bool damaged = !p.damage.empty();
     for (std::size_t i = 0; i < p.S.size(); ++i) {
-        const double Y = von_mises_yield_strength(particle_strength(p, i, eos, m), p.u[i]);
+        const double Y = von_mises_yield_strength(strength_of(i), p.u[i]);
         limit_to_yield_surface(p.S[i], damaged ? damaged_yield_strength(Y, p.damage[i]) : Y);
     }
+}
+
+// The same with one strength for every particle.
+template <class Particles>
+void limit_stresses(Particles& p, const StrengthParameters& m) {
+    limit_stresses(p, [&](std::size_t) -> const StrengthParameters& { return m; });
 }
 
 // (S7): the artificial stress R of a particle with in-plane stress sigma (D x D block).

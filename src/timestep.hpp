@@ -44,8 +44,8 @@ struct TimeStep {
 // Every step limit of every particle: take(dt, why, i) once per criterion and particle,
 // in a fixed order (Courant and acceleration particle by particle, then the rate limiters
 // field by field). `wanted(i)` says which particles to visit.
-template <class Scene, class Take, class Wanted>
-void for_each_step_limit(const Particles<Scene>& p, const StepControl& ctl, const ViscosityOptions& visc,
+template <int D, class Take, class Wanted>
+void for_each_step_limit(const Particles<D>& p, const StepControl& ctl, const ViscosityOptions& visc,
                          Take&& take, Wanted&& wanted) {
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!wanted(i)) continue;
@@ -77,8 +77,8 @@ void for_each_step_limit(const Particles<Scene>& p, const StepControl& ctl, cons
 }
 
 // The global step: the smallest limit of all.
-template <class Scene>
-TimeStep choose_time_step(const Particles<Scene>& p, const StepControl& ctl, const ViscosityOptions& visc) {
+template <int D>
+TimeStep choose_time_step(const Particles<D>& p, const StepControl& ctl, const ViscosityOptions& visc) {
     TimeStep step{ctl.dt_max, "dt_max", 0};
     for_each_step_limit(p, ctl, visc, [&](double dt, const char* why, std::size_t i) {
         if (dt < step.dt) step = {dt, why, i};
@@ -88,8 +88,8 @@ TimeStep choose_time_step(const Particles<Scene>& p, const StepControl& ctl, con
 
 // Each particle's own step (individual time steps): dt[i] and what limits it, for the
 // particles with wanted(i); the others' entries are left as they are.
-template <class Scene, class Wanted>
-void particle_time_steps(const Particles<Scene>& p, const StepControl& ctl, const ViscosityOptions& visc,
+template <int D, class Wanted>
+void particle_time_steps(const Particles<D>& p, const StepControl& ctl, const ViscosityOptions& visc,
                          std::vector<TimeStep>& dt, Wanted&& wanted) {
     dt.resize(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) {

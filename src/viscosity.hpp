@@ -90,9 +90,8 @@ inline double balsara_factor(double div_v, double curl_v, double cs, double h) {
 
 // div v and |curl v| by the SPH estimate -(1/rho_i) sum_j m_j v_ij (.,x) grad_i W_ij,
 // then the Balsara factor of every particle (only called when the switch is on).
-template <class Scene, class Kernel>
-void update_balsara(Particles<Scene>& p, const PairList& pairs, const Box<Scene::dim>& box) {
-    constexpr int D = Scene::dim;
+template <int D, class Kernel>
+void update_balsara(Particles<D>& p, const PairList& pairs, const Box<D>& box) {
     const std::size_t n = p.size();
     std::vector<double> div(n, 0.0);
     std::vector<Vec<D>> curl_sum;  // curl accumulated as vector; in 2-D only its z part

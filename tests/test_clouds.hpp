@@ -7,20 +7,17 @@
 
 #include <cmath>
 
-#include "eos.hpp"
 #include "particles.hpp"
 #include "scene.hpp"
 
 namespace shatter {
 
+// The cloud's particles are a gas: the default scene, hydrodynamics only.
 template <int D>
-using GasScene = Scene<D, IdealGas>;
-
-template <int D>
-Particles<GasScene<D>> random_cloud(int n, unsigned long seed) {
+Particles<D> random_cloud(int n, unsigned long seed) {
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, seed);
-    Particles<GasScene<D>> p;
+    Particles<D> p;
     p.resize(n);
     const double spacing = std::pow(1.0 / n, 1.0 / D);
     for (int i = 0; i < n; ++i) {

@@ -36,11 +36,11 @@ Drift run_cloud(double dt, int steps, bool normalised, bool alpha_switch = false
     hydro.viscosity.alpha_switch = alpha_switch;  // viscosity.hpp H13, from alpha_min = 0.1
     p.configure({.alpha_switch = alpha_switch, .alpha_min = hydro.viscosity.alpha_min, .alpha_max = 1.0,
                  .grad_norm = normalised, .evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
-    Leapfrog<GasScene<D>> leapfrog(1.3);
+    Leapfrog<D> leapfrog(1.3);
     NeighbourSearch<D> search;
     const auto rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<GasScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, hydro);
+        compute_hydro_rates<D, CubicSpline<D>>(p, search.pairs(), box, eos, hydro);
     };
     if (normalised) rates();  // warm-up: gathers c_i of gradients.hpp eq. H6 for the first evaluation
     return step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::total);
@@ -83,10 +83,7 @@ TEST(Diagnostics, GuardNamesParticleAndField) {
 
 // --- the same with strength: a random solid cloud with random initial deviatoric stress.
 // A wrong sign of the stress force or of the work term breaks energy conservation here.
-template <int D>
-struct SolidScene : Scene<D, Murnaghan> {
-    static constexpr bool strength = true;
-};
+const Scene solid{.strength = true};
 
 struct SolidOptions {
     bool corrected = false;           // gradients.hpp eq. H12
@@ -100,7 +97,7 @@ Drift run_solid_cloud(double dt, int steps, double& angular_drift, const SolidOp
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 7);
     const int n = D == 2 ? 400 : 1000;
-    Particles<SolidScene<D>> p;
+    Particles<D> p(solid);
     p.resize(n);
     const double spacing = std::pow(1.0 / n, 1.0 / D);
     const StrengthParameters strength{2e4, 1e300, 1e300,  // G [Pa]; no yield: pure elastic
@@ -127,12 +124,11 @@ Drift run_solid_cloud(double dt, int steps, double& angular_drift, const SolidOp
     HydroOptions hydro;
     hydro.gradient = o.corrected ? GradientForm::corrected : GradientForm::standard;
     p.configure({.evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
-    Leapfrog<SolidScene<D>> leapfrog(1.3);
+    Leapfrog<D> leapfrog(1.3);
     NeighbourSearch<D> search;
     const auto rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<SolidScene<D>, CubicSpline<D>>(p, search.pairs(), box, eos, hydro,
-                                                          strength);
+        compute_hydro_rates<D, CubicSpline<D>>(p, search.pairs(), box, eos, hydro, strength);
     };
     const Drift drift = step_and_measure(p, rates, leapfrog, box, dt, steps, EnergyScale::kinetic);
     angular_drift = drift.angular;
@@ -194,7 +190,7 @@ TEST(Conservation, GrayArtificialStressDoesNotConserveAngularMomentum) {
 }
 
 TEST(Diagnostics, SolidSnapshotCarriesTheStress) {
-    Particles<SolidScene<2>> p;
+    Particles<2> p(solid);
     p.resize(3);
     for (int i = 0; i < 3; ++i) {
         p.m[i] = 1.0;
@@ -208,7 +204,7 @@ TEST(Diagnostics, SolidSnapshotCarriesTheStress) {
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("[18 sqrt_J2 [Pa]]"), std::string::npos) << text;
     EXPECT_NE(text.find("9.0000000000e+00"), std::string::npos) << text;  // S_xy of particle 2
-    Particles<GasScene<2>> gas;
+    Particles<2> gas;
     gas.resize(3);
     EXPECT_EQ(gas.S.size(), 0u);  // a hydro scene carries no stress
     EXPECT_EQ(p.S.size(), 3u);
@@ -219,17 +215,14 @@ TEST(Diagnostics, SolidSnapshotCarriesTheStress) {
 // (fixed eps, so that the softened force is the gradient of a fixed potential). Momentum
 // to round-off; E_kin + E_int + W conserved to the integrator's accuracy, second order in
 // dt, relative to |W|.
-struct SelfGravitatingSolid : Scene<3, Murnaghan> {
-    static constexpr bool strength = true;
-    static constexpr GravityModel gravity = GravityModel::direct;
-};
+const Scene self_gravitating_solid{.strength = true, .gravity = GravityModel::direct};
 
 // The ball: a perturbed lattice of radius 1 with random velocities and deviatoric stresses
 // (GSL mt19937, seed 9).
-Particles<SelfGravitatingSolid> gravitating_solid_ball(double dx, double rho0) {
+Particles<3> gravitating_solid_ball(double dx, double rho0) {
     auto lattice = lattice_ball<3>(1.0, dx);
     perturb_lattice(lattice, 0.2, dx, 5, "test");
-    Particles<SelfGravitatingSolid> p = uniform_particles<SelfGravitatingSolid>(lattice, dx, rho0, 0.1);
+    Particles<3> p = uniform_particles<3>(self_gravitating_solid, lattice, dx, rho0, 0.1);
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 9);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -245,7 +238,7 @@ Particles<SelfGravitatingSolid> gravitating_solid_ball(double dx, double rho0) {
 
 Drift run_gravitating_solid(double dt, int steps) {
     const double dx = 0.25, rho0 = 1.0;
-    Particles<SelfGravitatingSolid> p = gravitating_solid_ball(dx, rho0);
+    Particles<3> p = gravitating_solid_ball(dx, rho0);
     const Murnaghan eos(rho0, 2.0);
     const StrengthParameters strength{1.0, 1e300, 1e300, {}};
     GravityOptions gravity;
@@ -255,13 +248,13 @@ Drift run_gravitating_solid(double dt, int steps) {
     HydroOptions hydro;
     hydro.gradient = GradientForm::standard;
     p.configure({.evolve_h = true, .h_min = 1e-6, .h_max = 1e6});
-    Leapfrog<SelfGravitatingSolid> leapfrog(1.3);
+    Leapfrog<3> leapfrog(1.3);
     NeighbourSearch<3> search;
     std::vector<Vec<3>> a;
     const Box<3> box;
     const auto rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<SelfGravitatingSolid, CubicSpline<3>>(p, search.pairs(), box, eos, hydro, strength);
+        compute_hydro_rates<3, CubicSpline<3>>(p, search.pairs(), box, eos, hydro, strength);
         direct_gravity<3>(p.x, p.m, p.h, gravity, a, p.phi);
         for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] += a[i];
     };
@@ -274,19 +267,19 @@ Drift run_gravitating_solid(double dt, int steps) {
 // steps' ends, relative to |W|.
 Drift run_gravitating_solid_split(double dt, int levels, int gravity_steps, GravityKick kick) {
     const double dx = 0.25, rho0 = 1.0;
-    Particles<SelfGravitatingSolid> p = gravitating_solid_ball(dx, rho0);
+    Particles<3> p = gravitating_solid_ball(dx, rho0);
     const Murnaghan eos(rho0, 2.0);
     const StrengthParameters strength{1.0, 1e300, 1e300, {}};
     const GravityOptions gravity{.G = 1.0, .softening = Softening::plummer, .epsilon = 0.2};
     HydroOptions hydro;
     hydro.gradient = GradientForm::standard;
     p.configure({.evolve_h = true, .gravity_split = true, .h_min = 1e-6, .h_max = 1e6});
-    Leapfrog<SelfGravitatingSolid> leapfrog(1.3);
+    Leapfrog<3> leapfrog(1.3);
     NeighbourSearch<3> search;
     const Box<3> box;
     const auto fast_rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<SelfGravitatingSolid, CubicSpline<3>>(p, search.pairs(), box, eos, hydro, strength);
+        compute_hydro_rates<3, CubicSpline<3>>(p, search.pairs(), box, eos, hydro, strength);
     };
     const auto field = [&] { direct_gravity<3>(p.x, p.m, p.h, gravity, p.a_grav, p.phi); };
     fast_rates();

@@ -15,22 +15,16 @@
 #include "kernels.hpp"
 #include "compare.hpp"
 #include "setup.hpp"
-#include "engine.hpp"  // the engine instantiated here, for the tests' own scenes
+#include "run_checks.hpp"
 #include "test_clouds.hpp"
 
 using namespace shatter;
 
 namespace {
-struct Solid2 : Scene<2, Murnaghan> {
-    static constexpr bool strength = true;
-};
-struct Granular2 : Scene<2, Murnaghan> {
-    static constexpr bool strength = true;
-    static constexpr bool friction = true;
-};
-struct Gravitating3 : Scene<3, IdealGas> {
-    static constexpr GravityModel gravity = GravityModel::tree;
-};
+const Scene gas;  // hydrodynamics only
+const Scene solid{.strength = true};
+const Scene granular{.strength = true, .friction = true};
+const Scene gravitating{.gravity = GravityModel::tree};
 }  // namespace
 
 // Bytes per particle, counted by hand from the declarations: a field of physics that a
@@ -38,7 +32,7 @@ struct Gravitating3 : Scene<3, IdealGas> {
 // drho_dt, u, du_dt, h, P, cs, mu_max (9 x 8) = 152; the normalised gradient adds c_i (8),
 // an evolved h its rate (8), the Balsara switch its factor (8).
 TEST(Fields, AScenePaysOnlyForWhatItUses) {
-    Particles<Scene<3, IdealGas>> gas;
+    Particles<3> gas;
     gas.resize(10);
     EXPECT_EQ(gas.bytes_per_particle(), 152.0);
     EXPECT_TRUE(gas.S.empty() && gas.damage.empty() && gas.phi.empty() && gas.c_signal.empty());
@@ -50,13 +44,13 @@ TEST(Fields, AScenePaysOnlyForWhatItUses) {
     gas.configure({});  // and off again: the option fields are freed
     EXPECT_EQ(gas.bytes_per_particle(), 152.0);
     // 2-D solid: 8 + 3 x 16 + 9 x 8 = 128, with S and dS_dt (2 x 72) and c_signal (8) = 280
-    Particles<Solid2> solid;
-    solid.resize(10);
-    EXPECT_EQ(solid.bytes_per_particle(), 280.0);
-    Particles<Granular2> granular;  // + damage
-    granular.resize(10);
-    EXPECT_EQ(granular.bytes_per_particle(), 288.0);
-    Particles<Gravitating3> self_gravitating;  // + phi (8) and a_grav (24)
+    Particles<2> solid_2d(solid);
+    solid_2d.resize(10);
+    EXPECT_EQ(solid_2d.bytes_per_particle(), 280.0);
+    Particles<2> granular_2d(granular);  // + damage
+    granular_2d.resize(10);
+    EXPECT_EQ(granular_2d.bytes_per_particle(), 288.0);
+    Particles<3> self_gravitating(gravitating);  // + phi (8) and a_grav (24)
     self_gravitating.resize(10);
     EXPECT_EQ(self_gravitating.bytes_per_particle(), 184.0);
     self_gravitating.configure({.gravity_h_terms = true});  // + zeta of the h-terms
@@ -66,15 +60,15 @@ TEST(Fields, AScenePaysOnlyForWhatItUses) {
 }
 
 TEST(Fields, SnapshotColumnsFollowTheDeclarations) {
-    Particles<Scene<1, IdealGas>> gas;
+    Particles<1> gas;
     gas.resize(2);
     const std::vector<std::string> columns = snapshot_columns(gas);
     const std::vector<std::string> expected = {"id", "x [m]", "v_x [m/s]", "m [kg]", "rho [kg/m^3]",
                                                "u [J/kg]", "P [Pa]", "cs [m/s]", "h [m]"};
     EXPECT_EQ(columns, expected);
-    Particles<Granular2> granular;
-    granular.resize(2);
-    const std::vector<std::string> solid = snapshot_columns(granular);
+    Particles<2> granular_2d(granular);
+    granular_2d.resize(2);
+    const std::vector<std::string> solid = snapshot_columns(granular_2d);
     ASSERT_EQ(solid.size(), 11u + 1u + 7u);
     EXPECT_EQ(solid[11], "damage [1]");
     EXPECT_EQ(solid[12], "S_xx [Pa]");
@@ -83,7 +77,7 @@ TEST(Fields, SnapshotColumnsFollowTheDeclarations) {
 
 // The initial state is checked against the declared bounds, with the field named.
 TEST(Fields, InitialStateOutsideItsBoundsIsRefusedByName) {
-    Particles<Granular2> p;
+    Particles<2> p(granular);
     p.resize(3);
     for (int i = 0; i < 3; ++i) p.m[i] = p.rho[i] = 1.0;
     EXPECT_NO_THROW(check_initial_state(p));
@@ -107,14 +101,14 @@ TEST(Fields, InitialStateOutsideItsBoundsIsRefusedByName) {
 // (Benz & Asphaug 1994 sec. 2.5): for one particle at rest, dt = C h / (c_L (1 + 1.2 alpha)).
 TEST(Fields, SolidCourantStepUsesTheLongitudinalSpeed) {
     const double rho0 = 2000.0, K = 8e9, G = 3e9;
-    Particles<Solid2> p;
+    Particles<2> p(solid);
     p.resize(1);
     p.m[0] = 1.0, p.rho[0] = rho0, p.h[0] = 0.01;
     HydroOptions hydro;
     hydro.gradient = GradientForm::standard;
     StrengthParameters strength;
     strength.shear_modulus = G;
-    compute_hydro_rates<Solid2, CubicSpline<2>>(p, PairList{}, Box<2>(), Murnaghan(rho0, K), hydro, strength);
+    compute_hydro_rates<2, CubicSpline<2>>(p, PairList{}, Box<2>(), Murnaghan(rho0, K), hydro, strength);
     const double c_L = std::sqrt((K + 4.0 * G / 3.0) / rho0);
     EXPECT_NEAR(p.c_signal[0], c_L, 1e-9 * c_L);
     EXPECT_NEAR(p.cs[0], std::sqrt(K / rho0), 1e-9 * c_L);  // cs stays the bulk speed
@@ -129,29 +123,28 @@ TEST(Fields, SolidCourantStepUsesTheLongitudinalSpeed) {
 // gas cloud, with the normalised gradient, Balsara, conductivity and the viscosity switch
 // on (alpha different for every particle: a pair's alpha is the mean of its two).
 TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
-    using Gas = GasScene<3>;
     const int n = 800;
-    Particles<Gas> p = random_cloud<3>(n, 11);
+    Particles<3> p = random_cloud<3>(n, 11);
     gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(rng, 12);
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     for (int i = n - 1; i > 0; --i) std::swap(order[i], order[gsl_rng_uniform_int(rng, i + 1)]);
     gsl_rng_free(rng);
-    Particles<Gas> q = p;
+    Particles<3> q = p;
     q.reorder(order);  // slot k of q holds particle order[k] of p
     HydroOptions hydro;
     hydro.viscosity.balsara = true;
     hydro.viscosity.alpha_u = 1.0;
     hydro.viscosity.alpha_switch = true;
     const IdealGas eos(1.4);
-    const auto rates = [&](Particles<Gas>& s) {
+    const auto rates = [&](Particles<3>& s) {
         s.configure({.balsara = true, .alpha_switch = true, .alpha_min = 0.1, .grad_norm = true});
         for (std::size_t k = 0; k < s.size(); ++k) s.alpha_visc[k] = 0.1 + 0.1 * static_cast<double>(s.id[k] % 9);
         NeighbourSearch<3> search;
         search.build(s.x, s.h, Box<3>());
-        compute_hydro_rates<Gas, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);  // c_i
-        compute_hydro_rates<Gas, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);
+        compute_hydro_rates<3, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);  // c_i
+        compute_hydro_rates<3, CubicSpline<3>>(s, search.pairs(), Box<3>(), eos, hydro);
     };
     rates(p);
     rates(q);
@@ -171,9 +164,8 @@ TEST(Fields, RatesDoNotDependOnTheParticleOrder) {
 // div v = -2 squeeze, |curl v| = 2 spin, so f = |div| / (|div| + |curl| + 1e-4 c/h). Pure
 // compression gives ~1, a rotation with a little compression ~ squeeze / (squeeze + spin).
 TEST(Fields, BalsaraFactorTellsShearFromCompression) {
-    using Gas = Scene<2, IdealGas>;
     const double dx = 0.05, h = 1.2 * dx;
-    auto p = uniform_particles<Gas>(cubic_lattice<2>(-0.5, 20, dx), dx, 1.0, 1.0);
+    auto p = uniform_particles<2>(gas, cubic_lattice<2>(-0.5, 20, dx), dx, 1.0, 1.0);
     p.configure({.balsara = true});
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.h[i] = h;
@@ -185,7 +177,7 @@ TEST(Fields, BalsaraFactorTellsShearFromCompression) {
         }
         NeighbourSearch<2> search;
         search.build(p.x, p.h, Box<2>());
-        update_balsara<Gas, CubicSpline<2>>(p, search.pairs(), Box<2>());
+        update_balsara<2, CubicSpline<2>>(p, search.pairs(), Box<2>());
         const double div = 2.0 * squeeze, curl = 2.0 * spin;
         const double expected = div / (div + curl + 1e-4 / h);
         double worst = 0.0;
@@ -205,10 +197,9 @@ TEST(Fields, BalsaraFactorTellsShearFromCompression) {
 // alpha_max a rotating gas decays at (alpha_max - alpha_min) l c/h; a homologous
 // compression, div v = -2 squeeze, sources (alpha_max - alpha) 2 squeeze inside.
 TEST(Fields, ViscositySwitchSeesOnlyCompression) {
-    using Gas = Scene<2, IdealGas>;
     const double dx = 0.05, h = 1.2 * dx, rho = 1.0, u = 1.0;
     const IdealGas eos(5.0 / 3.0);
-    auto p = uniform_particles<Gas>(cubic_lattice<2>(-0.5, 20, dx), dx, rho, u);
+    auto p = uniform_particles<2>(gas, cubic_lattice<2>(-0.5, 20, dx), dx, rho, u);
     HydroOptions hydro;
     hydro.gradient = GradientForm::standard;
     ViscosityOptions& visc = hydro.viscosity;
@@ -226,7 +217,7 @@ TEST(Fields, ViscositySwitchSeesOnlyCompression) {
         }
         NeighbourSearch<2> search;
         search.build(p.x, p.h, Box<2>());
-        compute_hydro_rates<Gas, CubicSpline<2>>(p, search.pairs(), Box<2>(), eos, hydro);
+        compute_hydro_rates<2, CubicSpline<2>>(p, search.pairs(), Box<2>(), eos, hydro);
         const double expected = -(alpha - visc.alpha_min) * visc.alpha_decay * c / h +
                                 2.0 * squeeze * (visc.alpha - alpha);
         double e = 0.0;
@@ -244,8 +235,7 @@ TEST(Fields, ViscositySwitchSeesOnlyCompression) {
 // The rate limiter (integrator.hpp): a particle whose density changes fast sets the step,
 // C_rate (rho + rho_min)/|drho/dt|, and says so.
 TEST(Fields, RateLimiterOnTheDensitySetsTheStep) {
-    using Gas = Scene<1, IdealGas>;
-    Particles<Gas> p;
+    Particles<1> p;
     p.resize(2);
     p.configure({.rho_floor = 0.01});
     for (int i = 0; i < 2; ++i) p.m[i] = p.rho[i] = 1.0, p.h[i] = 0.1, p.cs[i] = 1.0;
@@ -279,9 +269,8 @@ TEST(Fields, ComparisonAndSetUpHelpers) {
 // An evolved h follows h ~ rho^(-1/D) (hydro.hpp H8): under compression it shrinks, at the
 // rate -(h/(D rho)) drho/dt.
 TEST(Fields, EvolvedSmoothingLengthShrinksUnderCompression) {
-    using Gas = Scene<3, IdealGas>;
     const double dx = 0.1;
-    auto p = uniform_particles<Gas>(cubic_lattice<3>(-0.5, 10, dx), dx, 1.0, 1.0);
+    auto p = uniform_particles<3>(gas, cubic_lattice<3>(-0.5, 10, dx), dx, 1.0, 1.0);
     p.configure({.evolve_h = true});
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.h[i] = 1.2 * dx;
@@ -291,7 +280,7 @@ TEST(Fields, EvolvedSmoothingLengthShrinksUnderCompression) {
     search.build(p.x, p.h, Box<3>());
     HydroOptions hydro;
     hydro.gradient = GradientForm::standard;
-    compute_hydro_rates<Gas, CubicSpline<3>>(p, search.pairs(), Box<3>(), IdealGas(5.0 / 3.0), hydro);
+    compute_hydro_rates<3, CubicSpline<3>>(p, search.pairs(), Box<3>(), IdealGas(5.0 / 3.0), hydro);
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.x[i].norm() > 0.2) continue;
         EXPECT_GT(p.drho_dt[i], 2.5);  // ~3 rho, the plain gradient's lattice bias aside

@@ -17,7 +17,7 @@
 #include "hydro.hpp"
 #include "integrator.hpp"
 #include "setup.hpp"
-#include "engine.hpp"  // the engine instantiated here, for the tests' own scenes
+#include "run_options.hpp"
 #include "test_drift.hpp"
 #include "test_support.hpp"
 
@@ -25,11 +25,7 @@ using namespace shatter;
 
 namespace {
 
-template <int D>
-struct BrittleScene : Scene<D, Tillotson> {
-    static constexpr bool strength = true;
-    static constexpr bool damage = true;
-};
+const Scene brittle{.strength = true, .damage = true};
 
 // Flaws of N equal particles in one body of volume V, by a seeded generator.
 std::vector<std::vector<double>> deal(long N, double k, double m, double V, unsigned long seed, long& dealt) {
@@ -109,7 +105,7 @@ namespace {
 // One basalt particle with three flaws under a prescribed tension: the stress that makes
 // its local strain (eq. W2) eps(t) = rate t, set before every rate evaluation.
 struct OneParticle {
-    Particles<BrittleScene<1>> p;
+    Particles<1> p{brittle};
     Tillotson eos{tillotson_material("basalt")};
     DamageParameters d{4e35, 9.0, 0.4, GrowthLaw::count};
     double G = 2.27e10, E = 0.0;
@@ -253,7 +249,7 @@ TEST(Damage, NoGrowthInCompressionOrBelowTheWeakestFlaw) {
 // A damaged particle carries (1 - D) of its tension and (1 - D) of its yield strength; at
 // D = 1 it carries no tension and no shear; compression is untouched.
 TEST(Damage, DamageTakesTheTensionAway) {
-    Particles<BrittleScene<1>> p;
+    Particles<1> p(brittle);
     p.resize(1);
     const Tillotson eos(tillotson_material("basalt"));
     p.rho[0] = 0.999 * eos.material().rho0;  // stretched: P < 0
@@ -280,9 +276,8 @@ TEST(Damage, DamageTakesTheTensionAway) {
 // A 2-D basalt block that stretches, spins and drifts until it cracks: the pair sums keep
 // momentum and angular momentum to round-off, the energy to the integrator's accuracy.
 TEST(Damage, ConservationWhileCracking) {
-    using S = BrittleScene<2>;
     const double dx = 1e-3, rate = 2e3, rho0 = 2700.0;
-    auto p = uniform_particles<S>(cubic_lattice<2>(-0.01, 20, dx), dx, rho0, 0.0);
+    auto p = uniform_particles<2>(brittle, cubic_lattice<2>(-0.01, 20, dx), dx, rho0, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec<2> x = p.x[i];
         p.v[i] = rate * x + Vec<2>(30.0, -10.0) + 1e4 * Vec<2>(-x[1], x[0]);
@@ -297,14 +292,14 @@ TEST(Damage, ConservationWhileCracking) {
     Box<2> box;
     p.configure({.rho_floor = 0.01 * rho0, .h_min = 1e-5, .h_max = 1.0});
     for (std::size_t i = 0; i < p.size(); ++i) p.h[i] = 1.2 * dx;
-    Leapfrog<S> leapfrog(1.2, opt.strength);
+    Leapfrog<2> leapfrog(1.2, opt.strength);
     NeighbourSearch<2> search;
     // the drifts of a run of fixed steps of dt from the initial state, and the mean D it reaches
     const auto drifts = [&](double dt, int steps) {
         auto q = p;
         const auto rates = [&] {
             search.build(q.x, q.h, box);
-            compute_hydro_rates<S, CubicSpline<2>>(q, search.pairs(), box, eos, opt.hydro, opt.strength);
+            compute_hydro_rates<2, CubicSpline<2>>(q, search.pairs(), box, eos, opt.hydro, opt.strength);
             damage_rates(q, opt.damage, opt.strength);
         };
         const Drift d = step_and_measure(q, rates, leapfrog, box, dt, steps, EnergyScale::kinetic);
@@ -324,10 +319,9 @@ TEST(Damage, ConservationWhileCracking) {
 
 // Fragments: two bodies apart, one of them cut by a line of fully damaged particles.
 TEST(Damage, FragmentsSeparateByCracksAndByDistance) {
-    using S = BrittleScene<2>;
     std::vector<Vec<2>> x = cubic_lattice<2>(Vec<2>(0.0, 0.0), {10, 4}, 1.0);
     for (const Vec<2>& y : cubic_lattice<2>(Vec<2>(20.0, 0.0), {3, 3}, 1.0)) x.push_back(y);
-    auto p = uniform_particles<S>(x, 1.0, 1.0, 0.0);
+    auto p = uniform_particles<2>(brittle, x, 1.0, 1.0, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.v[i] = Vec<2>(p.x[i][0] < 15.0 ? 1.0 : -2.0, 0.0);
         if (std::abs(p.x[i][0] - 4.5) < 0.1) p.damage[i] = 1.0;  // the crack: the column x = 4.5

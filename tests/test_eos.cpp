@@ -136,12 +136,12 @@ TEST(Tillotson, MaterialTableMatchesReferenceFile) {
     EXPECT_THROW(tillotson_material("unobtainium"), InputError);
 }
 
-// NoTension (the hydrodynamic disruption target): the inner EOS where it pushes, zero where
-// it would pull (the cold expanded basalt at rho0/rho = 1.02 pulls with ~0.5 GPa), and the
-// inner sound speed in both.
+// An EOS without tension (eos.hpp without_tension, the hydrodynamic disruption target): the
+// inner EOS where it pushes, zero where it would pull (the cold expanded basalt at
+// rho0/rho = 1.02 pulls with ~0.5 GPa), and the inner sound speed in both.
 TEST(Tillotson, NoTensionCutsOnlyTheTension) {
     const Tillotson basalt(tillotson_material("basalt"));
-    const NoTension<Tillotson> rubble(basalt);
+    const Eos rubble = without_tension(Eos(basalt));
     for (double ratio : {1.05, 1.0, 0.98}) {
         const double rho = ratio * 2700.0, u = 1e4;
         double P, cs, P_in, cs_in;

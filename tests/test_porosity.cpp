@@ -11,7 +11,9 @@
 #include "integrator.hpp"
 #include "porosity.hpp"
 #include "setup.hpp"
-#include "engine.hpp"  // the engine instantiated here, for the tests' own scenes
+#include "hydro.hpp"
+#include "material.hpp"
+#include "physics.hpp"
 #include "test_drift.hpp"
 #include "test_support.hpp"
 
@@ -102,7 +104,7 @@ TEST(Porosity, SlopesAreTheDerivativesOfTheCurves) {
 // while unloading and through pressure cycles below the largest pressure, and crushes
 // along the curve again beyond it.
 TEST(Porosity, ParticleFollowsTheCurveAndKeepsItsCompaction) {
-    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Porous eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
     const CrushCurve& curve = eos.crush();
     double rho = 2700.0 / 1.275, u = 0.0, alpha = 1.275, P, cs;
     const double dt = 1e-9;
@@ -144,7 +146,7 @@ TEST(Porosity, ParticleFollowsTheCurveAndKeepsItsCompaction) {
 // over dt is the rate (P4) predicts (the energy term included: a hot matrix is stiffer).
 // And (P5): the sound speed is H(alpha) times the matrix's.
 TEST(Porosity, DistentionRateFollowsTheCurve) {
-    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Porous eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
     for (double P_target : {1.5e8, 4e8}) {
         const double alpha = eos.crush().plastic_distention(P_target), u = 2e5;
         const double rho = brent_root([&](double r) {
@@ -169,39 +171,31 @@ TEST(Porosity, DistentionRateFollowsTheCurve) {
 }
 
 namespace {
-template <int D>
-struct PorousGas : Scene<D, Porous<Tillotson>> {
-    static constexpr bool porosity = true;
-};
-template <int D>
-struct PorousSolid : PorousGas<D> {
-    static constexpr bool strength = true;
-};
-struct SolidOnly : Scene<2, Tillotson> {
-    static constexpr bool strength = true;
-};
+const Scene porous_gas{.porosity = true};
+const Scene porous_solid{.strength = true, .porosity = true};
+const Scene solid_only{.strength = true};
 }  // namespace
 
 // A porous block at rest (P = 0) stays at rest, its distention untouched; without porosity
 // the scene carries no distention field.
 TEST(Porosity, BlockAtRestStaysAtRest) {
-    using S = PorousSolid<2>;
-    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Porous eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Materials materials(eos);
     const double dx = 1e-3, rho0 = 2700.0 / 1.275;
-    auto p = uniform_particles<S>(cubic_lattice<2>(0.0, 16, dx), dx, rho0, 0.0);
+    auto p = uniform_particles<2>(porous_solid, cubic_lattice<2>(0.0, 16, dx), dx, rho0, 0.0);
     for (double& a : p.distention) a = 1.275;
     const Box<2> box = periodic_box<2>(0.0, 16 * dx);
     p.configure({.rho_floor = 0.01 * rho0, .h_min = 1e-5, .h_max = 1.0});
     for (double& h : p.h) h = 1.2 * dx;
     const StrengthParameters strength{1e10, 1e8, 1e7, {}};
-    Leapfrog<S> leapfrog(1.2, strength, {}, &eos);
+    Leapfrog<2> leapfrog(1.2, strength, {}, &materials);
     NeighbourSearch<2> search;
     HydroOptions hydro;
     hydro.gradient = GradientForm::corrected;
     const auto rates = [&] {
         search.build(p.x, p.h, box);
-        compute_hydro_rates<S, CubicSpline<2>>(p, search.pairs(), box, eos, hydro, strength);
-        distention_rates(p, [&](std::size_t) -> const Porous<Tillotson>& { return eos; });
+        compute_hydro_rates<2, CubicSpline<2>>(p, search.pairs(), box, materials, hydro, strength);
+        distention_rates(p, [&](std::size_t) -> const Porous& { return eos; });
     };
     step_and_measure(p, rates, leapfrog, box, 5e-8, 50, EnergyScale::total);
     double v_max = 0.0, alpha_change = 0.0;
@@ -212,7 +206,7 @@ TEST(Porosity, BlockAtRestStaysAtRest) {
     EXPECT_LT(v_max, 1e-9);
     EXPECT_LT(alpha_change, 1e-15);
     // the distention and its rate are the only memory porosity adds
-    Particles<SolidOnly> solid;
+    Particles<2> solid(solid_only);
     solid.resize(p.size());
     solid.configure(p.options);
     EXPECT_TRUE(solid.distention.empty());
@@ -220,9 +214,7 @@ TEST(Porosity, BlockAtRestStaysAtRest) {
 }
 
 namespace {
-struct PorousBrittle : PorousSolid<1> {
-    static constexpr bool damage = true;
-};
+const Scene porous_brittle{.strength = true, .damage = true, .porosity = true};
 }  // namespace
 
 // (P8) on numbers worked by hand, delta = 0.01, alpha_0 = 2: at alpha = 1.5 (f = 1/2)
@@ -237,9 +229,9 @@ TEST(Porosity, CompactionDamageCountsThePoresLost) {
     EXPECT_NEAR(compaction_damage_cbrt(1.0, 2.0), 1.0, 1e-15);
     PorosityParameters q = aluminium_pores();
     q.alpha_0 = 2.0;
-    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), q);
-    const auto eos_of = [&](std::size_t) -> const Porous<Tillotson>& { return eos; };
-    Particles<PorousBrittle> p;
+    const Porous eos(Tillotson(tillotson_material("aluminum_Melosh1989")), q);
+    const auto eos_of = [&](std::size_t) -> const Porous& { return eos; };
+    Particles<1> p(porous_brittle);
     p.resize(4);
     p.configure({.compaction_damage = true});
     p.distention = {2.0, 1.5, 1.5, 1.5};
@@ -253,7 +245,7 @@ TEST(Porosity, CompactionDamageCountsThePoresLost) {
     EXPECT_NEAR(p.damage[1], 0.4062323, 1e-7);
     EXPECT_NEAR(p.damage[2], 0.0048335, 1e-7);
     EXPECT_DOUBLE_EQ(p.damage[3], 1.0);
-    Particles<PorousBrittle> off;
+    Particles<1> off(porous_brittle);
     off.resize(4);
     off.configure({});
     EXPECT_TRUE(off.distention_start.empty());
@@ -266,8 +258,8 @@ TEST(Porosity, CompactionDamageCountsThePoresLost) {
 // strain, no rotation): its bulk shear modulus is G/alpha (the longitudinal speed), and its
 // deviator changes only by the crushing term of (P6), dS/dt = -(dalpha/dt / alpha) S.
 TEST(Porosity, PorousSolidStressFollowsTheSolidFraction) {
-    using S = PorousSolid<3>;
-    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Porous eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Materials materials(eos);
     const double alpha = eos.crush().plastic_distention(3e8);
     const double rho = brent_root([&](double r) {
         double P, cs;
@@ -275,7 +267,8 @@ TEST(Porosity, PorousSolidStressFollowsTheSolidFraction) {
         return P - 3e8;
     }, 1500.0, 2700.0, 0.0, 1e-14, "test density");
     const double dx = 1e-3, G = 2.6e10;
-    auto p = uniform_particles<S>(cubic_lattice<3>(Vec<3>(-4e-3, -4e-3, -4e-3), {8, 8, 8}, dx), dx, rho, 0.0);
+    const auto lattice = cubic_lattice<3>(Vec<3>(-4e-3, -4e-3, -4e-3), {8, 8, 8}, dx);
+    auto p = uniform_particles<3>(porous_solid, lattice, dx, rho, 0.0);
     Tensor3 S0 = Tensor3::Zero();
     S0(0, 1) = S0(1, 0) = 2e7, S0(0, 0) = 1e7, S0(1, 1) = -1e7;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -290,8 +283,8 @@ TEST(Porosity, PorousSolidStressFollowsTheSolidFraction) {
     hydro.gradient = GradientForm::corrected;
     NeighbourSearch<3> search;
     search.build(p.x, p.h, Box<3>());
-    compute_hydro_rates<S, CubicSpline<3>>(p, search.pairs(), Box<3>(), eos, hydro, strength);
-    distention_rates(p, [&](std::size_t) -> const Porous<Tillotson>& { return eos; });
+    compute_hydro_rates<3, CubicSpline<3>>(p, search.pairs(), Box<3>(), materials, hydro, strength);
+    distention_rates(p, [&](std::size_t) -> const Porous& { return eos; });
     int checked = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (p.x[i].cwiseAbs().maxCoeff() > 1.6e-3) continue;  // the interior, away from the surface
@@ -307,10 +300,10 @@ TEST(Porosity, PorousSolidStressFollowsTheSolidFraction) {
 // Two porous blocks collide at 600 m/s and crush: momentum is conserved to round-off, total
 // energy to the integrator's accuracy (falling at second order with dt).
 TEST(Porosity, ConservationWhileCrushing) {
-    using S = PorousGas<2>;
-    const Porous<Tillotson> eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Porous eos(Tillotson(tillotson_material("aluminum_Melosh1989")), aluminium_pores());
+    const Materials materials(eos);
     const double dx = 1e-3, rho0 = 2700.0 / 1.275;
-    auto p = uniform_particles<S>(cubic_lattice<2>(Vec<2>(-0.012, 0.0), {24, 8}, dx), dx, rho0, 0.0);
+    auto p = uniform_particles<2>(porous_gas, cubic_lattice<2>(Vec<2>(-0.012, 0.0), {24, 8}, dx), dx, rho0, 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         p.distention[i] = 1.275;
         p.v[i] = Vec<2>(p.x[i][0] < 0.0 ? 600.0 : -600.0, p.x[i][0] < 0.0 ? 40.0 : -20.0);
@@ -318,7 +311,7 @@ TEST(Porosity, ConservationWhileCrushing) {
     Box<2> box;
     p.configure({.rho_floor = 0.01 * rho0, .h_min = 1e-5, .h_max = 1.0});
     for (double& h : p.h) h = 1.2 * dx;
-    Leapfrog<S> leapfrog(1.2, {}, {}, &eos);
+    Leapfrog<2> leapfrog(1.2, {}, {}, &materials);
     NeighbourSearch<2> search;
     HydroOptions hydro;
     hydro.gradient = GradientForm::standard;  // (the normalised one needs its c_i field sized)
@@ -326,8 +319,8 @@ TEST(Porosity, ConservationWhileCrushing) {
         auto q = p;
         const auto rates = [&] {
             search.build(q.x, q.h, box);
-            compute_hydro_rates<S, CubicSpline<2>>(q, search.pairs(), box, eos, hydro);
-            distention_rates(q, [&](std::size_t) -> const Porous<Tillotson>& { return eos; });
+            compute_hydro_rates<2, CubicSpline<2>>(q, search.pairs(), box, materials, hydro);
+            distention_rates(q, [&](std::size_t) -> const Porous& { return eos; });
         };
         const Drift d = step_and_measure(q, rates, leapfrog, box, dt, steps, EnergyScale::kinetic);
         double crushed = 0.0;

@@ -11,6 +11,7 @@
 #include "eos.hpp"
 #include "hydro.hpp"
 #include "kernels.hpp"
+#include "material.hpp"
 #include "neighbours.hpp"
 #include "scene.hpp"
 #include "strength.hpp"
@@ -136,12 +137,10 @@ TEST(Strength, ArtificialStressActsOnTensilePrincipalDirectionsOnly) {
 // The corrected gradient (gradients.hpp eq. H12) is exact for a linear velocity field at every
 // particle of a block, edges and corners included: drho/dt = -rho tr(A) and, with S = 0,
 // dS/dt = 2 G dev(sym A). The plain gradient misses up to half of it at the surface.
-struct BlockScene : Scene<2, Murnaghan> {
-    static constexpr bool strength = true;
-};
+const Scene block{.strength = true};
 
 double worst_linear_field_error(bool corrected) {
-    Particles<BlockScene> p;
+    Particles<2> p(block);
     const int nx = 12, ny = 6;
     p.resize(nx * ny);
     Eigen::Matrix2d A;
@@ -159,8 +158,7 @@ double worst_linear_field_error(bool corrected) {
     Box<2> box;
     NeighbourSearch<2> search;
     search.build(p.x, p.h, box);
-    compute_hydro_rates<BlockScene, CubicSpline<2>>(p, search.pairs(), box, Murnaghan(1.0, 10.0), hydro,
-                                                    strength);
+    compute_hydro_rates<2, CubicSpline<2>>(p, search.pairs(), box, Murnaghan(1.0, 10.0), hydro, strength);
     const Tensor3 eps = strain_rate(embed<2>(A));
     const Tensor3 dS_exact = 2.0 * (eps - eps.trace() / 3.0 * Tensor3::Identity());
     double worst = 0.0;
@@ -192,31 +190,30 @@ TEST(Murnaghan, PressureAndSoundSpeed) {
 
 // A scene of two materials (Scene::multi_material): each particle takes the pressure, the
 // longitudinal speed and the yield strength of its own material.
-struct TwoMaterialScene : Scene<1, Materials<Tillotson>> {
-    static constexpr bool strength = true;
-    static constexpr bool multi_material = true;
-};
+const Scene two_materials{.strength = true, .multi_material = true};
 
 TEST(Strength, EachMaterialHasItsEosAndStrength) {
-    const Materials<Tillotson> materials({{"basalt", Tillotson(tillotson_material("basalt")), {2.27e10, 2e9, 1e300, {}}},
-                                          {"lucite", Tillotson(tillotson_material("lucite")), {7.3e7, 5e6, 1e300, {}}}});
-    Particles<TwoMaterialScene> p;
+    const Materials materials(
+        std::vector<Material>{{"basalt", Tillotson(tillotson_material("basalt")), {2.27e10, 2e9, 1e300, {}}},
+                              {"lucite", Tillotson(tillotson_material("lucite")), {7.3e7, 5e6, 1e300, {}}}});
+    Particles<1> p(two_materials);
     p.resize(2);
     p.material[1] = 1;
     for (int i = 0; i < 2; ++i) {
-        p.rho[i] = 1.01 * materials[i].eos.material().rho0;
+        p.rho[i] = 1.01 * materials[i].eos.matrix().tillotson().material().rho0;
         p.u[i] = 1e4;
         p.S[i] = Tensor3::Zero();
         p.S[i](0, 1) = p.S[i](1, 0) = 1e10;
     }
+    const StrengthParameters run_strength;  // the run's one set: not taken in a scene of several
     for (int i = 0; i < 2; ++i) {
         double P, cs;
         particle_pressure(p, materials, i, P, cs);
-        EXPECT_DOUBLE_EQ(P, materials[i].eos.pressure(p.rho[i], p.u[i])) << "material " << i;
-        EXPECT_DOUBLE_EQ(particle_strength(p, i, materials, StrengthParameters{}).shear_modulus,
+        EXPECT_DOUBLE_EQ(P, materials[i].eos.matrix().pressure(p.rho[i], p.u[i])) << "material " << i;
+        EXPECT_DOUBLE_EQ(particle_strength(p, i, materials, run_strength).shear_modulus,
                          materials.strength(i).shear_modulus);
     }
-    limit_stresses(p, StrengthParameters{}, materials);
+    limit_stresses(p, [&](std::size_t i) -> const StrengthParameters& { return materials.strength(p.material[i]); });
     EXPECT_NEAR(std::sqrt(second_invariant(p.S[0])), 2e9, 1e-3);
     EXPECT_NEAR(std::sqrt(second_invariant(p.S[1])), 5e6, 1e-6);
 }
@@ -225,13 +222,15 @@ TEST(Strength, EachMaterialHasItsEosAndStrength) {
 TEST(Strength, EachMaterialHasItsFriction) {
     const FrictionParameters rock{.cohesion = 2.5e6, .Y_M = 3.5e9, .mu_i = 1.5, .mu_d = 0.55};
     const FrictionParameters nylon{.cohesion = 5.8e6};
-    const Materials<Tillotson> materials({{"rock", Tillotson(tillotson_material("basalt")), {2.27e10, 2e9, 1e300, {}}, rock},
-                                          {"nylon", Tillotson(tillotson_material("lucite")), {7.3e7, 5e6, 1e300, {}}, nylon}});
-    Particles<TwoMaterialScene> p;
+    const Materials materials(
+        std::vector<Material>{{"rock", Tillotson(tillotson_material("basalt")), {2.27e10, 2e9, 1e300, {}}, rock},
+                              {"nylon", Tillotson(tillotson_material("lucite")), {7.3e7, 5e6, 1e300, {}}, nylon}});
+    Particles<1> p(two_materials);
     p.resize(2);
     p.material[1] = 1;
+    const FrictionParameters run_friction;  // the run's one set: not taken in a scene of several
     for (int i = 0; i < 2; ++i) {
-        const FrictionParameters& f = particle_friction(p, i, materials, FrictionParameters{});
+        const FrictionParameters& f = particle_friction(p, i, materials, run_friction);
         EXPECT_EQ(f.cohesion, materials.friction(i).cohesion) << "material " << i;
         EXPECT_EQ(f.mu_i, materials.friction(i).mu_i) << "material " << i;
     }

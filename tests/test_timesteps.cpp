@@ -18,7 +18,7 @@ using namespace shatter;
 
 TEST(BlockSteps, StepLevelIsTheLargestPowerOfTwoStepThatFits) {
     const double T = 0.1;
-    constexpr int top = BlockSteps<GasScene<1>>::max_level;
+    constexpr int top = BlockSteps<1>::max_level;
     EXPECT_EQ(step_level(0.2, T, top), 0);  // a longer step than the block: the block
     EXPECT_EQ(step_level(0.1, T, top), 0);
     EXPECT_EQ(step_level(0.05, T, top), 1);                      // exactly T/2
@@ -42,7 +42,7 @@ constexpr double dx = 1.0 / 64;
 // The lattice of the tests below: 64 x 16 particles, the left half with c = 64, the right
 // with c = 1; their own steps in dt, their pairs in search.
 struct TwoSpeeds {
-    Particles<GasScene<D>> p;
+    Particles<D> p;  // a gas
     Box<D> box;
     NeighbourSearch<D> search;
     std::vector<TimeStep> dt;
@@ -71,8 +71,8 @@ TEST(BlockSteps, TwoSoundSpeedsFallIntoTheirLevelsAndTheLimiterGradesThem) {
     const auto distance_from_hot = [&](std::size_t i) { return (p.x[i][0] - (0.5 - 0.5 * dx)) / dx; };
     for (const bool limiter : {false, true}) {
         SCOPED_TRACE(limiter ? "limiter" : "no limiter");
-        Leapfrog<GasScene<D>> leapfrog(1.2);
-        BlockSteps<GasScene<D>> blocks(leapfrog, {.limiter = limiter});
+        Leapfrog<D> leapfrog(1.2);
+        BlockSteps<D> blocks(leapfrog, {.limiter = limiter});
         const double T = blocks.plan_block(dt, [](double T) { return T; }, search.pairs());
         EXPECT_EQ(T, dt[p.size() - 1].dt);  // the cold step: 2^6 hot steps
         int widest = 0;
@@ -101,8 +101,8 @@ TEST(BlockSteps, AWokenNeighbourStepsShorterAndStaysExact) {
     const Vec<D> a(3.0, -1.0);
     for (auto& dv : p.dv_dt) dv = a;
     const std::vector<Vec<D>> x0 = p.x;
-    Leapfrog<GasScene<D>> leapfrog(1.2);
-    BlockSteps<GasScene<D>> blocks(leapfrog, {});
+    Leapfrog<D> leapfrog(1.2);
+    BlockSteps<D> blocks(leapfrog, {});
     const double T = blocks.plan_block(lattice.dt, [](double T) { return T; }, lattice.search.pairs());
     std::vector<TimeStep> next = lattice.dt;  // after its first step the hot half takes 4x shorter ones
     std::vector<int> before(p.size());

@@ -4,10 +4,10 @@
 #
 # Usage: bash tests/times.sh [NAME ...]   (default: every problem; about 15 minutes)
 # First a student's first plot: `make sod` in a fresh clone of the last commit (the package
-# check, the precompiled headers, the library, the gas engine, sod, its run and its plot).
+# check, the precompiled headers, the library with the engine, sod, its run and its plot).
 # Then for each problem:
-#   first build   its engine (the scenes header's), its object and the link, with the
-#                 library and the precompiled headers built (make build/NAME, both cores);
+#   first build   its object and the link, with the library (the engine of every
+#                 physics) and the precompiled headers built (make build/NAME);
 #   after an edit `touch problems/NAME.cpp; make build/NAME`: the object and the link;
 #   make NAME     the default run and its plot (wall and CPU seconds).
 # The times are this machine's, one run each, beside whatever else runs (they drift by
@@ -18,10 +18,6 @@ out=output/bench
 mkdir -p $out
 make --no-print-directory -s build/libshatter.a build/pch/external.hpp.gch > /dev/null || exit 1
 problems=${*:-$(ls problems/*.cpp | xargs -n1 basename | sed 's/\.cpp$//')}
-engines_of() {  # the engine objects of problem $1, as the Makefile links them
-    make --no-print-directory -s -n -p build/$1 2>/dev/null | sed -n "s|^build/$1: \(.*\)|\1|p" | head -1 |
-        tr ' ' '\n' | grep 'obj/engines/'
-}
 timed() {  # timed COMMAND...: "wall cpu" seconds of COMMAND (its output discarded)
     /usr/bin/time -f "%e %U %S" -o /tmp/times.$$ "$@" > /dev/null 2>&1 || echo "times: '$*' failed" >&2
     awk '{printf "%.0f %.0f", $1, $2 + $3}' /tmp/times.$$
@@ -38,7 +34,7 @@ rm -rf $fresh
     echo "|---|---|---|---|"
 } | tee $table
 for name in $problems; do
-    rm -f build/$name build/obj/problems/$name.o $(engines_of $name)
+    rm -f build/$name build/obj/problems/$name.o
     read -r b_wall b_cpu < <(timed make build/$name)
     touch problems/$name.cpp
     read -r e_wall e_cpu < <(timed make build/$name)

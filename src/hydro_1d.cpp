@@ -1,0 +1,9 @@
+// hydro_1d.cpp -- the pair loops of hydro.hpp, every kernel's, compiled for 1-D runs into the
+// library (the engine, engine_1d.cpp, calls them through hydro_rates_with_kernel).
+#include "hydro.hpp"
+
+namespace shatter {
+
+template HydroRates<1> hydro_rates_with_kernel<1>(const std::string&);
+
+}  // namespace shatter
