@@ -109,6 +109,20 @@ inline GravityKickWeights gravity_kick_weights(GravityKick kick, double Delta, d
     return {opens ? w : 0.0, closes ? w : 0.0, closes ? w : 0.0};
 }
 
+// The gravity step under way: its length Delta, what is left of it, how many have ended.
+struct GravityStep {
+    double length = 0.0, left = 0.0;
+    long ended = 0;
+    bool over() const { return left == 0.0; }  // a new one opens at the next step
+    // A new one at t: 2^k times the fast step dt under (G8)'s `limit`, cut to end at the
+    // next snapshot (at next_out; within t_tiny of it counts as at it).
+    void open(double dt, double limit, double t, double next_out, double t_tiny) {
+        length = gravity_step_length(dt, limit);
+        if (t + length > next_out - t_tiny) length = next_out - t;
+        left = length;
+    }
+};
+
 // The opening or closing kick of a gravity step taken on its own, v += (Delta/2) a_grav:
 // with individual time steps (block_steps.hpp), at the blocks' synchronisation points.
 template <int D>

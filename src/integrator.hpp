@@ -1,7 +1,9 @@
 // integrator.hpp -- the time integration: the kick-drift-kick leapfrog with a predicted
-// state (leapfrog.hpp), the time-step criteria (timestep.hpp), and individual (block) time
+// state (leapfrog.hpp), the time-step criteria (timestep.hpp), individual (block) time
 // steps with their limiter (block_steps.hpp; timestep=individual), and self-gravity on its
-// own step (gravity_split.hpp; gravity_step > 0: the run loop's split). Lecture notes 03, 06.
+// own step (gravity_split.hpp; gravity_step > 0). The ways of stepping a run that use them,
+// one file each (stepping.hpp): global_steps.hpp, split_steps.hpp, individual_steps.hpp.
+// Lecture notes 03, 06.
 #pragma once
 
 #include "block_steps.hpp"

@@ -89,10 +89,10 @@ public:
     // weight of the opening kick and of the prediction.
     void kick_drift_predict(Particles<D>& p, double dt, const Box<D>& box,
                             const GravityKickWeights* slow = nullptr) {
-        for_each_evolved(p, [&](auto& q, const auto& rate, auto& half) {
+        for_each_evolved(p, [&](const FieldSpec& s, auto& q, const auto& rate, auto& half) {
             half.resize(q.size());
-            if (kick_velocity_with_gravity(p, q, rate, q, half, dt, slow ? slow->open : 0.0, slow != nullptr)) return;
-            for (std::size_t i = 0; i < q.size(); ++i) half[i] = q[i] + 0.5 * dt * rate[i];
+            if (s.velocity && slow) kick_with_gravity(p, q, rate, half, dt, slow->open);
+            else for (std::size_t i = 0; i < q.size(); ++i) half[i] = q[i] + 0.5 * dt * rate[i];
         });
         const std::vector<Vec<D>>& v_half = halves_.template next<Vec<D>>();  // v: the first
         for (std::size_t i = 0; i < p.size(); ++i) {
@@ -125,24 +125,20 @@ private:
     // q = q_half + dt/2 dq/dt for every evolved field (with the split, w a_grav added to the
     // velocity's rate), then the stage is finished.
     void half_kick(Particles<D>& p, double dt, double w, bool split) {
-        for_each_evolved(p, [&](auto& q, const auto& rate, const auto& half) {
-            if (kick_velocity_with_gravity(p, q, rate, half, q, dt, w, split)) return;
-            for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
+        for_each_evolved(p, [&](const FieldSpec& s, auto& q, const auto& rate, const auto& half) {
+            if (s.velocity && split) kick_with_gravity(p, half, rate, q, dt, w);
+            else for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
         });
         finish_stage(p);
     }
 
-    // With gravity on its own step, the velocity's kick: out = from + dt/2 (dv/dt + w a_grav).
-    // Returns whether q was the velocity and so kicked (the other fields: false, untouched).
-    template <class Q, class R, class From, class Out>
-    static bool kick_velocity_with_gravity(const Particles<D>& p, const Q& q, const R& rate, const From& from,
-                                           Out& out, double dt, double w, bool split) {
-        if constexpr (std::is_same_v<Q, std::vector<Vec<D>>>) {
-            if (!split || &q != &p.v) return false;
-            for (std::size_t i = 0; i < q.size(); ++i) out[i] = from[i] + 0.5 * dt * (rate[i] + w * p.a_grav[i]);
-            return true;
-        } else {
-            return false;
+    // With gravity on its own step, the velocity's kick: out = from + dt/2 (dv/dt + w a_grav)
+    // (the velocity only: a vector field).
+    template <class From, class Rate, class Out>
+    static void kick_with_gravity(const Particles<D>& p, const From& from, const Rate& rate, Out& out, double dt,
+                                  double w) {
+        if constexpr (std::is_same_v<From, std::vector<Vec<D>>>) {
+            for (std::size_t i = 0; i < from.size(); ++i) out[i] = from[i] + 0.5 * dt * (rate[i] + w * p.a_grav[i]);
         }
     }
 
@@ -158,8 +154,8 @@ private:
         });
     }
 
-    // f(q, rate, half) for every evolved field of this run, in the order of particles.hpp
-    // (v first).
+    // f(spec, q, rate, half) for every evolved field of this run, in the order of
+    // particles.hpp (v first).
     template <class F>
     void for_each_evolved(Particles<D>& p, F&& f) {
         halves_.restart();
@@ -167,7 +163,7 @@ private:
             if constexpr (sizeof...(rate) == 1) {
                 if (!s.evolved) return;
                 using T = typename std::decay_t<decltype(q)>::value_type;
-                f(q, (rate, ...), halves_.template next<T>());
+                f(s, q, (rate, ...), halves_.template next<T>());
             }
         });
         halves_.restart();

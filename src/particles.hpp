@@ -102,6 +102,7 @@ struct FieldSpec {
     double clamp_lo = -std::numeric_limits<double>::infinity();  // after each stage (scalars)
     double clamp_hi = std::numeric_limits<double>::infinity();
     double start = 0.0;  // the value a scalar field is sized with (vectors and tensors: zero)
+    bool velocity = false;  // v: its kick takes self-gravity's impulse too (gravity_split.hpp)
 
     FieldSpec& starting(double value) {
         start = value;
@@ -218,7 +219,9 @@ private:
         const double inf = std::numeric_limits<double>::infinity();
         f(state_field("id", "1"), p.id);
         f(state_field("x", "m"), p.x);
-        f(evolved_field("v", "m/s", "dv_dt"), p.v, p.dv_dt);
+        FieldSpec velocity = evolved_field("v", "m/s", "dv_dt");
+        velocity.velocity = true;
+        f(velocity, p.v, p.dv_dt);
         f(state_field("m", "kg").allowed(0.0, inf, true), p.m);
         f(evolved_field("rho", "kg/m^3", "drho_dt")
               .allowed(0.0, inf, true).clamped(o.rho_floor, inf).limited("rate:rho", o.rho_floor),
