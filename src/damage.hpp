@@ -73,6 +73,7 @@
 #include "errors.hpp"
 #include "flaws.hpp"
 #include "material.hpp"
+#include "module.hpp"
 #include "strength.hpp"
 
 namespace shatter {
@@ -325,5 +326,25 @@ void check_flaws(const Particles& p, const DamageParameters& d) {
         }
     }
 }
+
+// The module (module.hpp), in damage scenes: the check of the flaws, the growth of D^(1/3)
+// from the tensile stress of the rate evaluation just made (W2-W5), and after each stage
+// the cap (W5). Its parameters are the problem's (add_damage_parameters, read into
+// RunOptions::damage); D acts on the pressure (W6, hydro.hpp particle_pressure) and on the
+// yield strength (W7, yield.hpp).
+struct DamageModule : Module {
+    template <class Particles, class Options>
+    static void check(const Particles& p, const Materials&, const Options& opt) {
+        if (p.scene.damage) check_flaws(p, opt.damage);
+    }
+    template <class Particles, class Options>
+    static void rates(Particles& p, const Materials& materials, const Options& opt, const std::vector<char>* active) {
+        if (p.scene.damage) damage_rates(p, opt.damage, opt.strength, &materials, active);
+    }
+    template <class Particles>
+    static void close_stage(Particles& p, const Materials*) {
+        if (p.scene.damage) apply_damage_cap(p);
+    }
+};
 
 }  // namespace shatter

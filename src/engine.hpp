@@ -62,7 +62,9 @@ RunStats run(Particles<D>& p, const Box<D>& box, const Materials& materials, con
     check_scene(p.scene, D);
     check_particle_count<D>(p.scene, static_cast<double>(p.size()), opt.h_factor, "the scene");
     check_initial_state(p);
-    check_physics_input(p, materials, opt);  // each module's checks (physics.hpp)
+    check_materials(p, materials);
+    check_modules(p, materials, opt);  // each module's (modules.hpp)
+    check_solid_options(p, opt);
     check_snapshot_count(opt);
     if (opt.individual_steps && p.scene.self_gravity() && !opt.gravity_split.on()) {
         throw InputError("timestep=individual with self-gravity needs gravity on its own step (gravity_step > 0, "

@@ -36,7 +36,7 @@
 #include <cmath>
 
 #include "errors.hpp"
-#include "porosity.hpp"
+#include "porous_eos.hpp"
 #include "roots.hpp"
 #include "strength.hpp"
 

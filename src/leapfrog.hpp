@@ -9,11 +9,11 @@
 // The evolved q are the fields particles.hpp declares with a rate; a module that evolves a
 // new quantity declares it there and the integrator carries it. After each stage the state
 // is finished in one place (finish_stage): the clamps declared with the fields (the density
-// floor; the bounds of an evolved h; D^(1/3) in [0, 1]), h from the density, then each
-// module's closure (physics.hpp close_physics_stage: the damage cap, damage.hpp eq. W5; the
-// distention returned to its crush curve, porosity.hpp eq. P7; the yield limit,
-// strength.hpp eq. S5, with the strength of friction.hpp in friction scenes, reduced by the
-// damage). The integrator names no module.
+// floor; the bounds of an evolved h; D^(1/3) in [0, 1]), h from the density, each module's
+// closure (modules.hpp: the damage cap, damage.hpp eq. W5; the distention returned to its
+// crush curve and the damage of compaction, porosity.hpp eqs. P7, P8), then the yield step
+// (yield.hpp: S back onto its yield surface, strength.hpp eq. S5, with the strength of
+// friction.hpp in friction scenes, reduced by the damage). The integrator names no module.
 // For forces that depend on position only this is the symplectic velocity Verlet; with
 // viscosity it stays second order because the predicted v* is first-order accurate.
 //
@@ -36,7 +36,8 @@
 #include "gravity_split.hpp"
 #include "hydro.hpp"
 #include "particles.hpp"
-#include "physics.hpp"
+#include "modules.hpp"
+#include "yield.hpp"
 
 namespace shatter {
 
@@ -108,8 +109,8 @@ public:
     }
 
     // The clamps the fields declare (density floor, bounds of an evolved h), h from the
-    // density, then each module's closure (physics.hpp: the damage cap, the crush curve, the
-    // yield limit). Also applied by the driver to the initial state.
+    // density, each module's closure (the damage cap, the crush curve), then the yield step.
+    // Also applied by the driver to the initial state.
     void finish_stage(Particles<D>& p) const {
         apply_field_clamps(p);
         if (!p.options.evolve_h) {
@@ -118,7 +119,8 @@ public:
                                     p.options.h_max);
             }
         }
-        close_physics_stage(p, materials_, strength_, friction_);
+        close_module_stages(p, materials_);
+        yield_step(p, materials_, strength_, friction_);
     }
 
 private:

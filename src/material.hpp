@@ -17,14 +17,15 @@
 #include <vector>
 
 #include "eos.hpp"
-#include "porosity.hpp"
+#include "errors.hpp"
+#include "porous_eos.hpp"
 #include "strength.hpp"
 
 namespace shatter {
 
 struct Material {
     std::string name;
-    Porous eos;                        // the EOS, and the crush curve of a porous one (porosity.hpp)
+    Porous eos;                        // the EOS, and the crush curve of a porous one (porous_eos.hpp)
     StrengthParameters strength = {};  // G, Y0, u_melt (strength.hpp)
     FrictionParameters friction = {};  // the pressure-dependent yield (friction.hpp)
 };
@@ -94,5 +95,17 @@ const FrictionParameters& particle_friction(const Particles& p, std::size_t i, c
 template <class Particles>
 const FrictionParameters& particle_friction(const Particles&, std::size_t, const Materials&,
                                             FrictionParameters&&) = delete;  // it may return the fallback
+
+// Refuses, in a scene of several materials, a particle whose index is not in the list.
+template <class Particles>
+void check_materials(const Particles& p, const Materials& materials) {
+    if (!p.scene.multi_material) return;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.material[i] >= materials.size()) {
+            throw InputError("particle " + show(p.id[i]) + " has material " + show(static_cast<long>(p.material[i])) +
+                             ", but the scene has " + show(static_cast<long>(materials.size())) + " materials");
+        }
+    }
+}
 
 }  // namespace shatter

@@ -1,6 +1,6 @@
 // rates.hpp -- one evaluation of every rate at the current state: the neighbour search,
-// self-gravity, hydrodynamics and strength (hydro.hpp), the other modules' rates (damage and
-// distention growth, the external field: physics.hpp) and the clamp; and the run options
+// self-gravity, hydrodynamics and strength (hydro.hpp), the modules' rates (damage and
+// distention growth, the external field: modules.hpp) and the clamp; and the run options
 // that size the particles' fields.
 #pragma once
 
@@ -15,7 +15,7 @@
 #include "kernels.hpp"
 #include "neighbours.hpp"
 #include "particles.hpp"
-#include "physics.hpp"
+#include "modules.hpp"
 #include "run_options.hpp"
 
 namespace shatter {
@@ -124,7 +124,7 @@ struct RateEvaluation {
             gravity_cpu += cpu_seconds_now() - g0;
         }
         hydro_rates(p, last_pairs, box, materials, opt.hydro, opt.strength, h_terms, subset ? &*subset : nullptr);
-        physics_rates(p, materials, opt, active);  // damage, distention, external field (physics.hpp)
+        module_rates(p, materials, opt, active);  // damage, distention, external field (modules.hpp)
         if (self_gravitating) {
             // with the split the integrator kicks with a_grav itself (gravity_split.hpp)
             if (!opt.gravity_split.on()) {

@@ -50,6 +50,18 @@ void check_initial_state(const Particles<D>& p) {
     });
 }
 
+// Refuses the options that only a solid can use, in a fluid, and artificial stress without
+// the spacing it is scaled by.
+template <int D>
+void check_solid_options(const Particles<D>& p, const RunOptions& opt) {
+    if (opt.hydro.gradient == GradientForm::corrected && !p.scene.strength) {
+        throw InputError("gradient=corrected is for solids (scenes with strength); use normalised or standard");
+    }
+    if (p.scene.strength && opt.strength.artificial_stress.on() && !(opt.strength.artificial_stress.spacing > 0.0)) {
+        throw InputError("artificial stress needs the initial particle spacing (> 0)");
+    }
+}
+
 // The memory of one particle of this scene, in bytes: every field it may carry (all
 // options on), and its share of the neighbour list: half the particles within 2h, twice
 // over (the list grows by doubling), 8 bytes a pair.

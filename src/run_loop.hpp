@@ -47,7 +47,7 @@ RunState starting_state(Particles<D>& p, const Leapfrog<D>& integrator, RateEval
         }
         return s;
     }
-    start_physics(p);
+    start_modules(p);
     integrator.finish_stage(p);
     if (opt.hydro.gradient == GradientForm::normalised) rates(p);
     rates(p);

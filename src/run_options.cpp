@@ -7,6 +7,7 @@
 
 #include "io.hpp"
 #include "kernels.hpp"
+#include "modules.hpp"
 
 namespace shatter {
 
@@ -60,6 +61,7 @@ void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_real("progress_every", 5.0, "s", "wall time between progress lines", between(1e-3, 1e6));
     par.add_bool("vtk", false, "also write each snapshot as snap_NNNN.vtk (VTK legacy polydata, for ParaView)");
     par.add_text("restart", "none", "continue from this snapshot (output/NAME/snap_NNNN.dat, its .state beside it), or none");
+    add_module_parameters(par);  // those every problem has (modules.hpp)
     for (const char* key : {"t_end", "dt_out", "out", "restart", "quiet", "progress_every", "vtk", "max_steps",
                             "max_snapshots", "max_cpu_s", "conserved_every"}) {
         par.mark_run_control(key);
@@ -75,6 +77,7 @@ GradientForm gradient_form(const std::string& name) {
 RunOptions read_run_options(const Parameters& par, const std::string& problem) {
     RunOptions o;
     o.problem = problem;
+    o.parameters = &par;
     o.out = par.text("out");
     o.t_end = par.real("t_end");
     o.dt_out = par.real("dt_out");

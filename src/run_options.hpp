@@ -89,6 +89,7 @@ struct RunOptions {
     bool vtk = false;        // each snapshot also as a VTK file for ParaView (vtk=true)
     double progress_every_s = 5.0;  // wall seconds between progress lines
     std::string restart;     // a snapshot to continue from (restart.hpp), or none
+    const Parameters* parameters = nullptr;  // the run's: a module's own keys (module.hpp)
 };
 
 // Defaults a problem chooses for the common parameters. Every member has a default, so a

@@ -133,6 +133,67 @@ max_between() {
 tree_seconds() { awk '/^theta 0.50:/ {t = $11; gsub(/[()]/, "", t); print t}' "$1"; }
 wants() { [[ " $notes " == *" $1 "* ]]; }
 
+# Exercise 03.9, done as the note says in a copy of the working tree (its files that git
+# knows or would add, and its build, so that make rebuilds only what the edit touches): a linear drag module, its
+# file and one line (with its #include) in src/modules.hpp; then sod with it.
+module_exercise() {
+    local copy here
+    copy=$(mktemp -d /tmp/shatter-module.XXXXXX)
+    here=$(pwd)
+    git ls-files -z --cached --others --exclude-standard | xargs -0 tar cf - --ignore-failed-read 2> /dev/null |
+        tar xf - -C "$copy"
+    cp -a $bin "$copy/build"
+    cat > "$copy/src/drag.hpp" <<'EOS'
+// drag.hpp -- a linear drag, dv/dt = -v/tau (lecture note 03, exercise 9).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "module.hpp"
+#include "parameters.hpp"
+
+namespace shatter {
+
+struct LinearDragModule : Module {
+    static void add_parameters(Parameters& par) {
+        par.add_real("drag_time", 0.0, "s", "linear drag time tau (0: none)", between(0.0, 1e30));
+    }
+    template <class Particles, class Options>
+    static void rates(Particles& p, const Materials&, const Options& opt, const std::vector<char>*) {
+        const double tau = opt.parameters ? opt.parameters->real("drag_time") : 0.0;
+        if (!(tau > 0.0)) return;
+        for (std::size_t i = 0; i < p.size(); ++i) p.dv_dt[i] -= p.v[i] / tau;
+    }
+};
+
+}  // namespace shatter
+EOS
+    sed -i 's|^#include "damage.hpp"$|#include "damage.hpp"\n#include "drag.hpp"|; /^ *PorosityModule, /a\                                  LinearDragModule,      // a linear drag (lecture note 03, exercise 9)' \
+        "$copy/src/modules.hpp"
+    local touched=$(( $(diff -r "$copy/src" src | grep -c '^Only in\|^diff') ))
+    local t0=$(date +%s.%N)
+    (cd "$copy" && make --no-print-directory build/sod > "$here/$out/$ex/build.log" 2>&1)
+    local built=$? t1=$(date +%s.%N)
+    local objects=$(grep -c ' -c ' $out/$ex/build.log)
+    "$copy/build/sod" quiet=true out=$out/$ex/none > $out/$ex/none.log 2>&1
+    "$copy/build/sod" quiet=true drag_time=0.5 conserved_every=1 out=$out/$ex/drag > $out/$ex/drag.log 2>&1
+    local dragged=$?
+    ./$bin/sod quiet=true out=$out/$ex/plain > $out/$ex/plain.log 2>&1
+    # E_tot(t) - E_tot(0) against -(2/tau) times the integral of E_kin (trapezoid rule)
+    local balance=$(awk '!/^#/ && NF { if (n++) { I += 0.5 * ($1 - t) * ($9 + k) } else E0 = $11; t = $1; k = $9; E = $11 }
+        END { printf "%.6g %.6g", E - E0, -2.0 / 0.5 * I }' $out/$ex/drag/conserved.dat)
+    read -r loss expected <<< "$balance"
+    measured "files of src/ touched: $touched; make build/sod rebuilt $objects objects in $(awk -v a=$t0 -v b=$t1 'BEGIN {printf "%.0f", b - a}') s of wall; with drag_time = 0.5: E_tot(t_end) - E_tot(0) = $loss, -(2/tau) int E_kin dt = $expected; L1_rho $(key drag L1_rho) (without: $(key none L1_rho))"
+    claim "the module is one new file and one edited one (the list)" "$touched == 2"
+    claim "the copy with the module builds and runs" "$built == 0 && $dragged == 0"
+    claim "with drag_time = 0 (the default) the module costs nothing: the result is the original's" \
+        "\"$(key none L1_rho)\" == \"$(key plain L1_rho)\" && \"$(key none steps)\" == \"$(key plain steps)\""
+    claim "the drag takes out the kinetic energy at 2 E_kin / tau (to 1e-4 of it: the scheme's own error)" \
+        "$expected < 0 && ($loss - $expected) / $expected < 1e-4 && ($expected - $loss) / $expected < 1e-4"
+    rm -rf "$copy"
+}
+
 # --- 01 SPH basics ------------------------------------------------------------------
 if wants 01; then
     exercise 01.1 "The bias that does not converge"
@@ -335,6 +396,9 @@ if wants 03; then
     done
     claim "individual steps update fewer particles than the global step" "$(key individual updates) < 0.8 * $(key global updates)"
     claim "without the limiter the energy error grows (sleeping particles are hit by the blast)" "$drift_unlimited > 2 * $drift_individual"
+
+    exercise 03.9 "Add a module"
+    module_exercise
 fi
 
 # --- 04 elasticity and plasticity -----------------------------------------------------------

@@ -13,7 +13,7 @@
 #include "setup.hpp"
 #include "hydro.hpp"
 #include "material.hpp"
-#include "physics.hpp"
+#include "modules.hpp"
 #include "test_drift.hpp"
 #include "test_support.hpp"
 
@@ -235,7 +235,7 @@ TEST(Porosity, CompactionDamageCountsThePoresLost) {
     p.resize(4);
     p.configure({.compaction_damage = true});
     p.distention = {2.0, 1.5, 1.5, 1.5};
-    start_physics(p);  // alpha_start = alpha at t = 0
+    start_modules(p);  // alpha_start = alpha at t = 0
     EXPECT_EQ(p.distention_start, p.distention);
     p.distention_start[1] = p.distention_start[3] = 2.0;
     p.distention = {2.0, 1.5, 1.2, 1.5};
