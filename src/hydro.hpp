@@ -28,9 +28,9 @@
 // scenes: P = P_s(alpha rho, u)/alpha and the shear modulus G/alpha (porosity.hpp). The shear
 // rate is stored for mu(I).
 // Stages of compute_hydro_rates (one function each): particle_terms, gradient_corrections
-// (H12), update_balsara (H5), accumulate_pair_rates (the pair loop, hydro_pairs.hpp: one
-// function a pair, add_pair_terms, in the order H6, H12, H4, H5, H1-H3, G7, H9, H10,
-// S8-S10, H7), finish_rates (H6, H8, H13), solid_rates (H10, H11, strength.hpp S3).
+// (H12), update_balsara (H5), accumulate_pair_rates (the pair loop, hydro_pairs.hpp: a
+// pair's terms in the order H6, H12, H4, H5, H1-H3, G7, H9, H10, S8-S10, H7),
+// finish_rates (H6, H8, H13), solid_rates (H10, H11, strength.hpp S3).
 // Reads: x, v, m, rho, u, h, grad_norm, balsara, alpha_visc, S, damage (+ EOS).
 // Writes: P, cs, c_signal, mu_max, drho_dt, dv_dt, du_dt, dh_dt, grad_norm, balsara,
 // dalpha_visc_dt, dS_dt, shear_rate.
@@ -53,10 +53,6 @@
 
 namespace shatter {
 
-struct HydroOptions {
-    ViscosityOptions viscosity;
-    GradientForm gradient = GradientForm::normalised;
-};
 
 // --- per-particle terms ------------------------------------------------------------
 
@@ -110,15 +106,7 @@ void particle_terms(Particles<D>& p, const Materials& materials, const HydroOpti
 }
 
 // The viscosity's sound speed (H4, H13) of every particle: a solid's c_L or its bulk
-// speed (ViscositySpeed), a gas's cs.
-template <int D>
-const std::vector<double>& viscosity_sound_speed(const Particles<D>& p, const ViscosityOptions& visc) {
-    const bool longitudinal = p.scene.strength && visc.speed == ViscositySpeed::longitudinal;
-    return longitudinal ? p.c_signal : p.cs;
-}
-
-// Individual time steps (block_steps.hpp): the particles whose rates a substep evaluates
-// (active[i] = 1), and every pair of their neighbours, which the per-particle pair sums of
+// speed (ViscositySpeed)nd every pair of their neighbours, which the per-particle pair sums of
 // (H12) and (H5) need whole for the neighbours too. The pair list given with it holds
 // every pair of an active particle. Without it, every particle is active.
 struct ActiveSubset {
@@ -185,16 +173,29 @@ void compute_hydro_rates(Particles<D>& p, const PairList& pairs, const Box<D>& b
     const PairList& whole = subset ? subset->neighbour_pairs : pairs;      // every neighbour's pairs
     if (corrected) w.L = gradient_corrections<D, Kernel>(p, whole, box);  // 2
     if (opt.viscosity.balsara) update_balsara<D, Kernel>(p, whole, box);   // 3
-    const PairLoop<D> loop{box, opt.viscosity, strength.artificial_stress, opt.gradient == GradientForm::normalised,
-                           viscosity_sound_speed(p, opt.viscosity).data(), w.volume.data(), p.grad_norm.data(),
-                           solid ? p.c_signal.data() : p.cs.data(),
-                           p.c_neighbours.empty() ? nullptr : p.c_neighbours.data()};
-    if (corrected) accumulate_pair_rates<D, Kernel, true, true>(p, pairs, loop, w);  // 4 (H12: solids only)
-    else if (solid) accumulate_pair_rates<D, Kernel, true, false>(p, pairs, loop, w);
-    else accumulate_pair_rates<D, Kernel, false, false>(p, pairs, loop, w);
+    if (corrected) accumulate_pair_rates<D, Kernel, true, true>(p, pairs, box, opt, strength, w);  // 4 (H12: solids)
+    else if (solid) accumulate_pair_rates<D, Kernel, true, false>(p, pairs, box, opt, strength, w);
+    else accumulate_pair_rates<D, Kernel, false, false>(p, pairs, box, opt, strength, w);
     finish_rates(p, opt, w, subset);                                        // 5
     if (solid) solid_rates(p, materials, strength, w, subset);              // 6
 }
+
+// compute_hydro_rates of every dimension and kernel is compiled once, into the library
+// (src/hydro_1d.cpp, ...): a test that calls it, or the engine, links it instead.
+#define SHATTER_HYDRO_RATES(D, Kernel)                                                                       \
+    template void compute_hydro_rates<D, Kernel<D>>(Particles<D>&, const PairList&, const Box<D>&,          \
+                                                    const Materials&, const HydroOptions&,                  \
+                                                    const StrengthParameters&, const std::vector<double>&, \
+                                                    const ActiveSubset*)
+extern SHATTER_HYDRO_RATES(1, CubicSpline);
+extern SHATTER_HYDRO_RATES(1, WendlandC2);
+extern SHATTER_HYDRO_RATES(1, WendlandC4);
+extern SHATTER_HYDRO_RATES(2, CubicSpline);
+extern SHATTER_HYDRO_RATES(2, WendlandC2);
+extern SHATTER_HYDRO_RATES(2, WendlandC4);
+extern SHATTER_HYDRO_RATES(3, CubicSpline);
+extern SHATTER_HYDRO_RATES(3, WendlandC2);
+extern SHATTER_HYDRO_RATES(3, WendlandC4);
 
 // compute_hydro_rates with the kernel of that name (kernels.hpp with_kernel): the pair
 // loops of every kernel, compiled once per dimension into the library (src/hydro_1d.cpp,

@@ -4,6 +4,9 @@
 
 namespace shatter {
 
+SHATTER_HYDRO_RATES(1, CubicSpline);
+SHATTER_HYDRO_RATES(1, WendlandC2);
+SHATTER_HYDRO_RATES(1, WendlandC4);
 template HydroRates<1> hydro_rates_with_kernel<1>(const std::string&);
 
 }  // namespace shatter

@@ -4,6 +4,9 @@
 
 namespace shatter {
 
+SHATTER_HYDRO_RATES(2, CubicSpline);
+SHATTER_HYDRO_RATES(2, WendlandC2);
+SHATTER_HYDRO_RATES(2, WendlandC4);
 template HydroRates<2> hydro_rates_with_kernel<2>(const std::string&);
 
 }  // namespace shatter

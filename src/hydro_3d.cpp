@@ -4,6 +4,9 @@
 
 namespace shatter {
 
+SHATTER_HYDRO_RATES(3, CubicSpline);
+SHATTER_HYDRO_RATES(3, WendlandC2);
+SHATTER_HYDRO_RATES(3, WendlandC4);
 template HydroRates<3> hydro_rates_with_kernel<3>(const std::string&);
 
 }  // namespace shatter

@@ -296,50 +296,84 @@ timesteps() {
     done
 }
 # The build and the tests: a clean clone of HEAD built with `make -j2` (every problem and
-# the tests), each compiler call's CPU seconds and peak memory, the clean build's wall
-# time, then the wall time of `make test` and `make check` once built; and, with a base
-# revision, particle-updates per second of sod, sedov 3-D, rings and the disruption, built
-# from HEAD and from BASE and run one after the other (output/bench/build.txt).
+# the tests), each compiler call's CPU seconds and peak memory, the clean build's wall time,
+# the rebuild and link after an edit of a problem (problems/sod.cpp) and of a physics
+# module (src/damage.hpp), a newcomer's first `make sod` in another fresh clone, then the
+# wall time of `make test` and `make check` once built; with a base revision, the same
+# (but make check) for BASE, and particle-updates per second of the hot loops, HEAD
+# against BASE in alternating runs (speed_pairs) (output/bench/build.txt).
 # `bash tests/bench.sh build [BASE]`; about 25 minutes (and 15 more with BASE).
-build_times() {
-    local base=${1:-} f=$out/build.txt work
-    work=$(mktemp -d /tmp/shatter-bench-build.XXXXXX)
-    git clone -q . "$work/head"
-    cat > "$work/cxx" <<EOS
+timed_wall() { local t0=$(date +%s.%N); "$@" > /dev/null 2>&1; awk -v a=$t0 -v b=$(date +%s.%N) 'BEGIN {printf "%.1f", b - a}'; }
+build_checkout() {  # build_checkout DIR REVISION LOG: the build measures of a clean clone at REVISION
+    local dir=$1 rev=$2 log=$3
+    git clone -q . "$dir" && (cd "$dir" && git checkout -q "$rev")
+    cat > "$dir.cxx" <<EOS
 #!/bin/bash
 # one line per compiler call: the file it writes, user CPU seconds, peak memory in kB
 out=""; prev=""; for a in "\$@"; do [ "\$prev" = "-o" ] && out=\$a; prev=\$a; done
-exec /usr/bin/time -a -o "$work/compile.log" -f "\$out %U %M" g++ "\$@"
+exec /usr/bin/time -a -o "$log" -f "\$out %U %M" g++ "\$@"
 EOS
-    chmod +x "$work/cxx"
-    local t0 t1 t2 t3
+    chmod +x "$dir.cxx"
+    local clean problem module first
+    clean=$(timed_wall make -C "$dir" -s -j2 CXX="$dir.cxx" all build/tests)
+    touch "$dir/problems/sod.cpp"
+    problem=$(timed_wall make -C "$dir" -s build/sod)
+    touch "$dir/src/damage.hpp"
+    module=$(timed_wall make -C "$dir" -s -j2 build/sod)
+    git clone -q . "$dir.fresh" && (cd "$dir.fresh" && git checkout -q "$rev")
+    first=$(timed_wall make -C "$dir.fresh" sod)
+    rm -rf "$dir.fresh"
+    echo "# build of $(git rev-parse --short "$rev") (clean clone, make -j2): object cpu_s peak_MB"
+    sort -k2 -n "$log" | awk '{sub(".*/obj/", "", $1); printf "%-28s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
+        END {printf "# all compiler calls: %.0f s CPU, peak %.0f MB\n", s, m / 1024}'
+    echo "# wall: clean build $clean s; after an edit of problems/sod.cpp $problem s; of src/damage.hpp $module s (make build/sod); a newcomer's first make sod $first s"
+}
+build_times() {
+    local base=${1:-} f=$out/build.txt work t0 t1 t2
+    work=$(mktemp -d /tmp/shatter-bench-build.XXXXXX)
+    build_checkout "$work/head" HEAD "$work/compile-head.log" | tee $f
     t0=$(date +%s.%N)
-    (cd "$work/head" && make -s -j2 CXX="$work/cxx" all build/tests > "$work/build.log" 2>&1)
-    t1=$(date +%s.%N)
     (cd "$work/head" && make -s test > "$work/test.log" 2>&1)
-    t2=$(date +%s.%N)
+    t1=$(date +%s.%N)
     (cd "$work/head" && make -s check > "$work/check.log" 2>&1)
-    t3=$(date +%s.%N)
+    t2=$(date +%s.%N)
     {
-        echo "# build (clean clone of $(git rev-parse --short HEAD), make -j2): object cpu_s peak_MB"
-        sort -k2 -n "$work/compile.log" | awk '{sub(".*/obj/", "", $1); printf "%-28s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
-            END {printf "# all compiler calls: %.0f s CPU, peak %.0f MB\n", s, m / 1024}'
-        awk -v a=$t0 -v b=$t1 -v c=$t2 -v d=$t3 'BEGIN {printf "# wall: clean build %.0f s, make test %.0f s, make check %.0f s (built)\n", b - a, c - b, d - c}'
-        grep -h '^tests: ' "$work/test.log" "$work/check.log" | sed 's/^/# /'
-    } | tee $f
+        awk -v a=$t0 -v b=$t1 -v c=$t2 'BEGIN {printf "# wall: make test %.0f s, make check %.0f s (built)\n", b - a, c - b}'
+        grep -h '^tests: \|^exercises: ' "$work/test.log" "$work/check.log" | sed 's/^/# /'
+    } | tee -a $f
     if [ -n "$base" ]; then
-        git clone -q . "$work/base" && (cd "$work/base" && git checkout -q "$base" && make -s -j2 all > /dev/null 2>&1)
-        echo "# particle-updates per second, HEAD against $base, alternating runs: problem head base ratio" | tee -a $f
-        local probes=("sod N=3200" "sedov dim=3 N=24 t_end=0.02" "rings t_end=0.0002" "disruption resolution=8 t_end=100 dt_out=50")
-        for probe in "${probes[@]}"; do
-            local name=${probe%% *} args=${probe#* } h b
-            h=$("$work/head/build/$name" $args quiet=true out=$work/run-head | grep '^result:' | get updates_per_s)
-            b=$("$work/base/build/$name" $args quiet=true out=$work/run-base | grep '^result:' | get updates_per_s)
-            awk -v n=$name -v h=$h -v b=$b 'BEGIN {printf "%s %.4g %.4g %.3f\n", n, h, b, h / b}' | tee -a $f
-        done
+        build_checkout "$work/base" "$base" "$work/compile-base.log" | tee -a $f
+        t0=$(date +%s.%N)
+        (cd "$work/base" && make -s test > "$work/test-base.log" 2>&1)
+        awk -v a=$t0 -v b=$(date +%s.%N) 'BEGIN {printf "# wall: make test %.0f s (built)\n", b - a}' | tee -a $f
+        speed_pairs "$work/base/build" "$work/head/build" "$base" | tee -a $f
     fi
     rm -rf "$work"
 }
+# Particle-updates per second of the hot loops, two builds against each other: for each
+# probe, `pairs` alternating runs (base, head, base, head, ...) in one session, and the
+# median of the head/base ratios (this machine drifts 15-30% between sessions; alternating
+# pairs cancel the drift). `bash tests/bench.sh speed BASE_BUILD_DIR [HEAD_BUILD_DIR]`.
+median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1])}'; }
+speed_pairs() {
+    local base_bin=$1 head_bin=$2 label=${3:-$1} pairs=${SPEED_PAIRS:-5} dir
+    dir=$(mktemp -d /tmp/shatter-speed.XXXXXX)
+    local probes=("sod N=3200" "sedov dim=3 N=24 t_end=0.02" "sedov dim=3 N=24 t_end=0.02 timestep=individual"
+                  "rings t_end=1e-4" "nakamura resolution=8 t_end=1e-5" "gypsum resolution=8 t_end=1e-5"
+                  "disruption resolution=8 t_end=100 dt_out=50")
+    echo "# particle-updates per second, head against $label, $pairs alternating pairs: probe | head base (medians) | median ratio"
+    for probe in "${probes[@]}"; do
+        local name=${probe%% *} args=${probe#* } ratios="" hs="" bs="" k h b
+        for ((k = 0; k < pairs; ++k)); do
+            b=$("$base_bin/$name" $args quiet=true out=$dir/base | grep '^result:' | get updates_per_s)
+            h=$("$head_bin/$name" $args quiet=true out=$dir/head | grep '^result:' | get updates_per_s)
+            hs="$hs $h" bs="$bs $b" ratios="$ratios $(awk -v h=$h -v b=$b 'BEGIN {printf "%.4f", h / b}')"
+        done
+        printf "%-48s | %.4g %.4g | %.3f\n" "$probe" "$(median $hs)" "$(median $bs)" "$(median $ratios)"
+    done
+    rm -rf "$dir"
+}
+if [ "${1:-}" = speed ]; then speed_pairs "$2" "${3:-build}"; exit 0; fi
 if [ "${1:-}" = build ]; then build_times "${2:-}"; exit 0; fi
 if [ "${1:-}" = timesteps ]; then timesteps; exit 0; fi
 if [ "${1:-}" = viscosity ]; then viscosity; exit 0; fi
