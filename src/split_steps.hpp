@@ -19,15 +19,8 @@ public:
         s.check_collapse(ts);
         const GravityKickWeights weights = substep(s, ts);
         s.count_step(ts.dt);
-        const double t0 = cpu_seconds_now();
-        s.reorder();
-        s.integrator.kick_drift_predict(s.p, ts.dt, s.box, &weights);
-        s.step_cpu += cpu_seconds_now() - t0;
         s.rates.gravity_due = gravity_.over();
-        s.rates(s.p);
-        const double t1 = cpu_seconds_now();
-        s.integrator.kick(s.p, ts.dt, &weights);
-        s.step_cpu += cpu_seconds_now() - t1;
+        s.kick_drift_kick(ts.dt, &weights);
         s.t += ts.dt;
         if (gravity_.over()) ++gravity_.ended;
         s.after_step({ts, s.p.size(), nullptr, gravity_.over(), gravity_.ended});

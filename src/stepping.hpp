@@ -69,6 +69,20 @@ struct Stepping {
         p.reorder(pending_order.empty() ? rates.search.cell_order() : pending_order);
         pending_order.clear();
     }
+
+    // One step of every particle, dt long: kick, drift, predict (leapfrog.hpp); the rates at
+    // the new state; kick. With `weights`, the kicks carry self-gravity's impulse
+    // (gravity_split.hpp).
+    void kick_drift_kick(double dt, const GravityKickWeights* weights = nullptr) {
+        const double t0 = cpu_seconds_now();
+        reorder();
+        integrator.kick_drift_predict(p, dt, box, weights);
+        step_cpu += cpu_seconds_now() - t0;
+        rates(p);
+        const double t1 = cpu_seconds_now();
+        integrator.kick(p, dt, weights);
+        step_cpu += cpu_seconds_now() - t1;
+    }
 };
 
 template <int D>
