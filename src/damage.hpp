@@ -223,8 +223,7 @@ double particle_local_strain(const Particles& p, std::size_t i, const DamagePara
     const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
     if (!(sigma_t > 0.0)) return 0.0;  // compression: no crack grows
     const double G = materials ? particle_shear_modulus(p, i, *materials, strength)
-                     : p.distention.empty() ? strength.shear_modulus
-                                            : strength.shear_modulus / p.distention[i];
+                               : bulk_shear_modulus(p, i, strength.shear_modulus);
     const double E = d.matrix_modulus ? d.young_modulus : young_modulus(p.rho[i] * p.cs[i] * p.cs[i], G);
     const double s = p.damage_cbrt[i];
     return local_strain(sigma_t, s * s * s, E);

@@ -76,13 +76,18 @@ template <class Particles>
 const StrengthParameters& particle_strength(const Particles&, std::size_t, const Materials&,
                                             StrengthParameters&&) = delete;  // it may return the fallback
 
-// The shear modulus particle i carries: its material's G, over its distention alpha in a
-// porous solid (porosity.hpp eq. P6; the distention is sized in porosity scenes only).
+// The bulk shear modulus of particle i of matrix modulus G: G over its distention alpha in
+// a porous solid (porosity.hpp eq. P6; the distention is sized in porosity scenes only).
+template <class Particles>
+double bulk_shear_modulus(const Particles& p, std::size_t i, double G) {
+    return p.distention.empty() ? G : G / p.distention[i];
+}
+
+// The shear modulus particle i carries: its material's G, over its distention.
 template <class Particles>
 double particle_shear_modulus(const Particles& p, std::size_t i, const Materials& materials,
                               const StrengthParameters& strength) {
-    const double G = particle_strength(p, i, materials, strength).shear_modulus;
-    return p.distention.empty() ? G : G / p.distention[i];
+    return bulk_shear_modulus(p, i, particle_strength(p, i, materials, strength).shear_modulus);
 }
 
 // The friction parameters of particle i: its material's in a scene of several, else the

@@ -46,7 +46,9 @@ void yield_step(Particles<D>& p, const Materials* materials, const StrengthParam
     if (scene.friction) {
         limit_to_friction_yield(p, *materials, strength, friction);
     } else if (scene.multi_material) {
-        limit_stresses(p, [&](std::size_t i) -> const StrengthParameters& { return materials->strength(p.material[i]); });
+        limit_stresses(p, [&](std::size_t i) -> const StrengthParameters& {
+            return particle_strength(p, i, *materials, strength);
+        });
     } else {
         limit_stresses(p, strength);
     }
