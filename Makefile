@@ -86,6 +86,19 @@ $(PCH_DEBUG).gch: src/external.hpp | build/.deps-ok
 	cp $< $(PCH_DEBUG)
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(PCH_DEBUG) -o $@
 
+# The tests' own: src/external.hpp and GoogleTest (tests/external.hpp).
+TEST_PCH       := build/pch/tests.hpp
+TEST_PCH_DEBUG := build-debug/pch/tests.hpp
+$(TEST_PCH).gch: src/external.hpp tests/external.hpp | build/.deps-ok
+	@mkdir -p $(@D)
+	cat $^ > $(TEST_PCH)
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -x c++-header $(TEST_PCH) -o $@
+
+$(TEST_PCH_DEBUG).gch: src/external.hpp tests/external.hpp | build/.deps-ok
+	@mkdir -p $(@D)
+	cat $^ > $(TEST_PCH_DEBUG)
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(TEST_PCH_DEBUG) -o $@
+
 # --- objects: one per source file, in build/obj/ (optimised) or build-debug/obj/ ---------
 # build/obj/src/io.o from src/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
 # (The packages are an order-only prerequisite: they must be there before the first
@@ -101,7 +114,17 @@ build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(PROBLEM_FLAGS) $(DEPFLAGS) -c $< -o $@
 
-.PRECIOUS: build/obj/%.o build-debug/obj/%.o
+# a test file: with the tests' precompiled headers (this rule's stem is the shorter, so make
+# takes it before the one above)
+build/obj/tests/%.o: tests/%.cpp $(TEST_PCH).gch | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(OPT) $(INCLUDE) -include $(TEST_PCH) $(DEPFLAGS) -c $< -o $@
+
+build-debug/obj/tests/%.o: tests/%.cpp $(TEST_PCH_DEBUG).gch | build/.deps-ok
+	@mkdir -p $(@D)
+	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(TEST_PCH_DEBUG) $(DEPFLAGS) -c $< -o $@
+
+.PRECIOUS: build/obj/%.o build-debug/obj/%.o build/obj/tests/%.o build-debug/obj/tests/%.o
 
 # --- the library ----------------------------------------------------------------
 $(LIB): $(patsubst src/%.cpp,build/obj/src/%.o,$(LIB_SOURCES))

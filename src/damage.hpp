@@ -59,14 +59,8 @@
 //   crack speed c_g / c_l [1] (0.4), the growth law.
 #pragma once
 
-#include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <numbers>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -77,6 +71,9 @@
 #include "strength.hpp"
 
 namespace shatter {
+
+template <int D>
+struct Particles;
 
 // The growth laws of eq. (W4), and their names in the order of the enum (one list: a new
 // law is one enumerator and one name).
@@ -115,7 +112,7 @@ void add_damage_parameters(Parameters& par, double k, double m);
 DamageParameters read_damage_parameters(const Parameters& par);
 
 // (W1): the activation strain of the j-th weakest flaw of a body with k V flaws per unit strain^m.
-inline double activation_threshold(double j, double kV, double m) { return std::pow(j / kV, 1.0 / m); }
+double activation_threshold(double j, double kV, double m);
 
 // Benz & Asphaug 1995: deals eps_1, eps_2, ... of one body (the particle ids `members`, with
 // volumes `volume`) to its particles, drawn in proportion to their volume, until every member
@@ -123,208 +120,62 @@ inline double activation_threshold(double j, double kV, double m) { return std::
 // The set samples n(eps) only up to eps_1 N_f^(1/m) (about 2.2 eps_1 for N = 200, m = 9):
 // above that no particle has a flaw left to activate. Dealing more would not help, since the
 // cap (W5) would then hold D at a small n/n_tot (lecture note 07 sec. 7.5).
-inline long deal_flaws(const std::vector<long>& members, const std::vector<double>& volume, double k, double m,
-                       gsl_rng* rng, std::vector<std::vector<double>>& lists) {
-    const std::size_t n = members.size();
-    if (n == 0) return 0;
-    double V = 0.0;
-    for (double v : volume) V += v;
-    gsl_ran_discrete_t* pick = gsl_ran_discrete_preproc(n, volume.data());
-    std::vector<char> holds(n, 0);
-    std::size_t covered = 0;
-    long j = 0;
-    // a bound far above the coupon collector's N (ln N + 0.58) (its spread is 1.3 N): only
-    // volumes that differ by many orders of magnitude reach it
-    const double limit = 100.0 * static_cast<double>(n) * (std::log(static_cast<double>(n)) + 10.0);
-    while (covered < n) {
-        if (static_cast<double>(++j) > limit) {
-            gsl_ran_discrete_free(pick);
-            throw InputError("flaws: " + show(static_cast<double>(j)) + " flaws dealt and still a particle without "
-                             "one: the particle volumes differ too much");
-        }
-        const std::size_t a = gsl_ran_discrete(rng, pick);
-        if (!holds[a]) holds[a] = 1, ++covered;
-        lists[members[a]].push_back(activation_threshold(static_cast<double>(j), k * V, m));
-    }
-    gsl_ran_discrete_free(pick);
-    return j;
-}
+long deal_flaws(const std::vector<long>& members, const std::vector<double>& volume, double k, double m,
+                gsl_rng* rng, std::vector<std::vector<double>>& lists);
 
 // Packs per-particle lists (thresholds in the order dealt, so ascending) and the particle
 // volumes into a FlawTable.
-inline FlawTable pack_flaws(const std::vector<std::vector<double>>& lists, std::vector<double> volume = {}) {
-    FlawTable t;
-    t.volume = std::move(volume);
-    t.offset.assign(lists.size() + 1, 0);
-    for (std::size_t i = 0; i < lists.size(); ++i) t.offset[i + 1] = t.offset[i] + lists[i].size();
-    t.threshold.reserve(t.offset.back());
-    for (const auto& l : lists) t.threshold.insert(t.threshold.end(), l.begin(), l.end());
-    return t;
-}
+FlawTable pack_flaws(const std::vector<std::vector<double>>& lists, std::vector<double> volume = {});
 
 // The flaws of a scene's particles. body[i] is the brittle body of particle slot i (0, 1, ...),
 // or -1 for none (a grip, or a body without flaws); each body's volume is the sum of its
 // m/rho times `measure`, the volume of a unit of m/rho: 1 in 3-D, the cross-section [m^2] of
 // a 1-D bar, the thickness [m] of a 2-D slab. Prints the seed and the flaw count of each body.
-template <class Particles>
-void assign_weibull_flaws(Particles& p, const std::vector<int>& body, const DamageParameters& d,
-                          unsigned long seed, const char* problem, double measure = 1.0) {
-    const std::size_t n = p.size();
-    int bodies = 0;
-    for (int b : body) bodies = std::max(bodies, b + 1);
-    std::vector<std::vector<double>> lists(n);
-    std::vector<double> particle_volume(n);
-    for (std::size_t i = 0; i < n; ++i) particle_volume[p.id[i]] = measure * p.m[i] / p.rho[i];
-    gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
-    gsl_rng_set(rng, seed);
-    for (int b = 0; b < bodies; ++b) {
-        std::vector<long> members;
-        std::vector<double> volume;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (body[i] != b) continue;
-            members.push_back(p.id[i]);
-            volume.push_back(particle_volume[p.id[i]]);
-        }
-        double V = 0.0;
-        for (double v : volume) V += v;
-        try {
-            const long dealt = deal_flaws(members, volume, d.weibull_k, d.weibull_m, rng, lists);
-            std::printf("%s: body %d: %ld flaws on %zu particles (V = %.4g m^3, weakest eps = %.4g), GSL mt19937 "
-                        "seed %lu\n", problem, b, dealt, members.size(), V,
-                        activation_threshold(1.0, d.weibull_k * V, d.weibull_m), seed);
-        } catch (...) {
-            gsl_rng_free(rng);
-            throw;
-        }
-    }
-    gsl_rng_free(rng);
-    p.flaws = pack_flaws(lists, std::move(particle_volume));
-}
+template <int D>
+void assign_weibull_flaws(Particles<D>& p, const std::vector<int>& body, const DamageParameters& d,
+                          unsigned long seed, const char* problem, double measure = 1.0);
 
 // (W3): Young's modulus from the bulk and shear moduli.
-inline double young_modulus(double K, double G) { return 9.0 * K * G / (3.0 * K + G); }
+double young_modulus(double K, double G);
 
 // The largest principal value of a (symmetric) stress tensor [Pa].
-inline double largest_principal_stress(const Tensor3& sigma) {
-    Eigen::SelfAdjointEigenSolver<Tensor3> principal;
-    principal.computeDirect(sigma, Eigen::EigenvaluesOnly);
-    return principal.eigenvalues()[2];
-}
+double largest_principal_stress(const Tensor3& sigma);
 
 // (W2): the local tensile strain of a particle carrying sigma_t with damage D (D < 1).
-inline double local_strain(double sigma_t, double damage, double E) { return sigma_t / ((1.0 - damage) * E); }
+double local_strain(double sigma_t, double damage, double E);
 
 // (W2) of particle i: the tensile local strain it carries (0 in compression), with the E
 // the options choose (W3: the matrix's constant, or its state's) and its tensile damage D_t.
 // `materials`: the run's (material.hpp), or none where every particle has `strength`.
-template <class Particles>
-double particle_local_strain(const Particles& p, std::size_t i, const DamageParameters& d,
-                             const StrengthParameters& strength, const Materials* materials = nullptr) {
-    const double sigma_t = largest_principal_stress(p.S[i] - p.P[i] * Tensor3::Identity());
-    if (!(sigma_t > 0.0)) return 0.0;  // compression: no crack grows
-    const double G = materials ? particle_shear_modulus(p, i, *materials, strength)
-                               : bulk_shear_modulus(p, i, strength.shear_modulus);
-    const double E = d.matrix_modulus ? d.young_modulus : young_modulus(p.rho[i] * p.cs[i] * p.cs[i], G);
-    const double s = p.damage_cbrt[i];
-    return local_strain(sigma_t, s * s * s, E);
-}
+template <int D>
+double particle_local_strain(const Particles<D>& p, std::size_t i, const DamageParameters& d,
+                             const StrengthParameters& strength, const Materials* materials = nullptr);
 
 // (W4): d D^(1/3)/dt for n active flaws.
-inline double damage_growth_rate(GrowthLaw law, int n_active, double crack_speed, double support_radius) {
-    if (n_active <= 0) return 0.0;
-    const double g = law == GrowthLaw::count       ? static_cast<double>(n_active)
-                     : law == GrowthLaw::cube_root ? std::cbrt(static_cast<double>(n_active))
-                                                   : 1.0;
-    return g * crack_speed / support_radius;
-}
+double damage_growth_rate(GrowthLaw law, int n_active, double crack_speed, double support_radius);
 
 // (W5): the largest D^(1/3) that n_max of n_tot active flaws allow.
-inline double damage_cap_cbrt(int n_max, int n_tot) {
-    return n_tot > 0 ? std::cbrt(static_cast<double>(n_max) / static_cast<double>(n_tot)) : 0.0;
-}
+double damage_cap_cbrt(int n_max, int n_tot);
 
 // (W4'): d D^(1/3)/dt of the volume law from the moment A2 [m^2], n active flaws, the crack
 // speed c_g and the particle volume V_p.
-inline double volume_growth_rate(double damage_cbrt, double A2, int n_active, double crack_speed, double V_p) {
-    const double s = damage_cbrt;
-    if (s > 0.0 && A2 > 0.0) return 4.0 * std::numbers::pi / 3.0 * crack_speed * A2 / (V_p * s * s);
-    return crack_speed * std::cbrt(4.0 * std::numbers::pi * n_active / (3.0 * V_p));
-}
+double volume_growth_rate(double damage_cbrt, double A2, int n_active, double crack_speed, double V_p);
 
 // (W2)-(W5) for every particle: the flaws active now, the record n_max, and d D^(1/3)/dt
 // (and the crack moments of the volume law). Reads the stress the particle carries (P, S
 // after the yield limit), h, rho, cs and c_signal of the rate evaluation that just ran
 // (hydro.hpp).
-template <class Particles>
-void damage_rates(Particles& p, const DamageParameters& d, const StrengthParameters& strength,
-                  const Materials* materials = nullptr, const std::vector<char>* active = nullptr) {
-    const bool volume = d.law == GrowthLaw::volume;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (active && !(*active)[i]) continue;  // individual time steps: its step's rates stay
-        p.ddamage_cbrt_dt[i] = 0.0;
-        if (volume) p.dcrack_a1_dt[i] = p.dcrack_a2_dt[i] = 0.0;
-        const long id = p.id[i];
-        const int n_tot = p.flaws.count(id);
-        if (n_tot == 0 || p.damage_cbrt[i] >= 1.0) continue;
-        const double eps = particle_local_strain(p, i, d, strength, materials);
-        if (!(eps > 0.0)) continue;  // compression: no crack grows
-        const int n = p.flaws.active(id, eps);
-        p.flaws_active[i] = std::max(p.flaws_active[i], n);
-        if (n == 0 || p.damage_cbrt[i] >= damage_cap_cbrt(p.flaws_active[i], n_tot)) continue;
-        const double c_g = d.crack_speed_fraction * p.c_signal[i];
-        if (volume) {
-            p.dcrack_a1_dt[i] = n * c_g;
-            p.dcrack_a2_dt[i] = 2.0 * c_g * p.crack_a1[i];
-            p.ddamage_cbrt_dt[i] = volume_growth_rate(p.damage_cbrt[i], p.crack_a2[i], n, c_g, p.flaws.volume[id]);
-        } else {
-            p.ddamage_cbrt_dt[i] = damage_growth_rate(d.law, n, c_g, 2.0 * p.h[i]);
-        }
-    }
-}
+template <int D>
+void damage_rates(Particles<D>& p, const DamageParameters& d, const StrengthParameters& strength,
+                  const Materials* materials = nullptr, const std::vector<char>* active = nullptr);
 
 // (W5) after each integrator stage: D^(1/3) within its cap, and D = (D^(1/3))^3.
-template <class Particles>
-void apply_damage_cap(Particles& p) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const int n_tot = p.flaws.count(p.id[i]);
-        if (n_tot > 0) p.damage_cbrt[i] = std::min(p.damage_cbrt[i], damage_cap_cbrt(p.flaws_active[i], n_tot));
-        const double s = p.damage_cbrt[i];
-        p.damage[i] = s * s * s;
-    }
-}
+template <int D>
+void apply_damage_cap(Particles<D>& p);
 
 // Refuses a damage scene whose flaws do not fit its particles, before anything is written.
-template <class Particles>
-void check_flaws(const Particles& p, const DamageParameters& d) {
-    if (!(d.weibull_k > 0.0) || !(d.weibull_m > 0.0)) {
-        throw InputError("damage: the Weibull k and m must be > 0 (k = " + show(d.weibull_k) + " m^-3, m = " +
-                         show(d.weibull_m) + ")");
-    }
-    if (d.matrix_modulus && !(d.young_modulus > 0.0)) {
-        throw InputError("damage: strain_modulus=matrix needs the matrix's Young modulus E > 0 (the problem sets "
-                         "DamageParameters::young_modulus; E = " + show(d.young_modulus) + " Pa)");
-    }
-    if (!(d.crack_speed_fraction > 0.0 && d.crack_speed_fraction <= 1.0)) {
-        throw InputError("damage: the crack speed must be in (0, 1] c_l");
-    }
-    if (p.flaws.particles() != p.size()) {
-        throw InputError("damage: the flaw table has " + show(p.flaws.particles()) + " entries for " +
-                         show(p.size()) + " particles (assign_weibull_flaws)");
-    }
-    if (d.law == GrowthLaw::volume && p.flaws.volume.size() != p.size()) {
-        throw InputError("damage: the volume growth law needs the particle volumes of the flaw table");
-    }
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.id[i] < 0 || static_cast<std::size_t>(p.id[i]) >= p.size()) {
-            throw InputError("damage: particle ids must be 0 .. N-1 (the flaw table is indexed by id)");
-        }
-        const int n_tot = p.flaws.count(p.id[i]);
-        if (n_tot > 0 && p.damage_cbrt[i] > damage_cap_cbrt(p.flaws_active[i], n_tot)) {
-            throw InputError("damage: particle " + show(p.id[i]) + " starts with D^(1/3) = " + show(p.damage_cbrt[i]) +
-                             " above the cap of its active flaws (W5)");
-        }
-    }
-}
+template <int D>
+void check_flaws(const Particles<D>& p, const DamageParameters& d);
 
 // The module (module.hpp), in damage scenes: the check of the flaws, the growth of D^(1/3)
 // from the tensile stress of the rate evaluation just made (W2-W5), and after each stage

@@ -53,7 +53,6 @@
 
 namespace shatter {
 
-
 // --- per-particle terms ------------------------------------------------------------
 
 // The pressure a particle carries: its (material's) EOS, then (friction and damage scenes) the damaged

@@ -33,11 +33,11 @@
 #include <type_traits>
 #include <vector>
 
+#include "box.hpp"
 #include "gravity_split.hpp"
-#include "hydro.hpp"
+#include "material.hpp"
 #include "particles.hpp"
-#include "modules.hpp"
-#include "yield.hpp"
+#include "strength.hpp"
 
 namespace shatter {
 
@@ -61,6 +61,8 @@ public:
     }
 
 private:
+    // The private members are declared inline: defined in leapfrog.cpp, where the compiler
+    // inlines them into the public ones as it did when they were defined in the class.
     template <class T>
     static std::vector<T>& take(std::vector<std::vector<T>>& store, std::size_t& next) {
         if (store.size() <= next) store.resize(next + 1);
@@ -89,87 +91,33 @@ public:
     // on its own step, gravity_split.hpp) the velocity's rate is dv_dt + w a_grav, w the
     // weight of the opening kick and of the prediction.
     void kick_drift_predict(Particles<D>& p, double dt, const Box<D>& box,
-                            const GravityKickWeights* slow = nullptr) {
-        for_each_evolved(p, [&](const FieldSpec& s, auto& q, const auto& rate, auto& half) {
-            half.resize(q.size());
-            if (s.velocity && slow) kick_with_gravity(p, q, rate, half, dt, slow->open);
-            else for (std::size_t i = 0; i < q.size(); ++i) half[i] = q[i] + 0.5 * dt * rate[i];
-        });
-        const std::vector<Vec<D>>& v_half = halves_.template next<Vec<D>>();  // v: the first
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            p.x[i] += dt * v_half[i];
-            box.wrap(p.x[i]);
-        }
-        half_kick(p, dt, slow ? slow->predict : 0.0, slow != nullptr);
-    }
+                            const GravityKickWeights* slow = nullptr);
 
     // Second half kick with the rates at the new positions (with `slow`: its closing weight).
-    void kick(Particles<D>& p, double dt, const GravityKickWeights* slow = nullptr) {
-        half_kick(p, dt, slow ? slow->close : 0.0, slow != nullptr);
-    }
+    void kick(Particles<D>& p, double dt, const GravityKickWeights* slow = nullptr);
 
     // The clamps the fields declare (density floor, bounds of an evolved h), h from the
     // density, each module's closure (the damage cap, the crush curve), then the yield step.
     // Also applied by the driver to the initial state.
-    void finish_stage(Particles<D>& p) const {
-        apply_field_clamps(p);
-        if (!p.options.evolve_h) {
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                p.h[i] = std::clamp(h_factor_ * std::pow(p.m[i] / p.rho[i], 1.0 / D), p.options.h_min,
-                                    p.options.h_max);
-            }
-        }
-        close_module_stages(p, materials_);
-        yield_step(p, materials_, strength_, friction_);
-    }
+    void finish_stage(Particles<D>& p) const;
 
 private:
     // q = q_half + dt/2 dq/dt for every evolved field (with the split, w a_grav added to the
     // velocity's rate), then the stage is finished.
-    void half_kick(Particles<D>& p, double dt, double w, bool split) {
-        for_each_evolved(p, [&](const FieldSpec& s, auto& q, const auto& rate, const auto& half) {
-            if (s.velocity && split) kick_with_gravity(p, half, rate, q, dt, w);
-            else for (std::size_t i = 0; i < q.size(); ++i) q[i] = half[i] + 0.5 * dt * rate[i];
-        });
-        finish_stage(p);
-    }
+    inline void half_kick(Particles<D>& p, double dt, double w, bool split);
 
     // With gravity on its own step, the velocity's kick: out = from + dt/2 (dv/dt + w a_grav)
     // (the velocity only: a vector field).
     template <class From, class Rate, class Out>
-    static void kick_with_gravity(const Particles<D>& p, const From& from, const Rate& rate, Out& out, double dt,
-                                  double w) {
-        if constexpr (std::is_same_v<From, std::vector<Vec<D>>>) {
-            for (std::size_t i = 0; i < from.size(); ++i) out[i] = from[i] + 0.5 * dt * (rate[i] + w * p.a_grav[i]);
-        }
-    }
+    static inline void kick_with_gravity(const Particles<D>& p, const From& from, const Rate& rate, Out& out, double dt,
+                                         double w);
 
-    static void apply_field_clamps(Particles<D>& p) {
-        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
-            using T = typename std::decay_t<decltype(q)>::value_type;
-            if constexpr (sizeof...(rate) == 1 && std::is_same_v<T, double>) {
-                if (!s.evolved) return;
-                if (s.clamp_lo == -std::numeric_limits<double>::infinity() &&
-                    s.clamp_hi == std::numeric_limits<double>::infinity()) return;
-                for (double& value : q) value = std::clamp(value, s.clamp_lo, s.clamp_hi);
-            }
-        });
-    }
+    static inline void apply_field_clamps(Particles<D>& p);
 
     // f(spec, q, rate, half) for every evolved field of this run, in the order of
     // particles.hpp (v first).
     template <class F>
-    void for_each_evolved(Particles<D>& p, F&& f) {
-        halves_.restart();
-        p.for_each_field([&](const FieldSpec& s, auto& q, auto&... rate) {
-            if constexpr (sizeof...(rate) == 1) {
-                if (!s.evolved) return;
-                using T = typename std::decay_t<decltype(q)>::value_type;
-                f(s, q, (rate, ...), halves_.template next<T>());
-            }
-        });
-        halves_.restart();
-    }
+    inline void for_each_evolved(Particles<D>& p, F&& f);
 
     double h_factor_;
     StrengthParameters strength_;
@@ -177,5 +125,9 @@ private:
     const Materials* materials_;
     HalfSteps<D> halves_;
 };
+
+extern template class Leapfrog<1>;
+extern template class Leapfrog<2>;
+extern template class Leapfrog<3>;
 
 }  // namespace shatter

@@ -274,7 +274,6 @@ private:
         f(FieldSpec{"zeta", "m/s^2", Sizing::option, self_gravity && o.gravity_h_terms, o.gravity_split}, p.zeta);
     }
 
-
 public:
     // Calls f(spec, field) for every array, rates included (the view of reordering, the
     // memory count and the guard, which treat a rate as one more field).
@@ -285,45 +284,15 @@ public:
 
     // Sizes every field the scene and the options (configure()) use; `fixed` is the
     // problem's. Fields left off stay empty.
-    void resize(std::size_t n) {
-        for_each_array([&](const FieldSpec& s, auto& field) {
-            if (s.sizing != Sizing::problem && s.on) field.assign(n, initial_value(s, field));
-        });
-        for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
-    }
+    void resize(std::size_t n);
 
     // Takes the run options, and sizes (or frees) the fields they switch.
-    void configure(const FieldOptions& o) {
-        options = o;
-        const std::size_t n = size();
-        for_each_array([&](const FieldSpec& s, auto& field) {
-            if (s.sizing != Sizing::option) return;
-            if (!s.on) {
-                field.clear();
-                field.shrink_to_fit();
-            } else if (field.size() != n) {
-                field.assign(n, initial_value(s, field));
-            }
-        });
-    }
+    void configure(const FieldOptions& o);
 
     // Permutes every field so that particle order[k] moves to slot k.
-    void reorder(const std::vector<int>& order) {
-        for_each_array([&](const FieldSpec&, auto& field) {
-            if (field.empty()) return;
-            auto sorted = field;
-            for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
-            field.swap(sorted);
-        });
-    }
+    void reorder(const std::vector<int>& order);
 
-    double bytes_per_particle() {
-        std::size_t bytes = 0;
-        for_each_array([&](const FieldSpec&, auto& field) {
-            bytes += field.size() * sizeof(typename std::decay_t<decltype(field)>::value_type);
-        });
-        return size() ? (static_cast<double>(bytes) + flaws.bytes()) / static_cast<double>(size()) : 0.0;
-    }
+    double bytes_per_particle();
 
 private:
     template <class Self, class F>
@@ -353,5 +322,53 @@ private:
         else return zero_of(field);
     }
 };
+
+// The members that walk every field, defined out of the class: compiled once per dimension
+// into the library (src/particles.cpp), not in every file that holds particles.
+template <int Dim>
+void Particles<Dim>::resize(std::size_t n) {
+    for_each_array([&](const FieldSpec& s, auto& field) {
+        if (s.sizing != Sizing::problem && s.on) field.assign(n, initial_value(s, field));
+    });
+    for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<long>(i);
+}
+
+template <int Dim>
+void Particles<Dim>::configure(const FieldOptions& o) {
+    options = o;
+    const std::size_t n = size();
+    for_each_array([&](const FieldSpec& s, auto& field) {
+        if (s.sizing != Sizing::option) return;
+        if (!s.on) {
+            field.clear();
+            field.shrink_to_fit();
+        } else if (field.size() != n) {
+            field.assign(n, initial_value(s, field));
+        }
+    });
+}
+
+template <int Dim>
+void Particles<Dim>::reorder(const std::vector<int>& order) {
+    for_each_array([&](const FieldSpec&, auto& field) {
+        if (field.empty()) return;
+        auto sorted = field;
+        for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = field[order[k]];
+        field.swap(sorted);
+    });
+}
+
+template <int Dim>
+double Particles<Dim>::bytes_per_particle() {
+    std::size_t bytes = 0;
+    for_each_array([&](const FieldSpec&, auto& field) {
+        bytes += field.size() * sizeof(typename std::decay_t<decltype(field)>::value_type);
+    });
+    return size() ? (static_cast<double>(bytes) + flaws.bytes()) / static_cast<double>(size()) : 0.0;
+}
+
+extern template struct Particles<1>;
+extern template struct Particles<2>;
+extern template struct Particles<3>;
 
 }  // namespace shatter

@@ -184,7 +184,6 @@ private:
     std::shared_ptr<gsl_interp> elastic_;            // its spline (shared by copies: it does not change)
 };
 
-
 // (P4): dalpha/dt of one particle (<= 0: pores only close).
 inline double distention_rate(double alpha, double slope, double P, double rho, double dPs_drho_s,
                               double dPs_du, double drho_dt, double du_dt) {

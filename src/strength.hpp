@@ -109,39 +109,27 @@ Tensor3 embed(const Mat<D>& grad_v) {
     return g;
 }
 
-inline Tensor3 strain_rate(const Tensor3& grad_v) { return 0.5 * (grad_v + grad_v.transpose()); }  // (S1)
-inline Tensor3 rotation_rate(const Tensor3& grad_v) { return 0.5 * (grad_v - grad_v.transpose()); } // (S2)
+// (S1): the strain rate.
+Tensor3 strain_rate(const Tensor3& grad_v);
+
+// (S2): the rotation rate.
+Tensor3 rotation_rate(const Tensor3& grad_v);
 
 // (S3): dS/dt from Hooke's law for the deviator and the Jaumann rotation terms.
-inline Tensor3 deviatoric_stress_rate(const Tensor3& S, const Tensor3& grad_v, double G) {
-    const Tensor3 eps = strain_rate(grad_v), omega = rotation_rate(grad_v);
-    const Tensor3 deviator = eps - eps.trace() / 3.0 * Tensor3::Identity();
-    return 2.0 * G * deviator + omega * S + S * omega.transpose();
-}
+Tensor3 deviatoric_stress_rate(const Tensor3& S, const Tensor3& grad_v, double G);
 
 // (S4): specific work rate of the deviatoric stress [W/kg].
-inline double deviatoric_work_rate(const Tensor3& S, const Tensor3& grad_v, double rho) {
-    return (S.array() * strain_rate(grad_v).array()).sum() / rho;
-}
+double deviatoric_work_rate(const Tensor3& S, const Tensor3& grad_v, double rho);
 
 // J2 = S:S/2, the second invariant of the deviator.
-inline double second_invariant(const Tensor3& S) { return 0.5 * S.squaredNorm(); }
+double second_invariant(const Tensor3& S);
 
 // (S6): von Mises strength with melt softening.
-inline double von_mises_yield_strength(const StrengthParameters& m, double u) {
-    if (!(u < m.u_melt)) return 0.0;
-    return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);
-}
+double von_mises_yield_strength(const StrengthParameters& m, double u);
 
 // (S5): scales S onto the yield surface sqrt(J2) = Y if it lies outside; inside, S is
 // returned as it is. Returns the factor applied (1 inside).
-inline double limit_to_yield_surface(Tensor3& S, double Y) {
-    const double measure = std::sqrt(second_invariant(S));
-    if (measure <= Y) return 1.0;
-    const double f = measure > 0.0 ? Y / measure : 0.0;
-    S *= f;
-    return f;
-}
+double limit_to_yield_surface(Tensor3& S, double Y);
 
 // (1 - D) Y, and 0 at D = 1 whatever Y (an infinite Y, no yield, too).
 inline double damaged_yield_strength(double Y, double damage) { return damage >= 1.0 ? 0.0 : (1.0 - damage) * Y; }
@@ -165,21 +153,9 @@ void limit_stresses(Particles& p, const StrengthParameters& m) {
     limit_stresses(p, [&](std::size_t) -> const StrengthParameters& { return m; });
 }
 
-// (S7): the artificial stress R of a particle with in-plane stress sigma (D x D block).
+// (S7): the artificial stress R of a particle with in-plane stress sigma (D x D block)
+// (strength.cpp, for D = 1, 2, 3).
 template <int D>
-Mat<D> artificial_stress(const Mat<D>& sigma, double rho, double epsilon) {
-    if constexpr (D == 1) {
-        return Mat<D>::Constant(sigma(0, 0) > 0.0 ? -epsilon * sigma(0, 0) / (rho * rho) : 0.0);
-    } else {
-        Eigen::SelfAdjointEigenSolver<Mat<D>> principal;
-        principal.computeDirect(sigma);  // closed form for 2 x 2 and 3 x 3
-        Vec<D> tension = principal.eigenvalues();
-        for (int a = 0; a < D; ++a) {
-            tension[a] = tension[a] > 0.0 ? -epsilon * tension[a] / (rho * rho) : 0.0;
-        }
-        const Mat<D>& Q = principal.eigenvectors();
-        return Q * tension.asDiagonal() * Q.transpose();
-    }
-}
+Mat<D> artificial_stress(const Mat<D>& sigma, double rho, double epsilon);
 
 }  // namespace shatter

@@ -298,7 +298,8 @@ timesteps() {
 # The build and the tests: a clean clone of HEAD built with `make -j2` (every problem and
 # the tests), each compiler call's CPU seconds and peak memory, the clean build's wall time,
 # the rebuild and link after an edit of a problem (problems/sod.cpp) and of a physics
-# module (src/damage.hpp), a newcomer's first `make sod` in another fresh clone, then the
+# module (src/damage.hpp, its declarations; and src/damage.cpp, its equations, where it
+# computes them there), a newcomer's first `make sod` in another fresh clone, then the
 # wall time of `make test` and `make check` once built; with a base revision, the same
 # (but make check) for BASE, and particle-updates per second of the hot loops, HEAD
 # against BASE in alternating runs (speed_pairs) (output/bench/build.txt).
@@ -320,13 +321,18 @@ EOS
     problem=$(timed_wall make -C "$dir" -s build/sod)
     touch "$dir/src/damage.hpp"
     module=$(timed_wall make -C "$dir" -s -j2 build/sod)
+    local module_source=""
+    if [ -f "$dir/src/damage.cpp" ] && grep -q 'damage_rates' "$dir/src/damage.cpp"; then
+        touch "$dir/src/damage.cpp"  # where the module's equations are computed
+        module_source="; of src/damage.cpp $(timed_wall make -C "$dir" -s -j2 build/sod) s"
+    fi
     git clone -q . "$dir.fresh" && (cd "$dir.fresh" && git checkout -q "$rev")
     first=$(timed_wall make -C "$dir.fresh" sod)
     rm -rf "$dir.fresh"
     echo "# build of $(git rev-parse --short "$rev") (clean clone, make -j2): object cpu_s peak_MB"
     sort -k2 -n "$log" | awk '{sub(".*/obj/", "", $1); printf "%-28s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
         END {printf "# all compiler calls: %.0f s CPU, peak %.0f MB\n", s, m / 1024}'
-    echo "# wall: clean build $clean s; after an edit of problems/sod.cpp $problem s; of src/damage.hpp $module s (make build/sod); a newcomer's first make sod $first s"
+    echo "# wall: clean build $clean s; after an edit of problems/sod.cpp $problem s; of src/damage.hpp $module s (make build/sod)$module_source; a newcomer's first make sod $first s"
 }
 build_times() {
     local base=${1:-} f=$out/build.txt work t0 t1 t2
