@@ -114,8 +114,8 @@ build-debug/obj/%.o: %.cpp $(PCH_DEBUG).gch | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CXX) $(STD) $(WARN) -Winvalid-pch $(DEBUG) $(INCLUDE) -include $(PCH_DEBUG) $(PROBLEM_FLAGS) $(DEPFLAGS) -c $< -o $@
 
-# a test file: with the tests' precompiled headers (this rule's stem is the shorter, so make
-# takes it before the one above)
+# a file of tests/ (the tests, the search benchmark): with the tests' precompiled headers
+# (this rule's stem is the shorter, so make takes it before the one above)
 build/obj/tests/%.o: tests/%.cpp $(TEST_PCH).gch | build/.deps-ok
 	@mkdir -p $(@D)
 	$(CXX) $(STD) $(WARN) -Winvalid-pch $(OPT) $(INCLUDE) -include $(TEST_PCH) $(DEPFLAGS) -c $< -o $@

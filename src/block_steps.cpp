@@ -22,7 +22,8 @@ void BlockSteps<D>::start_block(Particles<D>& p) {
     half_kick_active(p);
 }
 
-// Stage: every particle drifts to `to` and its evolved fields are predicted there;
+// Stage: every particle drifts to `to` and its evolved fields are predicted there; those
+// whose step ends at `to` are the active ones.
 template <int D>
 void BlockSteps<D>::drift_predict(Particles<D>& p, Tick to, const Box<D>& box) {
     const double dt = static_cast<double>(to - now_) * tick_;
@@ -83,7 +84,8 @@ auto BlockSteps<D>::start_active_steps(Particles<D>& p, const std::vector<TimeSt
 }
 
 // (2): an inactive neighbour j of an active particle on level L with L_j < L - 2 ends its step
-// at the next boundary of level L - 2 (2 = limiter_levels);
+// at the next boundary of level L - 2 (2 = limiter_levels); its half kick and its drift so
+// far become those of the shorter step.
 template <int D>
 void BlockSteps<D>::wake_neighbours(Particles<D>& p, const PairList& pairs, const Box<D>& box) {
     woken_.clear();

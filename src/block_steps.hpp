@@ -123,8 +123,9 @@ public:
     int level(std::size_t i) const { return level_[i]; }
 
 private:
-    // The private members are declared inline: defined in block_steps.cpp, where the compiler
-    // inlines them into the public ones as it did when they were defined in the class.
+    // The members declared inline are defined in block_steps.cpp, where the compiler inlines
+    // them into the public ones, as it does members defined in a class.
+
     static Tick step_ticks(int level) { return Tick{1} << (max_level - level); }
     double step_seconds(std::size_t i) const { return static_cast<double>(end_[i] - begin_[i]) * tick_; }
 

@@ -79,7 +79,8 @@ void GravityTree<D>::evaluate(int i, const GravityOptions& o, Vec<D>& a, double&
     }
 }
 
-// accepted: gravity_tree.hpp
+// The opening test (gravity_tree.hpp): the cell looks small enough from d, and its farthest
+// particle is outside the softening range of h; both on d^2.
 template <int D>
 bool GravityTree<D>::accepted(const Cell& c, double d2, double h, const GravityOptions& o) {
     const double reach = o.softening == Softening::kernel ? 2.0 * std::max(h, c.h_max) : 2.0 * o.epsilon;
@@ -95,7 +96,7 @@ void GravityTree<D>::push_children(const Cell& c) const {
 }
 
 // The list of group g: the tree walked once with the opening test at the nearest point of the
-// group's bounding box, and the group's largest h;
+// group's bounding box, and the group's largest h; then put in columns.
 template <int D>
 void GravityTree<D>::interaction_list(const Cell& g, const GravityOptions& o) const {
     const std::vector<Vec<D>>& x = *x_;
@@ -139,7 +140,8 @@ double GravityTree<D>::box_distance2(const Vec<D>& p, const Vec<D>& centre, cons
     return ((p - centre).cwiseAbs() - half).cwiseMax(0.0).squaredNorm();
 }
 
-// point_mass: gravity_tree.hpp
+// A particle of another leaf summed as a point mass, where the pair law is the point-mass one
+// for every particle of the group (gravity_tree.hpp).
 template <int D>
 bool GravityTree<D>::point_mass(int j, const Vec<D>& centre, const Vec<D>& half, double h_max,
                                 const GravityOptions& o) const {
@@ -178,7 +180,8 @@ void GravityTree<D>::fill_columns() const {
     }
 }
 
-// Each particle of the group against the shared list;
+// Each particle of the group against the shared list; particle i is given zero mass in the
+// list while it is summed (its own leaf is always opened).
 template <int D>
 void GravityTree<D>::evaluate_group(const Cell& g, const GravityOptions& o, std::vector<Vec<D>>& a,
                                     std::vector<double>& phi, std::vector<double>& dphi) const {

@@ -62,8 +62,9 @@ public:
     const std::vector<int>& order() const { return order_; }
 
 private:
-    // The private members are declared inline: defined in gravity_tree.cpp, where the compiler
-    // inlines them into the public ones as it did when they were defined in the class.
+    // The members declared inline are defined in gravity_tree.cpp, where the compiler inlines
+    // them into the public ones, as it does members defined in a class.
+
     struct Cell {  // what the walk reads first, together in memory
         Vec<D> centre_of_mass = Vec<D>::Zero();
         double mass = 0.0, side = 0.0, h_max = 0.0;

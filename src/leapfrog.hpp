@@ -61,8 +61,6 @@ public:
     }
 
 private:
-    // The private members are declared inline: defined in leapfrog.cpp, where the compiler
-    // inlines them into the public ones as it did when they were defined in the class.
     template <class T>
     static std::vector<T>& take(std::vector<std::vector<T>>& store, std::size_t& next) {
         if (store.size() <= next) store.resize(next + 1);
@@ -102,6 +100,9 @@ public:
     void finish_stage(Particles<D>& p) const;
 
 private:
+    // The members declared inline are defined in leapfrog.cpp, where the compiler inlines
+    // them into the public ones, as it does members defined in a class.
+
     // q = q_half + dt/2 dq/dt for every evolved field (with the split, w a_grav added to the
     // velocity's rate), then the stage is finished.
     inline void half_kick(Particles<D>& p, double dt, double w, bool split);

@@ -133,7 +133,8 @@ void NeighbourSearch<D>::grid_extent(const std::vector<Vec<D>>& x, double h_max,
     }
 }
 
-// The integer cell coordinate along axis d: in [0, ncell) on a periodic axis.
+// The integer cell coordinate along axis d: in [0, ncell) on a periodic axis; on an open one
+// from the lowest particle, or the median one within +-bound_ (neighbours.hpp).
 template <int D>
 long long NeighbourSearch<D>::cell_coordinate(double xd, int d) const {
     const long long c = unwrapped_coordinate(xd, d);

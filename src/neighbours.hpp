@@ -69,8 +69,9 @@ public:
     const std::vector<int>& cell_order() const { return order_; }
 
 private:
-    // The private members are declared inline: defined in neighbours.cpp, where the compiler
-    // inlines them into the public ones as it did when they were defined in the class.
+    // The members declared inline are defined in neighbours.cpp, where the compiler inlines
+    // them into build() and build_active() (gather() not inlined makes Sod 3% slower).
+
     // The cells and the sort, then gather_all(n) emits the pairs.
     template <class GatherAll>
     inline void build_pairs(const std::vector<Vec<D>>& x, const std::vector<double>& h, const Box<D>& box,

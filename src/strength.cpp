@@ -10,7 +10,8 @@
 
 namespace shatter {
 
-// Artificial stress (strength.hpp eqs.
+// Artificial stress (eqs. S7-S9) for a solid problem: its parameters, with the problem's
+// default epsilon.
 void add_artificial_stress_parameters(Parameters& par, double epsilon) {
     par.add_real("stress_eps", epsilon, "1", "artificial stress epsilon (strength.hpp eq. S7), 0 = off",
                  between(0.0, 2.0));
@@ -57,7 +58,8 @@ double von_mises_yield_strength(const StrengthParameters& m, double u) {
     return m.Y0 * std::max(0.0, 1.0 - u / m.u_melt);
 }
 
-// (S5): scales S onto the yield surface sqrt(J2) = Y if it lies outside;
+// (S5): scales S onto the yield surface sqrt(J2) = Y if it lies outside; inside, S is
+// returned as it is. Returns the factor applied (1 inside).
 double limit_to_yield_surface(Tensor3& S, double Y) {
     const double measure = std::sqrt(second_invariant(S));
     if (measure <= Y) return 1.0;
@@ -66,8 +68,8 @@ double limit_to_yield_surface(Tensor3& S, double Y) {
     return f;
 }
 
-// (S7): the artificial stress R of a particle with in-plane stress sigma (D x D block)
-// (strength.cpp, for D = 1, 2, 3).
+// (S7): the artificial stress R of a particle with in-plane stress sigma (D x D block),
+// compiled for D = 1, 2, 3 below.
 template <int D>
 Mat<D> artificial_stress(const Mat<D>& sigma, double rho, double epsilon) {
     if constexpr (D == 1) {
