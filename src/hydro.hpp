@@ -104,8 +104,8 @@ void particle_terms(Particles<D>& p, const Materials& materials, const HydroOpti
     }
 }
 
-// The viscosity's sound speed (H4, H13) of every particle: a solid's c_L or its bulk
-// speed (ViscositySpeed)nd every pair of their neighbours, which the per-particle pair sums of
+// Individual time steps (block_steps.hpp): the particles whose rates a substep evaluates
+// (active[i] = 1), and every pair of their neighbours, which the per-particle pair sums of
 // (H12) and (H5) need whole for the neighbours too. The pair list given with it holds
 // every pair of an active particle. Without it, every particle is active.
 struct ActiveSubset {

@@ -194,8 +194,8 @@ inline void solid_pair_terms(Particles<D>& p, ParticleTerms<D>& w, const Artific
 
 // Stage 4, particle i's data for its run of pairs.
 template <int D, bool Solid, bool Corrected>
-inline OwnTerms<D> own_terms(const Particles<D>& p, const ParticleTerms<D>& w,
-                                      const HydroOptions& opt, const ArtificialStress& as, const double* c, int i) {
+inline OwnTerms<D> own_terms(const Particles<D>& p, const ParticleTerms<D>& w, const HydroOptions& opt,
+                             const ArtificialStress& as, const double* c, int i) {
     OwnTerms<D> own;
     own.x = p.x[i], own.v = p.v[i];
     own.h = p.h[i], own.c = c[i], own.rho = p.rho[i], own.pr2 = w.pressure_over_rho2[i], own.m = p.m[i];

@@ -299,8 +299,8 @@ timesteps() {
 # the tests), each compiler call's CPU seconds and peak memory, the clean build's wall time,
 # the rebuild and link after an edit of a problem (problems/sod.cpp) and of a physics
 # module (src/damage.hpp, its declarations; and src/damage.cpp, its equations, in a
-# revision that computes them there), a newcomer's first `make sod` in another fresh clone, then the
-# wall time of `make test` and `make check` once built; with a base revision, the same
+# revision that computes them there), a newcomer's first `make sod` in another fresh
+# clone, then the wall time of `make test` and `make check` once built; with a base revision, the same
 # (but make check) for BASE, and particle-updates per second of the hot loops, HEAD
 # against BASE in alternating runs (speed_pairs) (output/bench/build.txt).
 # `bash tests/bench.sh build [BASE]`; about 25 minutes (and 15 more with BASE).
