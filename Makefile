@@ -275,9 +275,9 @@ fuzz: all
 	bash tests/fuzz.sh $(FUZZ_CASES)
 
 # the mutation check: every deliberate physics error in tests/mutants.sh must fail the tests
-# (about 3 minutes a mutant; MUTANTS='name ...' for a subset)
-mutants: build/.deps-ok
-	bash tests/mutants.sh $(MUTANTS)
+# (each starts from this build and rebuilds what includes its file; MUTANTS='name ...' for a subset)
+mutants: all build/tests
+	LONG_TESTS='$(LONG_TESTS)' bash tests/mutants.sh $(MUTANTS)
 
 clean:
 	rm -rf build build-debug output

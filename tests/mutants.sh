@@ -4,15 +4,19 @@
 # the project; the test suite must then fail. A mutant that survives is a hole in the tests.
 #
 # Usage: bash tests/mutants.sh [NAME ...]   (default: every mutant below)
-# Each mutant: a copy of the tracked files in a temporary directory, one exact text
-# replacement (which must match exactly once, so a mutant cannot rot into a no-op),
-# the unit tests (--gtest_fail_fast), and only if they all pass, the problem binaries and
-# the tests that run them (Problems.*, Hostile.*).
-# Prints one line per mutant (killed / SURVIVED, with the first failing test) and a summary
+# Each mutant: a copy of the tracked files in a temporary directory, with this tree's build
+# (build/: `make all build/tests` first, as `make mutants` does), one exact text replacement
+# (which must match exactly once, so a mutant cannot rot into a no-op), then the unit tests
+# (--gtest_fail_fast), and only if they all pass, the problem binaries and the tests that
+# run them (Problems.*, Hostile.*), the long ones last. Two mutants run side by side
+# (MUTANT_JOBS=N to change it). The copy keeps the files' times, so make rebuilds only
+# what includes the mutated file; the precompiled headers are shared (hard links: no
+# mutant touches src/external.hpp, so they are never rewritten).
+# Prints one line per mutant as it ends (killed / SURVIVED, with the first failing test and
+# its wall time) and a summary
 # "mutants: N passed, M failed" (passed = killed); exits 1 if any survived.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-root=$(pwd)
 
 # name | file | text | replacement   (python string literals, one mutant a line)
 read -r -d '' MUTANTS <<'EOF'
@@ -116,18 +120,31 @@ graded_cap_beyond_the_ball|src/graded_ball.hpp|"-normal, r_mid / (2.0 * R)"|"-no
 graded_mass_from_the_coarse_spacing|problems/disruption.cpp|"p.m[i] = p.rho[i] * volume[i];"|"p.m[i] = p.rho[i] * std::pow(balls[ball_of[i]].dx, 3);"
 EOF
 
-# the tests that run the problem binaries (they need `make all` first)
+# the tests that run the problem binaries (they need `make all` first); the long ones
+# (LONG_TESTS, passed by the Makefile) after the others, so that a mutant the short ones
+# kill does not wait for them
 binary_tests='Problems.*:Hostile.*'
-selected=("$@")
+long_tests=${LONG_TESTS:-}
+jobs=${MUTANT_JOBS:-2}  # mutants side by side (one a core)
+for built in build/.deps-ok build/tests build/libshatter.a build/pch/external.hpp.gch build/pch/tests.hpp.gch; do
+    [ -e "$built" ] || { echo "tests/mutants.sh: $built is missing: run make all build/tests first" >&2; exit 2; }
+done
 work=$(mktemp -d /tmp/shatter-mutants.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-killed=0; survived=0; failed_names=()
-while IFS='|' read -r name file text replacement; do
-    [ -z "$name" ] && continue
-    if [ ${#selected[@]} -gt 0 ] && [[ ! " ${selected[*]} " == *" $name "* ]]; then continue; fi
-    copy="$work/$name"
-    mkdir -p "$copy"
-    git ls-files -z | xargs -0 -I{} cp --parents {} "$copy/" 2>/dev/null
+
+# run_mutant NAME FILE TEXT REPLACEMENT: one line, "mutant NAME: killed by ..." or SURVIVED
+# or ERROR, with its wall time.
+run_mutant() {
+    local name=$1 file=$2 text=$3 replacement=$4 start=$SECONDS
+    local copy="$work/$name"
+    mkdir -p "$copy/build"
+    git ls-files -z | xargs -0 cp -p --parents -t "$copy/" 2>/dev/null
+    cp -al build/pch "$copy/build/"
+    cp -a build/.deps-ok build/obj build/libshatter.a build/tests "$copy/build/"
+    local problem
+    for problem in $(git ls-files 'problems/*.cpp'); do
+        [ -e "build/$(basename "$problem" .cpp)" ] && cp -a "build/$(basename "$problem" .cpp)" "$copy/build/"
+    done
     if ! python3 - "$copy/$file" "$text" "$replacement" <<'PY'
 import ast, sys
 path, text, new = sys.argv[1], ast.literal_eval(sys.argv[2]), ast.literal_eval(sys.argv[3])
@@ -138,32 +155,48 @@ if n != 1:
 open(path, "w").write(src.replace(text, new))
 PY
     then
-        echo "mutant $name: ERROR (its pattern no longer matches $file exactly once)"
-        survived=$((survived + 1)); failed_names+=("$name"); continue
+        echo "mutant $name: ERROR (its pattern no longer matches $file exactly once)"; rm -rf "$copy"; return
     fi
-    mkdir -p "$copy/build" && cp "$root/build/.deps-ok" "$copy/build/" 2>/dev/null
-    # the unit tests first (seconds, one binary to build), then, only if they all pass,
-    # the problem binaries and the problem runs (minutes)
+    # the unit tests first (the objects that include the mutated file rebuilt, the tests
+    # relinked), then, only if they all pass, the problem binaries and the problem runs
     if ! (cd "$copy" && make -s build/tests > build.log 2>&1); then
-        echo "mutant $name: killed (does not compile)"; killed=$((killed + 1)); rm -rf "$copy"; continue
+        echo "mutant $name: killed (does not compile) [$((SECONDS - start)) s]"; rm -rf "$copy"; return
     fi
-    verdict=survived
+    local short_problems=$binary_tests
+    [ -n "$long_tests" ] && short_problems="$binary_tests-$long_tests"
+    local verdict=survived
     if ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter="-$binary_tests" > test.log 2>&1); then
         verdict=killed
     elif ! (cd "$copy" && make -s all >> build.log 2>&1); then
         verdict=killed
-    elif ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter="$binary_tests" >> test.log 2>&1); then
+    elif ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter="$short_problems" >> test.log 2>&1); then
+        verdict=killed
+    elif [ -n "$long_tests" ] &&
+         ! (cd "$copy" && ./build/tests --bin=build --gtest_fail_fast --gtest_filter="$long_tests" >> test.log 2>&1); then
         verdict=killed
     fi
     if [ $verdict = survived ]; then
-        echo "mutant $name: SURVIVED (every test passed)"
-        survived=$((survived + 1)); failed_names+=("$name")
+        echo "mutant $name: SURVIVED (every test passed) [$((SECONDS - start)) s]"
     else
+        local first
         first=$(grep -m1 '^\[  FAILED  \]' "$copy/test.log" | sed 's/\[  FAILED  \] //')
-        echo "mutant $name: killed by ${first:-a build failure}"
-        killed=$((killed + 1))
+        echo "mutant $name: killed by ${first:-a build failure} [$((SECONDS - start)) s]"
     fi
     rm -rf "$copy"
+}
+
+# the selected mutants (default all), at most $jobs at a time; each prints its line when done
+selected=" $* "
+results="$work/results"
+running=0
+while IFS='|' read -r name file text replacement; do
+    [ -z "$name" ] && continue
+    if [ "$selected" != "  " ] && [[ "$selected" != *" $name "* ]]; then continue; fi
+    if [ $running -ge "$jobs" ]; then wait -n; running=$((running - 1)); fi
+    run_mutant "$name" "$file" "$text" "$replacement" | tee -a "$results" &
+    running=$((running + 1))
 done <<< "$MUTANTS"
-echo "mutants: $killed passed, $survived failed"
-[ $survived -eq 0 ] || { echo "survivors: ${failed_names[*]}"; exit 1; }
+wait
+killed=$(grep -c ': killed' "$results" 2>/dev/null); survived=$(grep -vc ': killed' "$results" 2>/dev/null)
+echo "mutants: ${killed:-0} passed, ${survived:-0} failed"
+[ "${survived:-0}" -eq 0 ] || { echo "survivors: $(grep -v ': killed' "$results" | sed 's/^mutant \([^:]*\):.*/\1/' | tr '\n' ' ')"; exit 1; }
