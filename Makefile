@@ -38,9 +38,9 @@ DEPFLAGS  = -MMD -MP -MF $@.d
 # every problems/NAME.cpp is a problem: `make NAME` builds, runs and plots it
 PROBLEMS := $(sort $(basename $(notdir $(wildcard problems/*.cpp))))
 TEST_SOURCES := $(wildcard tests/test_*.cpp)
-# the engine (one file per dimension: src/engine_1d.cpp, ...), the parameters and files,
+# the engine (one file per dimension: src/run/engine_1d.cpp, ...), the parameters and files,
 # compiled once into a library that every problem and the tests link
-LIB_SOURCES  := $(wildcard src/*.cpp)
+LIB_SOURCES  := $(wildcard src/*/*.cpp)
 LIB       := build/libshatter.a
 LIB_DEBUG := build-debug/libshatter.a
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time
@@ -70,40 +70,40 @@ build/.deps-ok: Makefile
 deps: build/.deps-ok
 
 # --- the precompiled library headers ----------------------------------------------
-# src/external.hpp lists the headers of Eigen, the standard library and GSL that nearly
+# src/core/external.hpp lists the headers of Eigen, the standard library and GSL that nearly
 # every object includes; they are compiled once per build directory (the same flags as
 # the objects) and given to every compile with -include: about 3 s and 90 MB less per
 # object. Without it (or with a stale one, -Winvalid-pch says so) the code is the same.
 PCH       := build/pch/external.hpp
 PCH_DEBUG := build-debug/pch/external.hpp
-$(PCH).gch: src/external.hpp | build/.deps-ok
+$(PCH).gch: src/core/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cp $< $(PCH)
 	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -x c++-header $(PCH) -o $@
 
-$(PCH_DEBUG).gch: src/external.hpp | build/.deps-ok
+$(PCH_DEBUG).gch: src/core/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cp $< $(PCH_DEBUG)
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(PCH_DEBUG) -o $@
 
-# The tests' own: src/external.hpp and GoogleTest (tests/external.hpp).
+# The tests' own: src/core/external.hpp and GoogleTest (tests/external.hpp).
 TEST_PCH       := build/pch/tests.hpp
 TEST_PCH_DEBUG := build-debug/pch/tests.hpp
-$(TEST_PCH).gch: src/external.hpp tests/external.hpp | build/.deps-ok
+$(TEST_PCH).gch: src/core/external.hpp tests/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cat $^ > $(TEST_PCH)
 	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -x c++-header $(TEST_PCH) -o $@
 
-$(TEST_PCH_DEBUG).gch: src/external.hpp tests/external.hpp | build/.deps-ok
+$(TEST_PCH_DEBUG).gch: src/core/external.hpp tests/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cat $^ > $(TEST_PCH_DEBUG)
 	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(TEST_PCH_DEBUG) -o $@
 
 # --- objects: one per source file, in build/obj/ (optimised) or build-debug/obj/ ---------
-# build/obj/src/io.o from src/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
+# build/obj/src/core/io.o from src/core/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
 # (The packages are an order-only prerequisite: they must be there before the first
 # compile, but an edit of this Makefile does not rebuild every object.)
-# A problem's object is told its name, that of its file (src/problem_name.hpp), so that a
+# A problem's object is told its name, that of its file (src/run/problem_name.hpp), so that a
 # copy, problems/lax.cpp, calls itself lax in its messages, result line and output/lax.
 build/obj/problems/%.o build-debug/obj/problems/%.o: PROBLEM_FLAGS = -DPROBLEM_NAME='"$(notdir $*)"'
 build/obj/%.o: %.cpp $(PCH).gch | build/.deps-ok
@@ -137,7 +137,7 @@ $(LIB_DEBUG): $(patsubst src/%.cpp,build-debug/obj/src/%.o,$(LIB_SOURCES))
 
 # --- problems -----------------------------------------------------------------
 # A problem is its own object and the library: its scene is a run-time value, so every
-# problem links the same engine (src/engine_1d.cpp, engine_2d.cpp, engine_3d.cpp).
+# problem links the same engine (src/run/engine_1d.cpp, engine_2d.cpp, engine_3d.cpp).
 build/%: build/obj/problems/%.o $(LIB)
 	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS)
 
@@ -222,15 +222,16 @@ else
 	@bash tests/run_tests.sh build '-$(LONG_TESTS)'
 endif
 
-# `make check` also copies a problem as a student would (tests/copy_problem.sh) and runs the
+# `make check` also checks that the includes of src/ only run down its layers (tests/layers.sh),
+# copies a problem as a student would (tests/copy_problem.sh) and runs the
 # lecture notes' exercises (tests/exercises.sh), then the suite, whose summary line comes last.
 check: build/tests all
 ifneq ($(TESTS),)
 	./build/tests --bin=build --gtest_filter='$(TESTS)'
 else
-	@bash tests/copy_problem.sh; copied=$$?; bash tests/exercises.sh; exercised=$$?; \
+	@bash tests/layers.sh; layered=$$?; bash tests/copy_problem.sh; copied=$$?; bash tests/exercises.sh; exercised=$$?; \
 	  bash tests/run_tests.sh build '$(CHECK_FIRST_SHARD)' '-$(CHECK_FIRST_SHARD)'; tested=$$?; \
-	  [ $$copied -eq 0 ] && [ $$exercised -eq 0 ] && [ $$tested -eq 0 ]
+	  [ $$layered -eq 0 ] && [ $$copied -eq 0 ] && [ $$exercised -eq 0 ] && [ $$tested -eq 0 ]
 endif
 
 # the exercises of the lecture notes, run and checked; their answer sheet, lecture-notes/answers.md

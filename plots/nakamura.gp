@@ -7,7 +7,7 @@ if (!exists("png")) png = 'plots/nakamura.png'
 last = int(system("ls ".dir."/snap_*.dat | wc -l")) - 1
 set terminal pngcairo size 1200,1000 font ",11"
 set output png
-set multiplot layout 2,2 title "Nakamura and Fujiwara basalt sphere, 3.2 km/s at 30 deg: damage D (src/damage.hpp)"
+set multiplot layout 2,2 title "Nakamura and Fujiwara basalt sphere, 3.2 km/s at 30 deg: damage D (src/physics/damage.hpp)"
 set size ratio -1
 set xrange [-45:45]
 set yrange [-45:45]

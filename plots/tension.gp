@@ -14,7 +14,7 @@ N = int(system("awk '!/^#/ && $1 == 0 {print $3; exit}' ".dir."/tension.dat"))
 law = param("growth_law")
 set terminal pngcairo size 1200,500 font ",11"
 set output png
-set multiplot layout 1,2 title sprintf("Bar in tension, Weibull m = %g, N = %d, growth law %s: Grady-Kipp damage (src/damage.hpp)", m, N, law)
+set multiplot layout 1,2 title sprintf("Bar in tension, Weibull m = %g, N = %d, growth law %s: Grady-Kipp damage (src/physics/damage.hpp)", m, N, law)
 set xlabel "strain [10^{-3}]"
 set ylabel "mean stress sigma_{xx} [MPa]"
 set key top right

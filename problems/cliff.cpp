@@ -48,10 +48,10 @@
 
 #include <gsl/gsl_rng.h>
 
-#include "problem_name.hpp"
-#include "eos.hpp"
-#include "friction.hpp"
-#include "simulation.hpp"
+#include "run/problem_name.hpp"
+#include "eos/eos.hpp"
+#include "physics/friction.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "problem_name.hpp"
-#include "eos.hpp"
-#include "simulation.hpp"
+#include "run/problem_name.hpp"
+#include "eos/eos.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -1,6 +1,6 @@
 // compaction.cpp -- planar compaction of porous aluminium (1-D, P-alpha porosity) against
 // the exact two-wave solution: an elastic precursor and a compaction wave (Jutzi, Benz &
-// Michel 2008 sec. 5.1; src/hugoniot.hpp compaction_waves).
+// Michel 2008 sec. 5.1; src/compare/hugoniot.hpp compaction_waves).
 //
 // What it shows: the P-alpha model of porosity.hpp in the one problem whose answer is
 // exact: the precursor runs at about the elastic speed c_e and stops at P_e; behind it the
@@ -15,7 +15,7 @@
 //           the values of the issue and of miluphcuda's example). No strength: a porous fluid,
 //           as JBM08's test. The run ends at 0.6 L/U_e, before the precursor reaches the far
 //           ends.
-// Exact:    compaction_waves() (src/hugoniot.hpp), printed: U_e, P_e (its plateau), U_c, and
+// Exact:    compaction_waves() (src/compare/hugoniot.hpp), printed: U_e, P_e (its plateau), U_c, and
 //           rho_1, P_1, alpha_1 behind the compaction wave.
 // One wave: a piston fast enough for the compaction wave to overtake the precursor drives it
 //           alone (`waves=1` in the result; U_e is then its speed, its front where P > P_1/2,
@@ -30,13 +30,13 @@
 #include <cmath>
 #include <vector>
 
-#include "problem_name.hpp"
-#include "compare.hpp"
-#include "eos.hpp"
-#include "hugoniot.hpp"
-#include "porosity.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "run/problem_name.hpp"
+#include "compare/compare.hpp"
+#include "eos/eos.hpp"
+#include "compare/hugoniot.hpp"
+#include "physics/porosity.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -1,6 +1,6 @@
 // disruption.cpp -- a 100 km asteroid hit at 3 km/s and 45 degrees: the seed's own problem
 // (Jutzi 2015 sec. 3.2, its figure 3), with targets that differ in friction, pore crushing
-// and cohesion, measured by the largest remnant M_lr/M_tot (src/remnant.hpp).
+// and cohesion, measured by the largest remnant M_lr/M_tot (src/compare/remnant.hpp).
 //
 // What it shows: in the gravity regime a target's strength is its friction and its pores:
 // a fluid (case 1) loses most of its mass, friction of the damaged rock (2) keeps most of it, and
@@ -72,15 +72,15 @@
 #include <string>
 #include <vector>
 
-#include "problem_name.hpp"
-#include "eos.hpp"
-#include "fragments.hpp"
-#include "friction.hpp"
-#include "graded_ball.hpp"
-#include "porosity.hpp"
-#include "remnant.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "run/problem_name.hpp"
+#include "eos/eos.hpp"
+#include "compare/fragments.hpp"
+#include "physics/friction.hpp"
+#include "setup/graded_ball.hpp"
+#include "physics/porosity.hpp"
+#include "compare/remnant.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -1,6 +1,6 @@
 // flyer.cpp -- a planar impact (flyer plate) of basalt on basalt in uniaxial strain (1-D):
 // the shocked state against the Rankine-Hugoniot jump conditions with the Tillotson EOS
-// and von Mises strength (src/hugoniot.hpp).
+// and von Mises strength (src/compare/hugoniot.hpp).
 //
 // What it shows: the Tillotson EOS, the deviatoric stress and its melt softening together
 // in a strong shock whose answer is known; the first check of an impact.
@@ -30,13 +30,13 @@
 #include <cmath>
 #include <vector>
 
-#include "compare.hpp"
-#include "problem_name.hpp"
-#include "eos.hpp"
-#include "friction.hpp"
-#include "hugoniot.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "compare/compare.hpp"
+#include "run/problem_name.hpp"
+#include "eos/eos.hpp"
+#include "physics/friction.hpp"
+#include "compare/hugoniot.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

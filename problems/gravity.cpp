@@ -29,11 +29,11 @@
 #include <string>
 #include <vector>
 
-#include "errors.hpp"
-#include "problem_name.hpp"
-#include "gravity.hpp"
-#include "io.hpp"
-#include "parameters.hpp"
+#include "core/errors.hpp"
+#include "run/problem_name.hpp"
+#include "physics/gravity.hpp"
+#include "core/io.hpp"
+#include "core/parameters.hpp"
 
 using namespace shatter;
 

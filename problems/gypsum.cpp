@@ -1,8 +1,8 @@
 // gypsum.cpp -- porous gypsum spheres broken in the laboratory (Okamoto & Arakawa 2009), the
 // seed's test of its whole failure model (Jutzi 2015 sec. 2.3.2, Table 1 runs 1 and 2):
-// P-alpha porosity (src/porosity.hpp), Collins strength with friction of damaged rock
-// (src/friction.hpp), Grady-Kipp damage from Weibull flaws (src/damage.hpp), fragments
-// (src/fragments.hpp).
+// P-alpha porosity (src/physics/porosity.hpp), Collins strength with friction of damaged rock
+// (src/physics/friction.hpp), Grady-Kipp damage from Weibull flaws (src/physics/damage.hpp), fragments
+// (src/compare/fragments.hpp).
 //
 // What it shows: a porous body breaking: the impact crushes pores under the projectile, the
 // compressive wave weakens fast in the crushable solid, and the tensile waves reflected at
@@ -53,13 +53,13 @@
 #include <string>
 #include <vector>
 
-#include "eos.hpp"
-#include "problem_name.hpp"
-#include "fragments.hpp"
-#include "friction.hpp"
-#include "porosity.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "eos/eos.hpp"
+#include "run/problem_name.hpp"
+#include "compare/fragments.hpp"
+#include "physics/friction.hpp"
+#include "physics/porosity.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -1,7 +1,7 @@
 // nakamura.cpp -- a basalt sphere broken by an oblique impact: the laboratory shot of Nakamura
 // & Fujiwara (1991), the classic validation of brittle fracture in SPH (Benz & Asphaug 1994;
-// Schaefer et al. 2016 sec. 4.4). Damage grows from Weibull flaws (src/damage.hpp); the
-// pieces are counted by friends-of-friends (src/fragments.hpp).
+// Schaefer et al. 2016 sec. 4.4). Damage grows from Weibull flaws (src/physics/damage.hpp); the
+// pieces are counted by friends-of-friends (src/compare/fragments.hpp).
 //
 // What it shows: a body in the strength regime breaking into fragments: a crushed zone at
 // the impact point, cracks running through the sphere behind the tensile waves that
@@ -40,11 +40,11 @@
 #include <string>
 #include <vector>
 
-#include "eos.hpp"
-#include "problem_name.hpp"
-#include "fragments.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "eos/eos.hpp"
+#include "run/problem_name.hpp"
+#include "compare/fragments.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -20,11 +20,11 @@
 // Refused:  a t_end whose shock, at (gamma - 1) t/2, is under 4 dx or outside 0.9 of the
 //           measured region (the front must be in it, a few particles out).
 // Output:   output/noh/{params.txt, snap_*.dat, conserved.dat, profile.dat}, `result: ...`.
-#include "compare.hpp"
-#include "eos.hpp"
-#include "problem_name.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "compare/compare.hpp"
+#include "eos/eos.hpp"
+#include "run/problem_name.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

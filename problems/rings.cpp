@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "problem_name.hpp"
-#include "eos.hpp"
-#include "simulation.hpp"
-#include "strength.hpp"
+#include "run/problem_name.hpp"
+#include "eos/eos.hpp"
+#include "run/simulation.hpp"
+#include "physics/strength.hpp"
 
 using namespace shatter;
 

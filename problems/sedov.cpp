@@ -11,7 +11,7 @@
 //           around the centre of the lattice, the nearest to a point explosion. (Spread
 //           over the kernel of the particles, 2h = 2.4 dx, the shell ran ahead by several
 //           per cent and the 3-D error did not fall with N: lecture note 01, sec. 1.5.)
-//           Exact shock radius R = xi0 (E t^2/rho0)^(1/(D+2)) from src/sedov.hpp (GSL
+//           Exact shock radius R = xi0 (E t^2/rho0)^(1/(D+2)) from src/compare/sedov.hpp (GSL
 //           quadrature); the defaults put it at R = 0.347 (3-D, t = 0.05); in 2-D use
 //           t_end = 0.09. `perturb` displaces the lattice randomly (GSL mt19937, `seed`,
 //           printed) for the stress tests.
@@ -41,12 +41,12 @@
 #include <string>
 #include <vector>
 
-#include "compare.hpp"
-#include "eos.hpp"
-#include "problem_name.hpp"
-#include "sedov.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "compare/compare.hpp"
+#include "eos/eos.hpp"
+#include "run/problem_name.hpp"
+#include "compare/sedov.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

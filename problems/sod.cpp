@@ -27,10 +27,10 @@
 #include <vector>
 #include <string>
 
-#include "eos.hpp"
-#include "problem_name.hpp"
-#include "riemann.hpp"
-#include "simulation.hpp"
+#include "eos/eos.hpp"
+#include "run/problem_name.hpp"
+#include "compare/riemann.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

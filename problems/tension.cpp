@@ -1,5 +1,5 @@
 // tension.cpp -- a basalt bar pulled apart at a constant strain rate: the strength that
-// Weibull flaws and Grady-Kipp crack growth give it (src/damage.hpp), against the weakest-
+// Weibull flaws and Grady-Kipp crack growth give it (src/physics/damage.hpp), against the weakest-
 // flaw law, its size dependence and the Grady-Kipp strain-rate scaling.
 //
 // What it shows: damage growing from flaws and taking the tension away; why a brittle
@@ -41,12 +41,12 @@
 #include <string>
 #include <vector>
 
-#include "compare.hpp"
-#include "problem_name.hpp"
-#include "eos.hpp"
-#include "fragments.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "compare/compare.hpp"
+#include "run/problem_name.hpp"
+#include "eos/eos.hpp"
+#include "compare/fragments.hpp"
+#include "setup/setup.hpp"
+#include "run/simulation.hpp"
 
 using namespace shatter;
 

@@ -298,7 +298,7 @@ timesteps() {
 # The build and the tests: a clean clone of HEAD built with `make -j2` (every problem and
 # the tests), each compiler call's CPU seconds and peak memory, the clean build's wall time,
 # the rebuild and link after an edit of a problem (problems/sod.cpp) and of a physics
-# module (src/damage.hpp, its declarations; and src/damage.cpp, its equations, in a
+# module (src/physics/damage.hpp, its declarations; and src/physics/damage.cpp, its equations, in a
 # revision that computes them there), a newcomer's first `make sod` in another fresh
 # clone, then the wall time of `make test` and `make check` once built; with a base revision, the same
 # (but make check) for BASE, and particle-updates per second of the hot loops, HEAD
@@ -319,12 +319,14 @@ EOS
     clean=$(timed_wall make -C "$dir" -s -j2 CXX="$dir.cxx" all build/tests)
     touch "$dir/problems/sod.cpp"
     problem=$(timed_wall make -C "$dir" -s build/sod)
-    touch "$dir/src/damage.hpp"
+    local damage=$dir/src/physics/damage  # src/damage in a revision before the folders
+    [ -f "$damage.hpp" ] || damage=$dir/src/damage
+    touch "$damage.hpp"
     module=$(timed_wall make -C "$dir" -s -j2 build/sod)
     local module_source=""
-    if [ -f "$dir/src/damage.cpp" ] && grep -q 'damage_rates' "$dir/src/damage.cpp"; then
-        touch "$dir/src/damage.cpp"  # where the module's equations are computed
-        module_source="; of src/damage.cpp $(timed_wall make -C "$dir" -s -j2 build/sod) s"
+    if [ -f "$damage.cpp" ] && grep -q 'damage_rates' "$damage.cpp"; then
+        touch "$damage.cpp"  # where the module's equations are computed
+        module_source="; of src/physics/damage.cpp $(timed_wall make -C "$dir" -s -j2 build/sod) s"
     fi
     git clone -q . "$dir.fresh" && (cd "$dir.fresh" && git checkout -q "$rev")
     first=$(timed_wall make -C "$dir.fresh" sod)
@@ -332,7 +334,7 @@ EOS
     echo "# build of $(git rev-parse --short "$rev") (clean clone, make -j2): object cpu_s peak_MB"
     sort -k2 -n "$log" | awk '{sub(".*/obj/", "", $1); printf "%-28s %6.1f %6.0f\n", $1, $2, $3 / 1024; s += $2; if ($3 > m) m = $3}
         END {printf "# all compiler calls: %.0f s CPU, peak %.0f MB\n", s, m / 1024}'
-    echo "# wall: clean build $clean s; after an edit of problems/sod.cpp $problem s; of src/damage.hpp $module s (make build/sod)$module_source; a newcomer's first make sod $first s"
+    echo "# wall: clean build $clean s; after an edit of problems/sod.cpp $problem s; of src/physics/damage.hpp $module s (make build/sod)$module_source; a newcomer's first make sod $first s"
 }
 build_times() {
     local base=${1:-} f=$out/build.txt work t0 t1 t2

@@ -13,7 +13,7 @@
 #include <cstdlib>
 #include <vector>
 
-#include "neighbours.hpp"
+#include "core/neighbours.hpp"
 
 using namespace shatter;
 

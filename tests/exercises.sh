@@ -135,7 +135,7 @@ wants() { [[ " $notes " == *" $1 "* ]]; }
 
 # Exercise 03.9, done as the note says in a copy of the working tree (its files that git
 # knows or would add, and its build, so that make rebuilds only what the edit touches): a linear drag module, its
-# file and one line (with its #include) in src/modules.hpp; then sod with it.
+# file and one line (with its #include) in src/physics/modules.hpp; then sod with it.
 module_exercise() {
     local copy here
     copy=$(mktemp -d /tmp/shatter-module.XXXXXX)
@@ -143,15 +143,15 @@ module_exercise() {
     git ls-files -z --cached --others --exclude-standard | xargs -0 tar cf - --ignore-failed-read 2> /dev/null |
         tar xf - -C "$copy"
     cp -a $bin "$copy/build"
-    cat > "$copy/src/drag.hpp" <<'EOS'
+    cat > "$copy/src/physics/drag.hpp" <<'EOS'
 // drag.hpp -- a linear drag, dv/dt = -v/tau (lecture note 03, exercise 9).
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
-#include "module.hpp"
-#include "parameters.hpp"
+#include "physics/module.hpp"
+#include "core/parameters.hpp"
 
 namespace shatter {
 
@@ -169,8 +169,8 @@ struct LinearDragModule : Module {
 
 }  // namespace shatter
 EOS
-    sed -i 's|^#include "damage.hpp"$|#include "damage.hpp"\n#include "drag.hpp"|; /^ *PorosityModule, /a\                                  LinearDragModule,      // a linear drag (lecture note 03, exercise 9)' \
-        "$copy/src/modules.hpp"
+    sed -i 's|^#include "physics/damage.hpp"$|#include "physics/damage.hpp"\n#include "physics/drag.hpp"|; /^ *PorosityModule, /a\                                  LinearDragModule,      // a linear drag (lecture note 03, exercise 9)' \
+        "$copy/src/physics/modules.hpp"
     local touched=$(( $(diff -r "$copy/src" src | grep -c '^Only in\|^diff') ))
     local t0=$(date +%s.%N)
     (cd "$copy" && make --no-print-directory build/sod > "$here/$out/$ex/build.log" 2>&1)
@@ -248,7 +248,7 @@ if wants 01; then
     done
     claim "R_mass lies within 10% of R_exact" "(r = $(key normalised R_mass) / $(key normalised R_exact) - 1) * r < 0.01"
     claim "the peak density is smoothed below the exact jump of 4 at this resolution" "$(key normalised rho_peak) < 4 && $(key normalised rho_peak) > 2"
-    by_hand "the fallback interval of gradient_normalisation (src/gradients.hpp) changed to accept every c"
+    by_hand "the fallback interval of gradient_normalisation (src/sph/gradients.hpp) changed to accept every c"
 
     exercise 01.6 "The start of a blast"
     run wide sedov N=24 deposit_h=1.2

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "particles.hpp"
-#include "scene.hpp"
+#include "core/particles.hpp"
+#include "core/scene.hpp"
 
 namespace shatter {
 

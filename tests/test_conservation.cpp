@@ -9,16 +9,16 @@
 #include <fstream>
 #include <iterator>
 
-#include "diagnostics.hpp"
-#include "eos.hpp"
-#include "hydro.hpp"
-#include "integrator.hpp"
-#include "kernels.hpp"
-#include "neighbours.hpp"
-#include "scene.hpp"
-#include "gravity.hpp"
-#include "setup.hpp"
-#include "strength.hpp"
+#include "run/diagnostics.hpp"
+#include "eos/eos.hpp"
+#include "sph/hydro.hpp"
+#include "time/integrator.hpp"
+#include "core/kernels.hpp"
+#include "core/neighbours.hpp"
+#include "core/scene.hpp"
+#include "physics/gravity.hpp"
+#include "setup/setup.hpp"
+#include "physics/strength.hpp"
 #include "test_clouds.hpp"
 #include "test_drift.hpp"
 

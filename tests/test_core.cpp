@@ -8,14 +8,14 @@
 #include <algorithm>
 #include <numeric>
 
-#include "diagnostics.hpp"
-#include "eos.hpp"
-#include "hydro.hpp"
-#include "integrator.hpp"
-#include "kernels.hpp"
-#include "compare.hpp"
-#include "setup.hpp"
-#include "run_checks.hpp"
+#include "run/diagnostics.hpp"
+#include "eos/eos.hpp"
+#include "sph/hydro.hpp"
+#include "time/integrator.hpp"
+#include "core/kernels.hpp"
+#include "compare/compare.hpp"
+#include "setup/setup.hpp"
+#include "run/run_checks.hpp"
 #include "test_clouds.hpp"
 
 using namespace shatter;

@@ -1,4 +1,4 @@
-// tests/test_damage.cpp -- tensile damage (src/damage.hpp) and fragments (src/fragments.hpp):
+// tests/test_damage.cpp -- tensile damage (src/physics/damage.hpp) and fragments (src/compare/fragments.hpp):
 // the Weibull flaw generator, the growth law of one particle under a prescribed tension,
 // what damage does to the stress, conservation in a body that cracks, the fragment finder,
 // the tension problem's checks and its bad input.
@@ -10,14 +10,14 @@
 #include <numbers>
 #include <vector>
 
-#include "damage.hpp"
-#include "diagnostics.hpp"
-#include "eos.hpp"
-#include "fragments.hpp"
-#include "hydro.hpp"
-#include "integrator.hpp"
-#include "setup.hpp"
-#include "run_options.hpp"
+#include "physics/damage.hpp"
+#include "run/diagnostics.hpp"
+#include "eos/eos.hpp"
+#include "compare/fragments.hpp"
+#include "sph/hydro.hpp"
+#include "time/integrator.hpp"
+#include "setup/setup.hpp"
+#include "run/run_options.hpp"
 #include "test_drift.hpp"
 #include "test_support.hpp"
 

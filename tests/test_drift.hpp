@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "diagnostics.hpp"
+#include "run/diagnostics.hpp"
 
 namespace shatter {
 

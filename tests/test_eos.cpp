@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "eos.hpp"
+#include "eos/eos.hpp"
 #include "test_support.hpp"
 
 using namespace shatter;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "riemann.hpp"
-#include "sedov.hpp"
+#include "compare/riemann.hpp"
+#include "compare/sedov.hpp"
 #include "test_support.hpp"
 
 using namespace shatter;

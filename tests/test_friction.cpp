@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "friction.hpp"
-#include "strength.hpp"
+#include "physics/friction.hpp"
+#include "physics/strength.hpp"
 
 using namespace shatter;
 

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "gravity.hpp"
+#include "physics/gravity.hpp"
 
 using namespace shatter;
 

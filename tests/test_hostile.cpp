@@ -11,9 +11,9 @@
 #include <new>
 #include <string>
 
-#include "errors.hpp"
-#include "io.hpp"
-#include "parameters.hpp"
+#include "core/errors.hpp"
+#include "core/io.hpp"
+#include "core/parameters.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "kernels.hpp"
+#include "core/kernels.hpp"
 
 using namespace shatter;
 

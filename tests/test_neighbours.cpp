@@ -9,7 +9,7 @@
 #include <cmath>
 #include <set>
 
-#include "neighbours.hpp"
+#include "core/neighbours.hpp"
 
 using namespace shatter;
 

@@ -1,4 +1,4 @@
-// tests/test_porosity.cpp -- the P-alpha model (src/porosity.hpp): crush curves and their
+// tests/test_porosity.cpp -- the P-alpha model (src/physics/porosity.hpp): crush curves and their
 // slopes, a particle driven along a loading path, a porous block at rest, conservation
 // while crushing, the compaction problem against its exact solution, and bad input.
 #include <gtest/gtest.h>
@@ -6,14 +6,14 @@
 #include <cmath>
 #include <string>
 
-#include "eos.hpp"
-#include "hugoniot.hpp"
-#include "integrator.hpp"
-#include "porosity.hpp"
-#include "setup.hpp"
-#include "hydro.hpp"
-#include "material.hpp"
-#include "modules.hpp"
+#include "eos/eos.hpp"
+#include "compare/hugoniot.hpp"
+#include "time/integrator.hpp"
+#include "physics/porosity.hpp"
+#include "setup/setup.hpp"
+#include "sph/hydro.hpp"
+#include "physics/material.hpp"
+#include "physics/modules.hpp"
 #include "test_drift.hpp"
 #include "test_support.hpp"
 

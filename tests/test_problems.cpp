@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "riemann.hpp"
+#include "compare/riemann.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;

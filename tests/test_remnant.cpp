@@ -1,4 +1,4 @@
-// tests/test_remnant.cpp -- the largest remnant by the energy iteration (src/remnant.hpp) on
+// tests/test_remnant.cpp -- the largest remnant by the energy iteration (src/compare/remnant.hpp) on
 // constructed cases whose answer is known, the impact energies, and the disruption problem
 // (problems/disruption.cpp): a target alone stays at rest, a tiny disruption conserves,
 // bad input is refused.
@@ -9,10 +9,10 @@
 #include <numbers>
 #include <vector>
 
-#include "graded_ball.hpp"
-#include "kernels.hpp"
-#include "remnant.hpp"
-#include "setup.hpp"
+#include "setup/graded_ball.hpp"
+#include "core/kernels.hpp"
+#include "compare/remnant.hpp"
+#include "setup/setup.hpp"
 #include "test_support.hpp"
 
 using namespace shatter;

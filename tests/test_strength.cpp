@@ -8,13 +8,13 @@
 #include <cmath>
 #include <Eigen/Geometry>
 
-#include "eos.hpp"
-#include "hydro.hpp"
-#include "kernels.hpp"
-#include "material.hpp"
-#include "neighbours.hpp"
-#include "scene.hpp"
-#include "strength.hpp"
+#include "eos/eos.hpp"
+#include "sph/hydro.hpp"
+#include "core/kernels.hpp"
+#include "physics/material.hpp"
+#include "core/neighbours.hpp"
+#include "core/scene.hpp"
+#include "physics/strength.hpp"
 
 using namespace shatter;
 

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "integrator.hpp"
-#include "neighbours.hpp"
-#include "setup.hpp"
+#include "time/integrator.hpp"
+#include "core/neighbours.hpp"
+#include "setup/setup.hpp"
 #include "test_clouds.hpp"
 
 using namespace shatter;
