@@ -306,23 +306,37 @@ double flank_slope_deg(const std::vector<double>& profile, const CliffGeometry& 
     return std::atan2(0.5 * top, x_low - x_high) * 180.0 / std::numbers::pi;
 }
 
+// The refusal of too many particles: the floor's and the wall's three layers and the body, times the width.
 template <int D>
-int cliff(const Parameters& par) {
-    const CliffGeometry c = cliff_geometry(par);
-    const double dx = c.dx, L0 = c.L0, H0 = c.H0, g = c.g;
-    const Murnaghan eos(c.rho0, c.K);
+void check_cliff_particle_count(const Parameters& par, const CliffGeometry& c) {
+    const double dx = c.dx, L0 = c.L0, H0 = c.H0;
     check_particle_count<D>(cliff_scene, (3.0 * (c.floor_length / dx + 3.0) + 3.0 * (H0 / dx + 3.0) +
                                  c.base_width * H0 / (dx * dx)) * (D == 3 ? par.integer("width") : 1),
                                 par.real("h_factor"), "n = " + show(par.integer("n")) + ", floor_length = " +
                                 show(c.floor_length / L0) + " L0");
-    const long width = D == 3 ? par.integer("width") : 1;
-    Particles<D> p = cliff_particles<D>(cliff_section(c, par), c, width);
+}
+
+// The box of a slab `width` spacings across.
+template <int D>
+Box<D> slab_box(long width, double dx) {
     Box<D> box;  // open, and periodic across the slab in 3-D
     if constexpr (D == 3) {
         box.periodic[1] = true;
         box.lo[1] = 0.0;
         box.hi[1] = static_cast<double>(width) * dx;
     }
+    return box;
+}
+
+template <int D>
+int cliff(const Parameters& par) {
+    const CliffGeometry c = cliff_geometry(par);
+    const double dx = c.dx, L0 = c.L0, H0 = c.H0, g = c.g;
+    const Murnaghan eos(c.rho0, c.K);
+    check_cliff_particle_count<D>(par, c);
+    const long width = D == 3 ? par.integer("width") : 1;
+    Particles<D> p = cliff_particles<D>(cliff_section(c, par), c, width);
+    const Box<D> box = slab_box<D>(width, dx);
     const Extent start = granular_extent<D>(p, dx, c.floor_length, nullptr);
 
     // --- 3. run, recording the profile at t = tau --------------------------------------

@@ -71,82 +71,130 @@ int matrix_plates(const Parameters& par, const Tillotson& matrix, RunOptions opt
     return 0;
 }
 
+// The run options: the end time from run_to in L/U_e (t_end and dt_out are refused), the distention step.
+RunOptions compaction_run_options(const Parameters& par, double L, double U_e) {
+    RunOptions opt = read_run_options(par, problem_name);
+    if (par.given("t_end") || par.given("dt_out")) {
+        throw InputError("set the end time with run_to (t_end and dt_out are set from it)");
+    }
+    opt.alpha_step = par.real("alpha_step");
+    opt.t_end = opt.dt_out = par.real("run_to") * L / U_e;
+    return opt;
+}
+
+// The two porous plates at rho0 and alpha_0, each N particles thick, meeting at x = 0 at +-u_p.
+Particles<1> porous_plates(const Porous& eos, const CompactionWaves& exact, double u_p, double L, double dx, long N) {
+    auto p = uniform_particles<1>(porous_fluid, cubic_lattice<1>(-L, 2 * N, dx), dx, exact.rho0, 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
+        p.distention[i] = eos.initial_distention();
+    }
+    return p;
+}
+
+// The two-wave solution at the end time t: the compaction front at x_c and the precursor's at x_e
+// (in the frame of the contact, the piston at u_p), the initial distention and the crush curve's P_e.
+struct WavesAtEnd {
+    double t, u_p, x_c, x_e, alpha_0, P_e;
+};
+
+// What the plates show at t: the precursor's and the compaction wave's fronts (the largest |x|),
+// and the samples of the medians (rho, P, alpha, u in the compacted zone, P in the precursor).
+struct Measured {
+    double front_e = 0.0, front_c = 0.0;
+    std::vector<double> rho, P, alpha, u, P_precursor;
+};
+
+// profile.dat: every particle's x, v, rho, P, alpha and u; returns the fronts and samples measured on them.
+Measured write_profile(const Particles<1>& p, const CompactionWaves& exact, const WavesAtEnd& w,
+                       const std::string& path) {
+    const double x_c = w.x_c, x_e = w.x_e, P_e = w.P_e;
+    const double alpha_mid = 0.5 * ((exact.waves == 2 ? exact.alpha_e : w.alpha_0) + exact.alpha_1);
+    Measured m;
+    AtomicFile profile(path);
+    profile.stream() << "# compaction at t = " << w.t << " s\n"
+                     << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]", "u [J/kg]"});
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double x = std::abs(p.x[i][0]);
+        if (p.P[i] > 0.5 * (exact.waves == 2 ? P_e : exact.P_1)) m.front_e = std::max(m.front_e, x);
+        if (p.distention[i] < alpha_mid) m.front_c = std::max(m.front_c, x);
+        if (x > 0.2 * x_c && x < 0.8 * x_c) {
+            m.rho.push_back(p.rho[i]), m.P.push_back(p.P[i]), m.alpha.push_back(p.distention[i]), m.u.push_back(p.u[i]);
+        }
+        if (x > x_c + 0.2 * (x_e - x_c) && x < x_c + 0.8 * (x_e - x_c)) m.P_precursor.push_back(p.P[i]);
+        profile.stream() << p.x[i][0] << ' ' << p.v[i][0] << ' ' << p.rho[i] << ' ' << p.P[i] << ' '
+                         << p.distention[i] << ' ' << p.u[i] << '\n';
+    }
+    profile.commit();
+    return m;
+}
+
+// exact.dat: the two-wave solution at t, from the contact to the plate's far end.
+void write_exact_profile(const CompactionWaves& exact, const WavesAtEnd& w, double L, const std::string& path) {
+    const double t = w.t, u_p = w.u_p, x_c = w.x_c, x_e = w.x_e, alpha_0 = w.alpha_0, P_e = w.P_e;
+    // the exact profile on x >= 0 (the left half is its mirror image)
+    AtomicFile table(path);
+    table.stream() << "# exact two-wave solution at t = " << t << " s (x >= 0)\n"
+                   << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]"});
+    const std::vector<std::vector<double>> rows = {
+        {0.0, 0.0, exact.rho_1, exact.P_1, exact.alpha_1}, {x_c, 0.0, exact.rho_1, exact.P_1, exact.alpha_1},
+        {x_c, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e}, {x_e, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e},
+        {x_e, -u_p, exact.rho0, 0.0, alpha_0}, {L - u_p * t, -u_p, exact.rho0, 0.0, alpha_0}};
+    for (const auto& r : rows) table.stream() << r[0] << ' ' << r[1] << ' ' << r[2] << ' ' << r[3] << ' ' << r[4] << '\n';
+    table.commit();
+}
+
+// The wave speeds U_e, U_c and the medians behind the waves against the two-wave solution: the files, the result.
+void compare_with_two_waves(const Parameters& par, const RunOptions& opt, const RunStats& stats, const Particles<1>& p,
+                            const CompactionWaves& exact, double u_p, double L) {
+    const double t = opt.t_end, x_c = (exact.U_1 - u_p) * t, x_e = (exact.U_e - u_p) * t;
+    const double alpha_0 = par.real("alpha_0"), P_e = par.real("P_e");
+    const WavesAtEnd w{t, u_p, x_c, x_e, alpha_0, P_e};
+    const Measured m = write_profile(p, exact, w, opt.out + "/profile.dat");
+    write_exact_profile(exact, w, L, opt.out + "/exact.dat");
+    const double U_e = m.front_e / t + u_p, U_c = m.front_c / t + u_p;
+    print_result(opt, stats,
+                 {{"U_e", U_e}, {"U_e_exact", exact.U_e}, {"U_e_err", U_e / exact.U_e - 1.0},
+                  {"U_c", U_c}, {"U_c_exact", exact.U_1}, {"U_c_err", U_c / exact.U_1 - 1.0},
+                  {"rho_err", median(m.rho) / exact.rho_1 - 1.0}, {"P_err", median(m.P) / exact.P_1 - 1.0},
+                  {"u_err", median(m.u) / exact.u_1 - 1.0}, {"alpha_err", median(m.alpha) / exact.alpha_1 - 1.0},
+                  {"P_e_err", exact.waves == 2 ? median(m.P_precursor) / P_e - 1.0 : 0.0},
+                  {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.total()}},
+                 {{"crush_curve", par.text("crush_curve")}, {"waves", std::to_string(exact.waves)}});
+}
+
+// The two plates against the two-wave solution (pores=off: the solid matrix alone, no comparison).
+int compaction(const Parameters& par) {
+    if (par.text("pores") == "on" && !(par.real("alpha_0") > 1.0)) {
+        throw InputError("alpha_0 = 1 has no pores to crush, so there is no compaction wave to "
+                         "measure (pores=off runs the solid matrix alone)");
+    }
+    const Tillotson matrix(tillotson_material(par.text("material")));
+    const double rho_s0 = matrix.material().rho0;
+    const Porous eos(matrix, read_crush_curve(par, par.real("alpha_0"), rho_s0));
+    const double u_p = par.real("u_piston"), L = par.real("L");
+    const CompactionWaves exact = compaction_waves(eos, u_p);
+    const RunOptions opt = compaction_run_options(par, L, exact.U_e);
+    const long N = par.integer("N");
+    const double dx = L / static_cast<double>(N);
+    if (par.text("pores") == "off") return matrix_plates(par, matrix, opt, u_p, dx, N);
+    Particles<1> p = porous_plates(eos, exact, u_p, L, dx, N);
+    std::printf("%s: exact U_e = %.6g m/s (c_e = %.6g), P_e = %.4g Pa; U_c = %.6g m/s, rho_1 = %.6g, "
+                "P_1 = %.6g Pa, u_1 = %.6g J/kg, alpha_1 = %.6g\n", problem_name, exact.U_e, par.real("c_e"), par.real("P_e"),
+                exact.U_1, exact.rho_1, exact.P_1, exact.u_1, exact.alpha_1);
+
+    // --- 3. run ----------------------------------------------------------------------
+    const RunStats stats = run(p, Box<1>(), eos, opt, par);
+
+    // --- 4. compare with the two-wave solution ---------------------------------------
+    compare_with_two_waves(par, opt, stats, p, exact, u_p, L);
+    return 0;
+}
+
 int main(int argc, char** argv) {
     return guarded_main(problem_name, [&] {
         Parameters par = compaction_parameters();
         if (!par.parse(argc, argv)) return;
-        if (par.text("pores") == "on" && !(par.real("alpha_0") > 1.0)) {
-            throw InputError("alpha_0 = 1 has no pores to crush, so there is no compaction wave to "
-                             "measure (pores=off runs the solid matrix alone)");
-        }
-        const Tillotson matrix(tillotson_material(par.text("material")));
-        const double rho_s0 = matrix.material().rho0;
-        const Porous eos(matrix, read_crush_curve(par, par.real("alpha_0"), rho_s0));
-        const double u_p = par.real("u_piston"), L = par.real("L");
-        const CompactionWaves exact = compaction_waves(eos, u_p);
-        RunOptions opt = read_run_options(par, problem_name);
-        if (par.given("t_end") || par.given("dt_out")) {
-            throw InputError("set the end time with run_to (t_end and dt_out are set from it)");
-        }
-        opt.alpha_step = par.real("alpha_step");
-        opt.t_end = opt.dt_out = par.real("run_to") * L / exact.U_e;
-        const long N = par.integer("N");
-        const double dx = L / static_cast<double>(N);
-        if (par.text("pores") == "off") {
-            matrix_plates(par, matrix, opt, u_p, dx, N);
-            return;
-        }
-        auto p = uniform_particles<1>(porous_fluid, cubic_lattice<1>(-L, 2 * N, dx), dx, exact.rho0, 0.0);
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            p.v[i][0] = p.x[i][0] < 0.0 ? u_p : -u_p;
-            p.distention[i] = eos.initial_distention();
-        }
-        std::printf("%s: exact U_e = %.6g m/s (c_e = %.6g), P_e = %.4g Pa; U_c = %.6g m/s, rho_1 = %.6g, "
-                    "P_1 = %.6g Pa, u_1 = %.6g J/kg, alpha_1 = %.6g\n", problem_name, exact.U_e, par.real("c_e"), par.real("P_e"),
-                    exact.U_1, exact.rho_1, exact.P_1, exact.u_1, exact.alpha_1);
-
-        // --- 3. run ----------------------------------------------------------------------
-        const RunStats stats = run(p, Box<1>(), eos, opt, par);
-
-        // --- 4. compare with the two-wave solution ---------------------------------------
-        const double t = opt.t_end, x_c = (exact.U_1 - u_p) * t, x_e = (exact.U_e - u_p) * t;
-        const double alpha_0 = par.real("alpha_0"), P_e = par.real("P_e");
-        const double alpha_mid = 0.5 * ((exact.waves == 2 ? exact.alpha_e : alpha_0) + exact.alpha_1);
-        double front_e = 0.0, front_c = 0.0;
-        std::vector<double> rho, P, alpha, u, P_precursor;
-        AtomicFile profile(opt.out + "/profile.dat");
-        profile.stream() << "# compaction at t = " << t << " s\n"
-                         << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]", "u [J/kg]"});
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            const double x = std::abs(p.x[i][0]);
-            if (p.P[i] > 0.5 * (exact.waves == 2 ? P_e : exact.P_1)) front_e = std::max(front_e, x);
-            if (p.distention[i] < alpha_mid) front_c = std::max(front_c, x);
-            if (x > 0.2 * x_c && x < 0.8 * x_c) {
-                rho.push_back(p.rho[i]), P.push_back(p.P[i]), alpha.push_back(p.distention[i]), u.push_back(p.u[i]);
-            }
-            if (x > x_c + 0.2 * (x_e - x_c) && x < x_c + 0.8 * (x_e - x_c)) P_precursor.push_back(p.P[i]);
-            profile.stream() << p.x[i][0] << ' ' << p.v[i][0] << ' ' << p.rho[i] << ' ' << p.P[i] << ' '
-                             << p.distention[i] << ' ' << p.u[i] << '\n';
-        }
-        profile.commit();
-        // the exact profile on x >= 0 (the left half is its mirror image)
-        AtomicFile table(opt.out + "/exact.dat");
-        table.stream() << "# exact two-wave solution at t = " << t << " s (x >= 0)\n"
-                       << column_legend({"x [m]", "v [m/s]", "rho [kg/m^3]", "P [Pa]", "alpha [1]"});
-        const std::vector<std::vector<double>> rows = {
-            {0.0, 0.0, exact.rho_1, exact.P_1, exact.alpha_1}, {x_c, 0.0, exact.rho_1, exact.P_1, exact.alpha_1},
-            {x_c, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e}, {x_e, exact.v_e - u_p, exact.rho_e, P_e, exact.alpha_e},
-            {x_e, -u_p, exact.rho0, 0.0, alpha_0}, {L - u_p * t, -u_p, exact.rho0, 0.0, alpha_0}};
-        for (const auto& r : rows) table.stream() << r[0] << ' ' << r[1] << ' ' << r[2] << ' ' << r[3] << ' ' << r[4] << '\n';
-        table.commit();
-        const double U_e = front_e / t + u_p, U_c = front_c / t + u_p;
-        print_result(opt, stats,
-                     {{"U_e", U_e}, {"U_e_exact", exact.U_e}, {"U_e_err", U_e / exact.U_e - 1.0},
-                      {"U_c", U_c}, {"U_c_exact", exact.U_1}, {"U_c_err", U_c / exact.U_1 - 1.0},
-                      {"rho_err", median(rho) / exact.rho_1 - 1.0}, {"P_err", median(P) / exact.P_1 - 1.0},
-                      {"u_err", median(u) / exact.u_1 - 1.0}, {"alpha_err", median(alpha) / exact.alpha_1 - 1.0},
-                      {"P_e_err", exact.waves == 2 ? median(P_precursor) / P_e - 1.0 : 0.0},
-                      {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.total()}},
-                     {{"crush_curve", par.text("crush_curve")}, {"waves", std::to_string(exact.waves)}});
+        compaction(par);
     });
 }

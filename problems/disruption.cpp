@@ -391,73 +391,80 @@ std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& h
     return results;
 }
 
-int disruption(const Parameters& par, int number) {
-    const Scene scene = case_scene(number, par.text("yield"));
-    check_impact(par);
-    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
+// The bodies' bulk density: case 5's that of its matrix (rho_bulk refused), else rho_bulk.
+double case_bulk_density(const Parameters& par, int number) {
     if (number == basalt_case && par.given("rho_bulk")) {
         throw InputError("case 5 is intact basalt at its matrix's density: rho_bulk is not its key");
     }
-    const double angle_deg = par.real("angle");
-    const double rho_bulk =
-        number == basalt_case ? tillotson_material(par.text("matrix")).rho0 : par.real("rho_bulk");
-    const bool impact = par.text("impact") == "on";
-    const Spacings spacing = impact_spacings(par);
-    const double dx = spacing.dx, dx_fine = spacing.fine;
-    check_particle_count<3>(scene, spacing.particle_estimate(R_t, R_p), par.real("h_factor"),
-                            "resolution = " + show(par.integer("resolution")));
-    const Porous eos = case_eos(par, scene, rho_bulk, number);
-    const RunOptions opt = case_run_options(par, scene, eos, number);
-    const double G = opt.self_gravity.G;
+    return number == basalt_case ? tillotson_material(par.text("matrix")).rho0 : par.real("rho_bulk");
+}
 
+// The balls of an impact: the target (graded towards the impact site) and, impact=on, the projectile.
+std::vector<Ball> impact_balls(const Parameters& par, const Spacings& spacing, bool impact) {
+    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
+    const double dx = spacing.dx, dx_fine = spacing.fine;
     // the target at rest at the origin; the projectile one spacing short of contact, on the
     // target's lattice or on one of spacing R_p/2 if that is finer
-    const double theta = angle_deg * std::numbers::pi / 180.0;
+    const double theta = par.real("angle") * std::numbers::pi / 180.0;
     std::vector<Ball> balls = {{R_t, dx, Vec<3>::Zero(), Vec<3>::Zero(), dx_fine,
                                 oblique_impact_start(R_t, R_p, theta, 0.0).normalized(), spacing.grading}};
     if (impact) {
         balls.push_back({R_p, spacing.projectile, oblique_impact_start(R_t, R_p, theta, dx_fine), Vec<3>(v, 0.0, 0.0)});
     }
-    auto [p, n_target, body] = balls_at_rest_inside(scene, balls, eos, rho_bulk, G);
-    double M_t = 0.0, m_p = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? M_t : m_p) += p.m[i];
-    const double M_tot = M_t + m_p;
+    return balls;
+}
+
+// The two bodies as set up: the target's radius and bulk density, its mass and the projectile's.
+struct TwoBodies {
+    double R_t, rho_bulk, M_t = 0.0, m_p = 0.0;
+};
+// The two bodies' masses: the target's first n_target particles, the projectile's the rest.
+TwoBodies two_bodies(const Particles<3>& p, std::size_t n_target, double R_t, double rho_bulk) {
+    TwoBodies b{R_t, rho_bulk};
+    for (std::size_t i = 0; i < p.size(); ++i) (i < n_target ? b.M_t : b.m_p) += p.m[i];
+    return b;
+}
+
+// The impact, printed: both bodies, the spacings, the impact energies Q and Q_R, and R_C1.
+void print_impact(const Parameters& par, int number, const Particles<3>& p, std::size_t n_target, const TwoBodies& b,
+                  const Spacings& spacing) {
+    const double R_t = b.R_t, R_p = par.real("R_p"), v = par.real("v_impact"), angle_deg = par.real("angle");
+    const double dx = spacing.dx, dx_fine = spacing.fine, M_t = b.M_t, m_p = b.m_p, M_tot = M_t + m_p;
     const double Q = specific_impact_energy(m_p, M_t, v), Q_R = reduced_impact_energy(m_p, M_t, v);
     std::printf("%s: case %d (%s): target %zu particles (R_t = %.4g km, %.4g kg), projectile %zu particles "
                 "(R_p = %.4g km, %.4g kg) at %.4g m/s, %.4g deg; dx = %.4g km, at the impact site %.4g km\n"
                 "%s: Q = %.4g J/kg (%.4g erg/g), Q_R = %.4g J/kg, R_C1 = %.4g km\n",
                 problem_name, number, case_names[number - 1], n_target, R_t * 1e-3, M_t, p.size() - n_target, R_p * 1e-3, m_p, v,
                 angle_deg, dx * 1e-3, dx_fine * 1e-3, problem_name, Q, Q * 1e4, Q_R, combined_radius(M_tot) * 1e-3);
-    if (scene.damage) {  // each body its own flaws
-        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
-    }
+}
 
-    // --- 3. run, with the largest remnant at every snapshot time -------------------------------
-    const double bond = par.real("bond") * dx;
-    RemnantHistory<3> history(problem_name, opt.dt_out, bond, M_tot, opt.self_gravity, par.real("bond_check") * dx);
-    const Vec<3> site = R_t * balls[0].impact_site;  // from the target's centre
-    const RestState rest_0 = rest_state(p, R_t, site);
-    double radius_change = 0.0, centre_change = 0.0, site_change = 0.0;  // largest over the snapshots (impact=off)
-    const auto observe = [&](double t, const Particles<3>& q) {
-        if (impact) return history.observe(t, q);
+// impact=off: the target's rest state at the start, and its largest changes over the snapshots.
+struct RestChanges {
+    double R_t;
+    Vec<3> site;  // from the target's centre
+    RestState start;
+    double radius = 0.0, centre = 0.0, site_density = 0.0;
+    void observe(const Particles<3>& q) {
         const RestState rest = rest_state(q, R_t, site);
-        radius_change = std::max(radius_change, std::abs(rest.radius / rest_0.radius - 1.0));
-        centre_change = std::max(centre_change, std::abs(rest.rho_centre / rest_0.rho_centre - 1.0));
-        site_change = std::max(site_change, std::abs(rest.rho_site / rest_0.rho_site - 1.0));
-    };
-    const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<3>(observe));
-
-    // --- 4. against the seed ----------------------------------------------------------------------
-    const double step = stats.step_cpu_seconds;
-    std::vector<std::pair<std::string, double>> results;
-    if (impact) {
-        results = remnant_results(history, p, opt, number, par.real("bond"), m_p, M_t, v);
-    } else {
-        // no remnant: an earlier impact's tables in this directory would be taken for this run's
-        for (const char* stale : {"/remnant.dat", "/fragments.dat"}) std::filesystem::remove(opt.out + stale);
-        results = {{"radius_change", radius_change}, {"central_density_change", centre_change},
-                   {"site_density_change", site_change}};
+        radius = std::max(radius, std::abs(rest.radius / start.radius - 1.0));
+        centre = std::max(centre, std::abs(rest.rho_centre / start.rho_centre - 1.0));
+        site_density = std::max(site_density, std::abs(rest.rho_site / start.rho_site - 1.0));
     }
+};
+
+// impact=off: the results of the target at rest (and no remnant tables in `out`).
+std::vector<std::pair<std::string, double>> rest_results(const std::string& out, const RestChanges& rest) {
+    // no remnant: an earlier impact's tables in this directory would be taken for this run's
+    for (const char* stale : {"/remnant.dat", "/fragments.dat"}) std::filesystem::remove(out + stale);
+    return {{"radius_change", rest.radius}, {"central_density_change", rest.centre},
+            {"site_density_change", rest.site_density}};
+}
+
+// Appends the mass excess, momentum and energy conservation (with gravity) and the shares of CPU time.
+void add_conservation_and_cost(std::vector<std::pair<std::string, double>>& results, const RunStats& stats,
+                               bool impact, const TwoBodies& b, double G) {
+    const double step = stats.step_cpu_seconds;
+    const double R_t = b.R_t, rho_bulk = b.rho_bulk, M_t = b.M_t, M_tot = b.M_t + b.m_p;
     const Conserved &c0 = stats.initial, &c1 = stats.final;
     const double p_scale = impact ? c0.momentum.norm() : M_tot * std::sqrt(G * M_tot / R_t);
     // the target's mass over rho_bulk (4 pi/3) R_t^3, less 1: the lithostatic compression's
@@ -469,6 +476,49 @@ int disruption(const Parameters& par, int number) {
     results.push_back({"gravity_evaluations", static_cast<double>(stats.gravity_evaluations)});
     results.push_back({"neighbour_share", stats.neighbour_cpu_seconds / step});
     results.push_back({"hydro_share", 1.0 - (stats.gravity_cpu_seconds + stats.neighbour_cpu_seconds) / step});
+}
+
+int disruption(const Parameters& par, int number) {
+    const Scene scene = case_scene(number, par.text("yield"));
+    check_impact(par);
+    const double R_t = par.real("R_t"), R_p = par.real("R_p"), v = par.real("v_impact");
+    const double rho_bulk = case_bulk_density(par, number);
+    const bool impact = par.text("impact") == "on";
+    const Spacings spacing = impact_spacings(par);
+    const double dx = spacing.dx;
+    check_particle_count<3>(scene, spacing.particle_estimate(R_t, R_p), par.real("h_factor"),
+                            "resolution = " + show(par.integer("resolution")));
+    const Porous eos = case_eos(par, scene, rho_bulk, number);
+    const RunOptions opt = case_run_options(par, scene, eos, number);
+    const double G = opt.self_gravity.G;
+    const std::vector<Ball> balls = impact_balls(par, spacing, impact);
+    auto [p, n_target, body] = balls_at_rest_inside(scene, balls, eos, rho_bulk, G);
+    const TwoBodies bodies = two_bodies(p, n_target, R_t, rho_bulk);
+    const double M_t = bodies.M_t, m_p = bodies.m_p, M_tot = M_t + m_p;
+    print_impact(par, number, p, n_target, bodies, spacing);
+    if (scene.damage) {  // each body its own flaws
+        assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name);
+    }
+
+    // --- 3. run, with the largest remnant at every snapshot time -------------------------------
+    const double bond = par.real("bond") * dx;
+    RemnantHistory<3> history(problem_name, opt.dt_out, bond, M_tot, opt.self_gravity, par.real("bond_check") * dx);
+    const Vec<3> site = R_t * balls[0].impact_site;  // from the target's centre
+    RestChanges rest{R_t, site, rest_state(p, R_t, site)};  // largest over the snapshots (impact=off)
+    const auto observe = [&](double t, const Particles<3>& q) {
+        if (impact) return history.observe(t, q);
+        rest.observe(q);
+    };
+    const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<3>(observe));
+
+    // --- 4. against the seed ----------------------------------------------------------------------
+    std::vector<std::pair<std::string, double>> results;
+    if (impact) {
+        results = remnant_results(history, p, opt, number, par.real("bond"), m_p, M_t, v);
+    } else {
+        results = rest_results(opt.out, rest);
+    }
+    add_conservation_and_cost(results, stats, impact, bodies, G);
     print_result(opt, stats, results,
                  {{"case", std::to_string(number)}, {"impact", par.text("impact")},
                   {"resolution", std::to_string(par.integer("resolution"))}});

@@ -75,11 +75,8 @@ double collins_yield(const FrictionParameters& f, double D, double u_melt, doubl
     return ((1.0 - D) * intact + D * damaged) * std::max(0.0, 1.0 - u / u_melt);
 }
 
-int flyer(const Parameters& par, const Scene& scene) {
-    const Tillotson eos(tillotson_material(par.text("material")));
-    const double rho0 = eos.material().rho0, L = par.real("L"), u_p = 0.5 * par.real("v_impact");
-    const long N = par.integer("N");
-    const double dx = L / static_cast<double>(N);
+// The run options: the strength and friction of the plates (the end time is set from run_to).
+RunOptions flyer_run_options(const Parameters& par, const Scene& scene) {
     RunOptions opt = read_run_options(par, problem_name);
     if (par.given("t_end") || par.given("dt_out")) throw InputError("set the end time with run_to (in L/U)");
     // The published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3).
@@ -89,6 +86,15 @@ int flyer(const Parameters& par, const Scene& scene) {
     if (scene.friction && !(par.real("Y_M") > par.real("cohesion"))) {
         throw InputError("the limiting strength Y_M must exceed the cohesion");
     }
+    return opt;
+}
+
+int flyer(const Parameters& par, const Scene& scene) {
+    const Tillotson eos(tillotson_material(par.text("material")));
+    const double rho0 = eos.material().rho0, L = par.real("L"), u_p = 0.5 * par.real("v_impact");
+    const long N = par.integer("N");
+    const double dx = L / static_cast<double>(N);
+    RunOptions opt = flyer_run_options(par, scene);
     const double D = par.real("damage");
     const ShockedState exact =
         scene.friction ? hugoniot_state(eos, rho0, u_p, [&](double P, double u) {

@@ -148,6 +148,111 @@ std::vector<double> parse_list(const std::string& text) {
     return values;
 }
 
+// One evaluation of the sphere's gravity: every particle's acceleration and potential, and its CPU time.
+struct Field {
+    std::vector<Vec<3>> a;
+    std::vector<double> phi;
+    double seconds = std::nan("");  // NaN: not timed (direct summation not run)
+};
+
+// What section 3 measured: direct summation (if N <= direct_max), the tree's last evaluation, the
+// tree's rms error and CPU seconds at theta = 0.5 (quadrupole; NaN: 0.5 not among the angles), its cells.
+struct GravityRuns {
+    bool do_direct = false;
+    Field direct, tree;
+    double error_at_half = std::nan(""), seconds_at_half = std::nan("");
+    std::size_t cells = 0;
+};
+
+// The tree's options: G = 1, kernel softening, the leaf and group sizes.
+GravityOptions gravity_options(const Parameters& par) {
+    GravityOptions o;
+    o.G = 1.0;
+    o.softening = Softening::kernel;
+    o.leaf_size = static_cast<int>(par.integer("leaf_size"));
+    o.group_size = static_cast<int>(par.integer("group_size"));
+    return o;
+}
+
+// Direct summation over the sphere, timed.
+Field direct_summation(const Sphere& s, const GravityOptions& o) {
+    Field direct;
+    const auto t0 = std::chrono::steady_clock::now();
+    direct_gravity<3>(s.x, s.m, s.h, o, direct.a, direct.phi);
+    direct.seconds = seconds_since(t0);
+    return direct;
+}
+
+// Direct summation, then the tree for each theta, monopole and quadrupole, against it: tree.dat.
+GravityRuns run_direct_and_tree(const Parameters& par, const Sphere& s, const std::vector<double>& thetas) {
+    const long N = par.integer("N");
+    GravityOptions o = gravity_options(par);
+    GravityRuns runs;
+    runs.do_direct = N <= par.integer("direct_max");
+    const bool do_direct = runs.do_direct;
+    if (do_direct) runs.direct = direct_summation(s, o);
+    const double direct_seconds = runs.direct.seconds;
+    GravityTree<3> tree;
+    AtomicFile table(par.text("out") + "/tree.dat");
+    table.stream() << "# gravity tree against direct summation, " << par.text("profile") << " sphere, N = " << N
+                   << "\n" << column_legend({"theta", "rms relative error monopole", "CPU s monopole",
+                                             "rms relative error quadrupole", "CPU s quadrupole",
+                                             "CPU s direct"});
+    for (double theta : thetas) {
+        double err[2], seconds[2];
+        for (int quad = 0; quad < 2; ++quad) {
+            o.theta = theta;
+            o.quadrupole = quad == 1;
+            const auto t0 = std::chrono::steady_clock::now();
+            tree_gravity<3>(s.x, s.m, s.h, o, runs.tree.a, runs.tree.phi, tree);
+            seconds[quad] = seconds_since(t0);
+            err[quad] = do_direct ? rms_relative(runs.tree.a, runs.direct.a, s, false) : std::nan("");
+        }
+        if (!do_direct) runs.direct.a = runs.tree.a;  // no reference: keep the last for the profile
+        table.stream() << theta << ' ' << err[0] << ' ' << seconds[0] << ' ' << err[1] << ' ' << seconds[1] << ' '
+                       << direct_seconds << '\n';
+        std::printf("theta %.2f: rms error monopole %.3e (%.3f s), quadrupole %.3e (%.3f s); direct %.3f s\n", theta,
+                    err[0], seconds[0], err[1], seconds[1], direct_seconds);
+        if (std::abs(theta - 0.5) < 1e-12) runs.error_at_half = err[1], runs.seconds_at_half = seconds[1];
+    }
+    table.commit();
+    runs.cells = tree.cell_count();
+    return runs;
+}
+
+// profile.dat: |a| and phi of every (at most ~5000) particle against the analytic profile.
+void write_profile(const Parameters& par, const Sphere& s, const Field& reference) {
+    const std::vector<double>& potential = reference.phi;
+    AtomicFile profile(par.text("out") + "/profile.dat");
+    profile.stream() << "# gravity: " << par.text("profile") << " sphere, N = " << par.integer("N") << "\n"
+                     << column_legend({"r", "|a| SPH (direct)", "|a| analytic", "phi SPH", "phi analytic"});
+    const std::size_t stride = std::max<std::size_t>(1, s.x.size() / 5000);
+    for (std::size_t i = 0; i < s.x.size(); i += stride) {
+        profile.stream() << s.x[i].norm() << ' ' << reference.a[i].norm() << ' ' << s.a_exact[i].norm() << ' '
+                         << potential[i] << ' ' << s.phi_exact[i] << '\n';
+    }
+    profile.commit();
+}
+
+// The result line, into out/result.txt and on stdout.
+void write_gravity_result(const Parameters& par, const GravityRuns& runs, double analytic_error) {
+    const double error_at_half = runs.error_at_half, seconds_at_half = runs.seconds_at_half;
+    const double direct_seconds = runs.direct.seconds;
+    // The line has what was measured: the tree's error and speed-up at theta = 0.5 only if
+    // 0.5 was among the angles and direct summation ran.
+    char line[512];
+    std::snprintf(line, sizeof line, "result: problem=gravity profile=%s N=%ld a_err_analytic=%.6e",
+                  par.text("profile").c_str(), par.integer("N"), analytic_error);
+    std::string text = line;
+    if (runs.do_direct && std::isfinite(error_at_half)) {
+        std::snprintf(line, sizeof line, " tree_err_theta05=%.6e tree_s_theta05=%.6e direct_s=%.6e speedup_theta05=%.6e",
+                      error_at_half, seconds_at_half, direct_seconds, direct_seconds / seconds_at_half);
+        text += line;
+    }
+    text += " cells=" + show(runs.cells);
+    write_result_line(par.text("out"), text);
+}
+
 int gravity(const Parameters& par) {
     const long N = par.integer("N");
     const bool plummer = par.text("profile") == "plummer";
@@ -158,72 +263,13 @@ int gravity(const Parameters& par) {
     par.write(out + "/params.txt");
 
     // --- 3. direct summation (the reference) and the tree for each theta -------------
-    GravityOptions o;
-    o.G = 1.0;
-    o.softening = Softening::kernel;
-    o.leaf_size = static_cast<int>(par.integer("leaf_size"));
-    o.group_size = static_cast<int>(par.integer("group_size"));
-    std::vector<Vec<3>> a_direct, a;
-    std::vector<double> phi_direct, phi;
-    const bool do_direct = N <= par.integer("direct_max");
-    double direct_seconds = std::nan("");
-    if (do_direct) {
-        const auto t0 = std::chrono::steady_clock::now();
-        direct_gravity<3>(s.x, s.m, s.h, o, a_direct, phi_direct);
-        direct_seconds = seconds_since(t0);
-    }
-    GravityTree<3> tree;
-    AtomicFile table(out + "/tree.dat");
-    table.stream() << "# gravity tree against direct summation, " << par.text("profile") << " sphere, N = " << N
-                   << "\n" << column_legend({"theta", "rms relative error monopole", "CPU s monopole",
-                                             "rms relative error quadrupole", "CPU s quadrupole",
-                                             "CPU s direct"});
-    double error_at_half = std::nan(""), seconds_at_half = std::nan("");
-    for (double theta : thetas) {
-        double err[2], seconds[2];
-        for (int quad = 0; quad < 2; ++quad) {
-            o.theta = theta;
-            o.quadrupole = quad == 1;
-            const auto t0 = std::chrono::steady_clock::now();
-            tree_gravity<3>(s.x, s.m, s.h, o, a, phi, tree);
-            seconds[quad] = seconds_since(t0);
-            err[quad] = do_direct ? rms_relative(a, a_direct, s, false) : std::nan("");
-        }
-        if (!do_direct) a_direct = a;  // no reference: keep the last for the profile
-        table.stream() << theta << ' ' << err[0] << ' ' << seconds[0] << ' ' << err[1] << ' ' << seconds[1] << ' '
-                       << direct_seconds << '\n';
-        std::printf("theta %.2f: rms error monopole %.3e (%.3f s), quadrupole %.3e (%.3f s); direct %.3f s\n", theta,
-                    err[0], seconds[0], err[1], seconds[1], direct_seconds);
-        if (std::abs(theta - 0.5) < 1e-12) error_at_half = err[1], seconds_at_half = seconds[1];
-    }
-    table.commit();
+    const GravityRuns runs = run_direct_and_tree(par, s, thetas);
 
     // --- 4. compare with the analytic profile -----------------------------------------
-    const std::vector<Vec<3>>& reference = do_direct ? a_direct : a;
-    const std::vector<double>& potential = do_direct ? phi_direct : phi;
-    AtomicFile profile(out + "/profile.dat");
-    profile.stream() << "# gravity: " << par.text("profile") << " sphere, N = " << N << "\n"
-                     << column_legend({"r", "|a| SPH (direct)", "|a| analytic", "phi SPH", "phi analytic"});
-    const std::size_t stride = std::max<std::size_t>(1, s.x.size() / 5000);
-    for (std::size_t i = 0; i < s.x.size(); i += stride) {
-        profile.stream() << s.x[i].norm() << ' ' << reference[i].norm() << ' ' << s.a_exact[i].norm() << ' '
-                         << potential[i] << ' ' << s.phi_exact[i] << '\n';
-    }
-    profile.commit();
-    const double analytic_error = rms_relative(reference, s.a_exact, s, true);
-    // The line has what was measured: the tree's error and speed-up at theta = 0.5 only if
-    // 0.5 was among the angles and direct summation ran.
-    char line[512];
-    std::snprintf(line, sizeof line, "result: problem=gravity profile=%s N=%ld a_err_analytic=%.6e",
-                  par.text("profile").c_str(), N, analytic_error);
-    std::string text = line;
-    if (do_direct && std::isfinite(error_at_half)) {
-        std::snprintf(line, sizeof line, " tree_err_theta05=%.6e tree_s_theta05=%.6e direct_s=%.6e speedup_theta05=%.6e",
-                      error_at_half, seconds_at_half, direct_seconds, direct_seconds / seconds_at_half);
-        text += line;
-    }
-    text += " cells=" + show(tree.cell_count());
-    write_result_line(out, text);
+    const Field& reference = runs.do_direct ? runs.direct : runs.tree;
+    write_profile(par, s, reference);
+    const double analytic_error = rms_relative(reference.a, s.a_exact, s, true);
+    write_gravity_result(par, runs, analytic_error);
     return 0;
 }
 

@@ -130,16 +130,15 @@ TargetBudget target_budget(const Particles<3>& p, const std::vector<std::size_t>
     return b;
 }
 
-int gypsum(const Parameters& par, const Scene& scene) {
-    const GypsumShot& shot = gypsum_shots[par.text("run") == "2" ? 1 : 0];
-    const double R = 0.5 * shot.D_t, rho_bulk = shot.M_t / (std::numbers::pi * std::pow(shot.D_t, 3) / 6.0);
-    const double m_p = 2.0 * shot.Q * shot.M_t / (shot.v_impact * shot.v_impact);
-    const Tillotson matrix(tillotson_material(par.text("matrix")));
-    const double rho_s0 = matrix.material().rho0, alpha_0 = rho_s0 / rho_bulk;
-    const PorosityParameters crush = read_crush_curve(par, alpha_0, rho_s0);
-    const double c_l = par.real("c_l"), c_e = crush.c_elastic;
+// The matrix's shear modulus: alpha_0 times G/alpha_0 = (3/4) rho (c_l^2 - c_e^2) of the porous solid.
+double porous_shear_modulus(const Parameters& par, double c_e, double alpha_0, double rho_bulk) {
+    const double c_l = par.real("c_l");
     if (!(c_l > c_e)) throw InputError("the longitudinal speed c_l must exceed the bulk elastic speed c_e");
-    const double G = alpha_0 * 0.75 * rho_bulk * (c_l * c_l - c_e * c_e);  // G/alpha_0 of the porous solid
+    return alpha_0 * 0.75 * rho_bulk * (c_l * c_l - c_e * c_e);
+}
+
+// The two materials: 0 porous gypsum with Collins strength and friction, 1 the projectile (von Mises).
+Materials gypsum_materials(const Parameters& par, const Tillotson& matrix, const PorosityParameters& crush, double G) {
     const FrictionParameters collins{.cohesion = par.real("cohesion"), .Y_M = par.real("Y_M"),
                                      .mu_i = par.real("mu_i"), .mu_d = par.real("mu_d"),
                                      .tension = read_intact_tension(par)};
@@ -147,20 +146,76 @@ int gypsum(const Parameters& par, const Scene& scene) {
     // von Mises at Y = Y_M (sqrt(J2)); the projectile's published Y caps sqrt(3 J2): Y/sqrt(3)
     const double Y_p = par.real("Y_projectile") / std::sqrt(3.0);
     const FrictionParameters projectile_strength{.cohesion = Y_p, .Y_M = std::numeric_limits<double>::infinity()};
-    const Materials materials(std::vector<Material>{
+    return Materials(std::vector<Material>{
         {"gypsum", Porous(matrix, crush), {G, par.real("Y_M"), par.real("u_melt"), {}}, collins},
         {par.text("projectile"), Porous(Tillotson(tillotson_material(par.text("projectile")))),
          {par.real("G_projectile"), Y_p, par.real("u_melt_projectile"), {}}, projectile_strength}});
-    const double rho_p = materials[1].eos.matrix().tillotson().material().rho0, alpha_e = materials[0].eos.crush().alpha_e();
-    const double r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho_p));
-    const double dx = R / static_cast<double>(par.integer("resolution"));
-    check_particle_count<3>(scene, 4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 1000.0, par.real("h_factor"),
-                            "resolution = " + show(par.integer("resolution")));
+}
+
+// The run options: the flaws and the E of their local strain, the distention step, compaction damage.
+RunOptions gypsum_run_options(const Parameters& par) {
     RunOptions opt = read_run_options(par, problem_name);
     opt.damage = read_damage_parameters(par);
     opt.damage.young_modulus = par.real("young_modulus");
     opt.alpha_step = par.real("alpha_step");
     opt.compaction_damage = read_compaction_damage(par);
+    return opt;
+}
+
+// The shot as set up: the experiment's run, the target's mass M_t and particles (the first n_target,
+// and those of its antipodal cap), its crush curve's alpha_e, the projectile's mass m_p, the bond.
+struct ShotSetUp {
+    const GypsumShot& shot;
+    double M_t, m_p, alpha_e, bond;
+    std::size_t n_target;
+    std::vector<std::size_t> antipode;
+};
+
+// The fragments, the antipodal speed and where the momentum went, against the experiment: the tables, the result.
+void compare_with_experiment(const Parameters& par, const RunOptions& opt, const RunStats& stats,
+                             const Particles<3>& p, const FragmentHistory<3>& history, const ShotSetUp& set_up) {
+    const GypsumShot& shot = set_up.shot;
+    const double M_t = set_up.M_t, m_p = set_up.m_p;
+    const auto pieces = find_fragments(p, set_up.bond, Box<3>());
+    write_fragment_table(opt.out + "/fragments.dat", pieces, M_t,
+                         "gypsum run " + par.text("run") + " fragments at t = " + show(opt.t_end) + " s (bond " +
+                             show(par.real("bond")) + " dx, particles with D < 1); experiment m_l/M_t = " +
+                             show(shot.largest));
+    history.write(opt.out + "/largest.dat");
+    const TargetBudget b = target_budget(p, set_up.antipode, set_up.n_target, set_up.alpha_e);
+    const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = b.cap_momentum / b.cap_mass;
+    const Fragment<3>* far = antipodal_fragment(pieces, Vec<3>(1.0, 0.0, 0.0), 8);
+    const double v_fragment = far ? far->velocity[0] : 0.0, p_impact = m_p * shot.v_impact;
+    std::vector<std::pair<std::string, double>> results = {
+        {"largest_fraction", largest}, {"largest_experiment", shot.largest}, {"largest_err", largest - shot.largest},
+        {"v_antipode", v_antipode}, {"v_antipode_err", v_antipode / shot.v_antipode - 1.0},
+        {"v_antipodal_fragment", v_fragment}, {"v_antipodal_fragment_err", v_fragment / shot.v_antipode - 1.0},
+        {"antipodal_fragment_momentum", far ? far->mass * v_fragment / p_impact : 0.0},
+        {"back_momentum", b.back_momentum / p_impact},
+        {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", b.damaged / M_t},
+        {"crushed_fraction", b.crushed / M_t},
+        {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
+    if (history.has_half_time()) results.push_back({"largest_fraction_half_time", history.largest_at_half_time()});
+    print_result(opt, stats, results,
+                 {{"run", par.text("run")}, {"resolution", std::to_string(par.integer("resolution"))},
+                  {"strength", par.text("strength")}});
+}
+
+int gypsum(const Parameters& par, const Scene& scene) {
+    const GypsumShot& shot = gypsum_shots[par.text("run") == "2" ? 1 : 0];
+    const double R = 0.5 * shot.D_t, rho_bulk = shot.M_t / (std::numbers::pi * std::pow(shot.D_t, 3) / 6.0);
+    const double m_p = 2.0 * shot.Q * shot.M_t / (shot.v_impact * shot.v_impact);
+    const Tillotson matrix(tillotson_material(par.text("matrix")));
+    const double rho_s0 = matrix.material().rho0, alpha_0 = rho_s0 / rho_bulk;
+    const PorosityParameters crush = read_crush_curve(par, alpha_0, rho_s0);
+    const double G = porous_shear_modulus(par, crush.c_elastic, alpha_0, rho_bulk);
+    const Materials materials = gypsum_materials(par, matrix, crush, G);
+    const double rho_p = materials[1].eos.matrix().tillotson().material().rho0, alpha_e = materials[0].eos.crush().alpha_e();
+    const double r_p = std::cbrt(3.0 * m_p / (4.0 * std::numbers::pi * rho_p));
+    const double dx = R / static_cast<double>(par.integer("resolution"));
+    check_particle_count<3>(scene, 4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 1000.0, par.real("h_factor"),
+                            "resolution = " + show(par.integer("resolution")));
+    const RunOptions opt = gypsum_run_options(par);
 
     // the target at the origin, at rest, alpha_0 and P = 0; the projectile moves along +x
     // towards its centre, one spacing short of contact
@@ -186,29 +241,7 @@ int gypsum(const Parameters& par, const Scene& scene) {
     const RunStats stats = run(p, Box<3>(), materials, opt, par, StepObserver<3>(observe));
 
     // --- 4. against the experiment -------------------------------------------------------------
-    const auto pieces = find_fragments(p, bond, Box<3>());
-    write_fragment_table(opt.out + "/fragments.dat", pieces, M_t,
-                         "gypsum run " + par.text("run") + " fragments at t = " + show(opt.t_end) + " s (bond " +
-                             show(par.real("bond")) + " dx, particles with D < 1); experiment m_l/M_t = " +
-                             show(shot.largest));
-    history.write(opt.out + "/largest.dat");
-    const TargetBudget b = target_budget(p, antipode, n_target, alpha_e);
-    const double largest = largest_fragment_fraction(pieces, M_t), v_antipode = b.cap_momentum / b.cap_mass;
-    const Fragment<3>* far = antipodal_fragment(pieces, Vec<3>(1.0, 0.0, 0.0), 8);
-    const double v_fragment = far ? far->velocity[0] : 0.0, p_impact = m_p * shot.v_impact;
-    std::vector<std::pair<std::string, double>> results = {
-        {"largest_fraction", largest}, {"largest_experiment", shot.largest}, {"largest_err", largest - shot.largest},
-        {"v_antipode", v_antipode}, {"v_antipode_err", v_antipode / shot.v_antipode - 1.0},
-        {"v_antipodal_fragment", v_fragment}, {"v_antipodal_fragment_err", v_fragment / shot.v_antipode - 1.0},
-        {"antipodal_fragment_momentum", far ? far->mass * v_fragment / p_impact : 0.0},
-        {"back_momentum", b.back_momentum / p_impact},
-        {"fragments", static_cast<double>(pieces.size())}, {"damaged_fraction", b.damaged / M_t},
-        {"crushed_fraction", b.crushed / M_t},
-        {"energy_drift", (stats.final.total() - stats.initial.total()) / stats.initial.kinetic}};
-    if (history.has_half_time()) results.push_back({"largest_fraction_half_time", history.largest_at_half_time()});
-    print_result(opt, stats, results,
-                 {{"run", par.text("run")}, {"resolution", std::to_string(par.integer("resolution"))},
-                  {"strength", par.text("strength")}});
+    compare_with_experiment(par, opt, stats, p, history, {shot, M_t, m_p, alpha_e, bond, n_target, antipode});
     return 0;
 }
 

@@ -76,6 +76,15 @@ Parameters nakamura_parameters() {
 // --- 2. scene: 3-D solid with strength and damage (fracture=off: no damage), two materials
 // (0: the target, 1: the projectile), Tillotson
 
+// The run options: the flaws, with the target's Young modulus in their local strain.
+RunOptions nakamura_run_options(const Parameters& par, const Materials& materials) {
+    RunOptions opt = read_run_options(par, problem_name);
+    opt.damage = read_damage_parameters(par);
+    // the target's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
+    opt.damage.young_modulus = young_modulus(materials[0].eos.matrix().tillotson().material().A, par.real("G"));
+    return opt;
+}
+
 int nakamura(const Parameters& par, const Scene& scene) {
     // the published Y caps sqrt(3 J2); strength.hpp caps sqrt(J2): Y/sqrt(3)
     const Materials materials(std::vector<Material>{
@@ -90,10 +99,7 @@ int nakamura(const Parameters& par, const Scene& scene) {
     const double angle = par.real("angle") * std::numbers::pi / 180.0, v = par.real("v_impact");
     check_particle_count<3>(scene, 4.0 / 3.0 * std::numbers::pi * std::pow(R / dx + 1.0, 3) + 100.0, par.real("h_factor"),
                             "resolution = " + show(par.integer("resolution")));
-    RunOptions opt = read_run_options(par, problem_name);
-    opt.damage = read_damage_parameters(par);
-    // the target's constant Young modulus of the local strain (damage.hpp W2): K_0 = A
-    opt.damage.young_modulus = young_modulus(materials[0].eos.matrix().tillotson().material().A, par.real("G"));
+    const RunOptions opt = nakamura_run_options(par, materials);
 
     // target at the origin; the projectile moves along +x, its path b = R sin(angle) above
     // the target's centre, starting one spacing short of contact; 0.2 g at its rho0

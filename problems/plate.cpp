@@ -121,18 +121,9 @@ void write_tip(const std::string& path, const std::vector<double>& times, const 
     file.commit();
 }
 
-int plate(const Parameters& par) {
+// The refusals of a plate that thin-plate theory does not describe, or a t_end too short to measure its period.
+void check_thin_plate(const Parameters& par, double dx, double T_exact) {
     const double L = par.real("L"), H = par.real("H"), clamp = par.real("clamp");
-    const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
-    const long ny = par.integer("ny");
-    const double dx = H / ny;
-    const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
-    const Murnaghan eos(rho0, K);
-    const double c0 = std::sqrt(K / rho0);
-    // Thin-plate theory (the reference) and the period it predicts.
-    const double k = 1.875104068711961 / L;
-    const double omega = std::sqrt(E * H * H * k * k * k * k / (12.0 * rho0 * (1.0 - nu * nu)));
-    const double T_exact = 2.0 * std::numbers::pi / omega;
     if (!(L >= 4.0 * H && L <= 100.0 * H)) {
         throw InputError("L / H = " + show(L / H) + ": thin-plate theory needs a plate 4 to 100 times "
                          "longer than thick");
@@ -146,6 +137,21 @@ int plate(const Parameters& par) {
                          "thin-plate theory (T = " + show(T_exact) + " s): the period is measured "
                          "from two zero crossings of the tip");
     }
+}
+
+int plate(const Parameters& par) {
+    const double L = par.real("L"), H = par.real("H");
+    const double E = par.real("E"), nu = par.real("nu"), rho0 = par.real("rho0");
+    const long ny = par.integer("ny");
+    const double dx = H / ny;
+    const double K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
+    const Murnaghan eos(rho0, K);
+    const double c0 = std::sqrt(K / rho0);
+    // Thin-plate theory (the reference) and the period it predicts.
+    const double k = 1.875104068711961 / L;
+    const double omega = std::sqrt(E * H * H * k * k * k * k / (12.0 * rho0 * (1.0 - nu * nu)));
+    const double T_exact = 2.0 * std::numbers::pi / omega;
+    check_thin_plate(par, dx, T_exact);
 
     std::set<long> tip;  // ids of the last column
     Particles<2> p = plate_particles(par, c0, tip);

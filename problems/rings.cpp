@@ -133,6 +133,18 @@ void write_samples(const std::string& path, const std::vector<RingsSample>& samp
     file.commit();
 }
 
+// One sample at t: the bodies, the closest pair and each ring's centre-of-mass velocity (ids < n_left: left).
+RingsSample rings_sample(double t, const Particles<2>& q, double bond, const Box<2>& box, std::size_t n_left) {
+    const Bodies bodies = find_bodies<2>(q.x, bond, box);
+    double momentum[2] = {0.0, 0.0}, mass[2] = {0.0, 0.0};
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const int ring = static_cast<std::size_t>(q.id[i]) < n_left ? 0 : 1;
+        momentum[ring] += q.m[i] * q.v[i][0];
+        mass[ring] += q.m[i];
+    }
+    return {t, bodies.count, bodies.closest, momentum[0] / mass[0], momentum[1] / mass[1]};
+}
+
 int rings(const Parameters& par) {
     const double dx = par.real("dx"), r_in = par.real("r_in"), r_out = par.real("r_out");
     const double offset = par.real("offset"), offset_y = par.real("offset_y");
@@ -158,14 +170,7 @@ int rings(const Parameters& par) {
     const auto sample = [&](double t, const Particles<2>& q) {
         if (t < next_sample) return;
         next_sample = t + opt.t_end / 200.0;
-        const Bodies bodies = find_bodies<2>(q.x, bond, box);
-        double momentum[2] = {0.0, 0.0}, mass[2] = {0.0, 0.0};
-        for (std::size_t i = 0; i < q.size(); ++i) {
-            const int ring = static_cast<std::size_t>(q.id[i]) < n_left ? 0 : 1;
-            momentum[ring] += q.m[i] * q.v[i][0];
-            mass[ring] += q.m[i];
-        }
-        samples.push_back({t, bodies.count, bodies.closest, momentum[0] / mass[0], momentum[1] / mass[1]});
+        samples.push_back(rings_sample(t, q, bond, box, n_left));
     };
     sample(0.0, p);
     const RunStats stats = run(p, box, eos, opt, par, StepObserver<2>(sample));

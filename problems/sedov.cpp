@@ -73,64 +73,87 @@ Parameters sedov_parameters() {
 // --- 2. scene: hydrodynamics only, an ideal gas ---------------------------------------
 const Scene sedov_scene;
 
+// A blast of energy E in rho0 (adiabatic index g) at time t: its shock radius and post-shock pressure.
+struct Blast {
+    double E, rho0, t, g, R, p_shock;
+};
+
+// The similarity solution's shock at t: R, and p_shock = 2 rho0 Rdot^2 / (g + 1) behind it.
 template <int D>
-int sedov(const Parameters& par) {
-    const long N = par.integer("N");
-    const double rho0 = par.real("rho0"), E = par.real("E");
-    const IdealGas eos(par.real("gamma"));
-    const RunOptions opt = read_run_options(par, problem_name);
-    const double dx = 1.0 / N;
-    check_particle_count<D>(sedov_scene, std::pow(static_cast<double>(N), D), opt.h_factor,
-                                        "N = " + show(N) + ": N^" + show(D) + " lattice points");
-    // The similarity solution holds for a point blast in a cold gas: the shock at t_end
-    // must lie a few particles out, inside the box with room for the measured 1.2 R, and
-    // far above the ambient pressure.
-    const SedovSolution exact(D, eos.gamma());
-    const double t = opt.t_end, R = exact.shock_radius(E, rho0, t), g = eos.gamma();
+Blast blast_at_t_end(const SedovSolution& exact, double E, double rho0, double t, double g) {
+    const double R = exact.shock_radius(E, rho0, t);
     const double Rdot = 2.0 * R / ((D + 2) * t), p_shock = 2.0 * rho0 * Rdot * Rdot / (g + 1);
+    return {E, rho0, t, g, R, p_shock};
+}
+
+// The refusals of a shock that the comparison cannot measure at t_end (before anything is written).
+void check_blast_fits_the_box(const Blast& blast, double dx, double p0) {
+    const double R = blast.R, p_shock = blast.p_shock;
     if (!(R >= 2.0 * dx && 1.2 * R <= 0.5)) {
         throw InputError("the shock radius at t_end is R = " + show(R) + " m; the comparison needs it "
                          "between 2 dx = " + show(2.0 * dx) + " m and 0.5/1.2 m (inside the box): "
                          "change t_end, E or rho0");
     }
-    if (!(par.real("p0") <= 1e-3 * p_shock)) {
-        throw InputError("p0 = " + show(par.real("p0")) + " Pa is not small against the post-shock "
+    if (!(p0 <= 1e-3 * p_shock)) {
+        throw InputError("p0 = " + show(p0) + " Pa is not small against the post-shock "
                          "pressure at t_end (" + show(p_shock) + " Pa): the point-blast solution needs "
                          "p0 below 1e-3 of it");
     }
+}
 
+// The N^D lattice in the unit box (displaced by `perturb`) at rho0 and p0, E deposited at its centre.
+template <int D>
+Particles<D> blast_particles(const Parameters& par, const IdealGas& eos, long N, double dx, double rho0, double E) {
     std::vector<Vec<D>> lattice = cubic_lattice<D>(-0.5, N, dx);
     perturb_lattice(lattice, par.real("perturb"), dx, static_cast<unsigned long>(par.integer("seed")), problem_name);
     auto p = uniform_particles<D>(sedov_scene, lattice, dx, rho0, eos.internal_energy(rho0, par.real("p0")));
     deposit_energy(p, E, par.real("deposit_h") * dx);
+    return p;
+}
 
-    // --- 3. run ----------------------------------------------------------------------
-    const RunStats stats = run(p, periodic_box<D>(-0.5, 0.5), eos, opt, par);
+// Every particle's radius r, density and the exact density at r, and the shocked mass.
+struct ParticleProfile {
+    std::vector<double> r, rho, rho_at_r;
+    double shocked_mass = 0.0;
+};
 
-    // --- 4. compare with the similarity solution --------------------------------------
-    const auto rho_exact = [&](double r) { return exact.state(r, t, E, rho0).rho; };
+// profile.dat: every particle's r, rho, v_r, P and exact rho; returns r, rho, exact rho, shocked mass.
+template <int D, class Exact>
+ParticleProfile write_particle_profile(const Particles<D>& p, const Blast& blast, const Exact& rho_exact,
+                                       const std::string& path) {
+    const double g = blast.g;
     // Shocked mass: entropy P/rho^gamma above half its post-shock value A2 (post-shock
     // entropy rises inwards in a Sedov blast, so the outermost shocked gas is at ~A2; a
     // lower cut counts the precursor that viscosity heats ahead of the front). R_mass is
     // the radius that held that mass at t = 0.
-    const double A2 = p_shock / std::pow(rho0 * (g + 1) / (g - 1), g);
-    double shocked_mass = 0.0;
-    std::vector<double> r(p.size()), rho(p.size()), rho_at_r(p.size());
-    AtomicFile profile(opt.out + "/profile.dat");
-    profile.stream() << "# sedov particles at t = " << t << "\n"
+    const double A2 = blast.p_shock / std::pow(blast.rho0 * (g + 1) / (g - 1), g);
+    ParticleProfile q;
+    q.r.resize(p.size()), q.rho.resize(p.size()), q.rho_at_r.resize(p.size());
+    AtomicFile profile(path);
+    profile.stream() << "# sedov particles at t = " << blast.t << "\n"
                      << column_legend({"r", "rho", "v_r", "P", "rho_exact"});
     for (std::size_t k = 0; k < p.size(); ++k) {
-        r[k] = p.x[k].norm();
-        rho[k] = p.rho[k];
-        rho_at_r[k] = rho_exact(r[k]);
-        if (p.P[k] / std::pow(p.rho[k], g) > 0.5 * A2) shocked_mass += p.m[k];
-        const double v_r = r[k] > 0 ? p.v[k].dot(p.x[k]) / r[k] : 0.0;
-        profile.stream() << r[k] << ' ' << p.rho[k] << ' ' << v_r << ' ' << p.P[k] << ' ' << rho_at_r[k] << '\n';
+        q.r[k] = p.x[k].norm();
+        q.rho[k] = p.rho[k];
+        q.rho_at_r[k] = rho_exact(q.r[k]);
+        if (p.P[k] / std::pow(p.rho[k], g) > 0.5 * A2) q.shocked_mass += p.m[k];
+        const double v_r = q.r[k] > 0 ? p.v[k].dot(p.x[k]) / q.r[k] : 0.0;
+        profile.stream() << q.r[k] << ' ' << p.rho[k] << ' ' << v_r << ' ' << p.P[k] << ' ' << q.rho_at_r[k] << '\n';
     }
     profile.commit();
+    return q;
+}
+
+// R_mass, R_front, rho_peak and the L1 of rho against the similarity solution: the files, the result.
+template <int D>
+void compare_with_similarity_solution(const Parameters& par, const RunOptions& opt, const RunStats& stats,
+                                      const Particles<D>& p, const SedovSolution& exact, const Blast& blast) {
+    const double t = blast.t, E = blast.E, rho0 = blast.rho0, R = blast.R;
+    const auto rho_exact = [&](double r) { return exact.state(r, t, E, rho0).rho; };
+    const ParticleProfile q = write_particle_profile<D>(p, blast, rho_exact, opt.out + "/profile.dat");
     const double unit_volume = D == 2 ? std::numbers::pi : 4.0 * std::numbers::pi / 3.0;
-    const double R_mass = std::pow(shocked_mass / (rho0 * unit_volume), 1.0 / D);
-    const RadialProfile binned = radial_profile(r, rho, static_cast<int>(par.integer("bins")), 0.5);
+    const double R_mass = std::pow(q.shocked_mass / (rho0 * unit_volume), 1.0 / D);
+    const RadialProfile binned = radial_profile(q.r, q.rho, static_cast<int>(par.integer("bins")), 0.5);
     const double R_front = front_radius(binned, rho0);
     const double rho_peak = *std::max_element(binned.mean.begin(), binned.mean.end());
 
@@ -148,8 +171,32 @@ int sedov(const Parameters& par) {
                  {{"R_err", (R_mass - R) / R}, {"R_mass", R_mass}, {"R_front_err", (R_front - R) / R},
                   {"R_front", R_front}, {"R_exact", R}, {"rho_peak", rho_peak},
                   {"L1_rho", shell_l1(binned, rho_exact, 1.2 * R, D)},
-                  {"L1_rho_particles", particle_l1(rho, rho_at_r, rho0)}},
+                  {"L1_rho_particles", particle_l1(q.rho, q.rho_at_r, rho0)}},
                  {{"dim", show(D)}, {"kernel", opt.kernel}});
+}
+
+template <int D>
+int sedov(const Parameters& par) {
+    const long N = par.integer("N");
+    const double rho0 = par.real("rho0"), E = par.real("E");
+    const IdealGas eos(par.real("gamma"));
+    const RunOptions opt = read_run_options(par, problem_name);
+    const double dx = 1.0 / N;
+    check_particle_count<D>(sedov_scene, std::pow(static_cast<double>(N), D), opt.h_factor,
+                                        "N = " + show(N) + ": N^" + show(D) + " lattice points");
+    // The similarity solution holds for a point blast in a cold gas: the shock at t_end
+    // must lie a few particles out, inside the box with room for the measured 1.2 R, and
+    // far above the ambient pressure.
+    const SedovSolution exact(D, eos.gamma());
+    const Blast blast = blast_at_t_end<D>(exact, E, rho0, opt.t_end, eos.gamma());
+    check_blast_fits_the_box(blast, dx, par.real("p0"));
+    Particles<D> p = blast_particles<D>(par, eos, N, dx, rho0, E);
+
+    // --- 3. run ----------------------------------------------------------------------
+    const RunStats stats = run(p, periodic_box<D>(-0.5, 0.5), eos, opt, par);
+
+    // --- 4. compare with the similarity solution --------------------------------------
+    compare_with_similarity_solution<D>(par, opt, stats, p, exact, blast);
     return 0;
 }
 

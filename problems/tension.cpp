@@ -109,6 +109,31 @@ void bar_state(const Particles<1>& p, double& sigma, double& damage, int& cracke
     sigma = s / n, damage = d / n;
 }
 
+// A bar's run options: its strength, and its flaws with the Young modulus of the bar at rest.
+RunOptions bar_run_options(const Parameters& par, const Tillotson& eos) {
+    const double rho0 = eos.material().rho0;
+    RunOptions opt = read_run_options(par, problem_name);
+    opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
+    opt.damage = read_damage_parameters(par);
+    const double K0 = rho0 * std::pow(eos.sound_speed(rho0, 0.0), 2);
+    opt.damage.young_modulus = young_modulus(K0, opt.strength.shear_modulus);  // the bar's at rest (W2)
+    return opt;
+}
+
+// A bar's tables in `out`: stress.dat (its stress history `rows`) and fragments.dat.
+void write_bar_tables(const std::string& out, const Pull& r, const std::string& rows, const Particles<1>& p,
+                      double dx) {
+    write_file_atomically(out + "/stress.dat",
+                          "# tension: eps_dot = " + show(r.rate) + " 1/s, N = " + show(r.N) + ", V = " + show(r.volume) +
+                              " m^3; sigma_1 = E eps_1 = " + show(r.sigma_1_exact) + " Pa\n" +
+                              column_legend({"t [s]", "strain [1]", "sigma [Pa] (mean of the flawed particles)",
+                                             "D (mean)", "particles with an active flaw"}) + rows);
+    const auto pieces = find_fragments(p, 1.5 * dx, Box<1>());
+    double mass = 0.0;
+    for (double m : p.m) mass += m;
+    write_fragment_table(out + "/fragments.dat", pieces, mass, "tension fragments (bond 1.5 dx, D < 1)");
+}
+
 // One bar at one strain rate, N particles and cross-section `area`, into `out`.
 // The grips scale with N (grip particles at the base N), so that every N pulls the same
 // flawed volume.
@@ -122,11 +147,7 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
         p.v[i][0] = rate * p.x[i][0];
         if (static_cast<long>(i) < grip || static_cast<long>(i) >= N - grip) p.fixed[i] = 1, body[i] = -1;
     }
-    RunOptions opt = read_run_options(par, problem_name);
-    opt.strength = {par.real("G"), par.real("Y") / std::sqrt(3.0), par.real("u_melt"), {}};
-    opt.damage = read_damage_parameters(par);
-    const double K0 = rho0 * std::pow(eos.sound_speed(rho0, 0.0), 2);
-    opt.damage.young_modulus = young_modulus(K0, opt.strength.shear_modulus);  // the bar's at rest (W2)
+    RunOptions opt = bar_run_options(par, eos);
     assign_weibull_flaws(p, body, opt.damage, static_cast<unsigned long>(par.integer("flaw_seed")), problem_name, area);
 
     Pull r;
@@ -164,25 +185,20 @@ Pull pull_bar(const Parameters& par, const Tillotson& eos, double rate, long N, 
     r.cpu = stats.cpu_seconds, r.steps = stats.steps, r.bytes_per_particle = stats.bytes_per_particle;
     r.pairs_per_particle = stats.pairs_per_particle;
     r.updates = stats.updates;
-    write_file_atomically(out + "/stress.dat",
-                          "# tension: eps_dot = " + show(rate) + " 1/s, N = " + show(N) + ", V = " + show(r.volume) +
-                              " m^3; sigma_1 = E eps_1 = " + show(r.sigma_1_exact) + " Pa\n" +
-                              column_legend({"t [s]", "strain [1]", "sigma [Pa] (mean of the flawed particles)",
-                                             "D (mean)", "particles with an active flaw"}) + rows);
-    const auto pieces = find_fragments(p, 1.5 * dx, Box<1>());
-    double mass = 0.0;
-    for (double m : p.m) mass += m;
-    write_fragment_table(out + "/fragments.dat", pieces, mass, "tension fragments (bond 1.5 dx, D < 1)");
+    write_bar_tables(out, r, rows, p, dx);
     return r;
 }
 
-// The three studies of the header, then the comparison.
-int tension_study(const Parameters& par, const Tillotson& eos, const std::string& out) {
+// The runs of the three studies: strain rates at N, sizes at rate_min, resolutions at the middle rate.
+struct Studies {
+    std::vector<Pull> rates, sizes, resolutions;
+};
+
+// The three studies of the header, each bar into its own out/run_NN.
+Studies run_studies(const Parameters& par, const Tillotson& eos, const std::string& out) {
     const double rate_min = par.real("rate_min"), rate_max = par.real("rate_max");
     const long N = par.integer("N"), count = par.integer("rate_count");
-
-    // the three studies of the header
-    std::vector<Pull> rates, sizes, resolutions;
+    Studies s;
     int number = 0;
     const auto next_dir = [&] {
         char name[32];
@@ -192,27 +208,30 @@ int tension_study(const Parameters& par, const Tillotson& eos, const std::string
     const double area = par.real("area");
     for (long k = 0; k < count; ++k) {
         const double rate = rate_min * std::pow(rate_max / rate_min, static_cast<double>(k) / (count - 1));
-        rates.push_back(pull_bar(par, eos, rate, N, area, next_dir()));
+        s.rates.push_back(pull_bar(par, eos, rate, N, area, next_dir()));
+        const Pull& r = s.rates.back();
         std::printf("%s: eps_dot = %.3g 1/s: first crack %.4g MPa (E eps_1 = %.4g), peak %.4g MPa\n", problem_name, rate,
-                    rates.back().sigma_first * 1e-6, rates.back().sigma_1_exact * 1e-6, rates.back().sigma_peak * 1e-6);
+                    r.sigma_first * 1e-6, r.sigma_1_exact * 1e-6, r.sigma_peak * 1e-6);
     }
-    sizes.push_back(rates.front());
-    for (double factor : {10.0, 100.0}) sizes.push_back(pull_bar(par, eos, rate_min, N, factor * area, next_dir()));
-    const Pull& middle = rates[count / 2];
-    resolutions.push_back(middle);
-    for (long factor : {2, 4}) resolutions.push_back(pull_bar(par, eos, middle.rate, factor * N, area, next_dir()));
+    s.sizes.push_back(s.rates.front());
+    for (double factor : {10.0, 100.0}) s.sizes.push_back(pull_bar(par, eos, rate_min, N, factor * area, next_dir()));
+    const Pull& middle = s.rates[count / 2];
+    s.resolutions.push_back(middle);
+    for (long factor : {2, 4}) s.resolutions.push_back(pull_bar(par, eos, middle.rate, factor * N, area, next_dir()));
+    return s;
+}
 
-    // --- 4. compare --------------------------------------------------------------------
-    par.write(out + "/params.txt");  // once every run has passed its checks
-    AtomicFile table(out + "/tension.dat");
+// tension.dat, a row a run; returns the largest first-crack error |sigma_first / (E eps_1) - 1|.
+double write_study_table(const std::string& path, const Studies& s, long N, double rate_min) {
+    AtomicFile table(path);
     table.stream() << "# tension study: strain rates at N = " << N << ", sizes at eps_dot = " << rate_min
-                   << ", resolutions at eps_dot = " << middle.rate << "\n"
+                   << ", resolutions at eps_dot = " << s.resolutions.front().rate << "\n"
                    << column_legend({"study (0 rate, 1 size, 2 resolution)", "eps_dot [1/s]", "N", "V [m^3]",
                                      "sigma_first [Pa]", "E eps_1 [Pa]", "sigma_peak [Pa]", "strain at peak",
                                      "sigma_end [Pa]", "cpu [s]", "steps"});
     double first_err = 0.0;
     int study = 0;
-    for (const auto* set : {&rates, &sizes, &resolutions}) {
+    for (const auto* set : {&s.rates, &s.sizes, &s.resolutions}) {
         for (const Pull& r : *set) {
             table.stream() << study << ' ' << r.rate << ' ' << r.N << ' ' << r.volume << ' ' << r.sigma_first << ' '
                            << r.sigma_1_exact << ' ' << r.sigma_peak << ' ' << r.strain_peak << ' ' << r.sigma_end
@@ -222,37 +241,67 @@ int tension_study(const Parameters& par, const Tillotson& eos, const std::string
         ++study;
     }
     table.commit();
-    // slope of log sigma_peak against log eps_dot (least squares, GSL)
+    return first_err;
+}
+
+// The slope of log sigma_peak against log eps_dot (least squares, GSL).
+double peak_slope(const std::vector<Pull>& rates) {
     std::vector<double> log_rate, log_peak;
     for (const Pull& r : rates) log_rate.push_back(std::log(r.rate)), log_peak.push_back(std::log(r.sigma_peak));
     double c0, slope, cov00, cov01, cov11, sumsq;
     gsl_fit_linear(log_rate.data(), 1, log_peak.data(), 1, log_rate.size(), &c0, &slope, &cov00, &cov01, &cov11, &sumsq);
-    const double m = par.real("weibull_m"), slope_gk = 3.0 / (m + 3.0);
-    const double size_exponent = std::log(sizes.back().sigma_first / sizes.front().sigma_first) /
-                                 std::log(sizes.back().volume / sizes.front().volume);
-    double spread = 0.0;
-    for (const Pull& r : resolutions) spread = std::max(spread, std::abs(r.sigma_peak / resolutions.front().sigma_peak - 1.0));
+    return slope;
+}
+
+// Whether every run's stress fell below half its peak by its end.
+bool all_peaked(const Studies& s) {
     bool peaked = true;
-    for (const auto* set : {&rates, &sizes, &resolutions}) {
+    for (const auto* set : {&s.rates, &s.sizes, &s.resolutions}) {
         for (const Pull& r : *set) peaked = peaked && r.sigma_end < 0.5 * r.sigma_peak;
     }
-    if (!peaked) std::printf("%s: warning: a run ended before its stress fell below half its peak (raise strain_end)\n", problem_name);
+    return peaked;
+}
+
+// The cost of the whole study, as one run's statistics.
+RunStats total_cost(const Studies& s, long N) {
     RunStats total;  // of all runs: steps, CPU seconds, updates per second; bytes and pairs at N
     total.N = static_cast<std::size_t>(N);
-    total.bytes_per_particle = rates.front().bytes_per_particle;
-    total.pairs_per_particle = rates.front().pairs_per_particle;
+    total.bytes_per_particle = s.rates.front().bytes_per_particle;
+    total.pairs_per_particle = s.rates.front().pairs_per_particle;
     double updates = 0.0;
-    for (const auto* set : {&rates, &sizes, &resolutions}) {
+    for (const auto* set : {&s.rates, &s.sizes, &s.resolutions}) {
         for (const Pull& r : *set) total.cpu_seconds += r.cpu, total.steps += r.steps, updates += r.updates;
     }
     total.updates = updates;
     total.updates_per_second = updates / total.cpu_seconds;
+    return total;
+}
+
+// The three studies of the header, then the comparison.
+int tension_study(const Parameters& par, const Tillotson& eos, const std::string& out) {
+    const long N = par.integer("N");
+    const Studies s = run_studies(par, eos, out);
+
+    // --- 4. compare --------------------------------------------------------------------
+    par.write(out + "/params.txt");  // once every run has passed its checks
+    const double first_err = write_study_table(out + "/tension.dat", s, N, par.real("rate_min"));
+    const double slope = peak_slope(s.rates);
+    const double m = par.real("weibull_m"), slope_gk = 3.0 / (m + 3.0);
+    const double size_exponent = std::log(s.sizes.back().sigma_first / s.sizes.front().sigma_first) /
+                                 std::log(s.sizes.back().volume / s.sizes.front().volume);
+    double spread = 0.0;
+    for (const Pull& r : s.resolutions) {
+        spread = std::max(spread, std::abs(r.sigma_peak / s.resolutions.front().sigma_peak - 1.0));
+    }
+    const bool peaked = all_peaked(s);
+    if (!peaked) std::printf("%s: warning: a run ended before its stress fell below half its peak (raise strain_end)\n", problem_name);
+    const RunStats total = total_cost(s, N);
     RunOptions opt = read_run_options(par, problem_name);
     print_result(opt, total,
                  {{"slope", slope}, {"slope_grady_kipp", slope_gk}, {"slope_err", slope / slope_gk - 1.0},
                   {"first_crack_err", first_err}, {"size_exponent", size_exponent},
                   {"size_exponent_exact", -1.0 / m}, {"resolution_spread", spread},
-                  {"peak_low_MPa", rates.front().sigma_peak * 1e-6}, {"peak_high_MPa", rates.back().sigma_peak * 1e-6},
+                  {"peak_low_MPa", s.rates.front().sigma_peak * 1e-6}, {"peak_high_MPa", s.rates.back().sigma_peak * 1e-6},
                   {"peaked", peaked ? 1.0 : 0.0}},
                  {{"growth_law", par.text("growth_law")}});
     return 0;
