@@ -74,17 +74,21 @@ deps: build/.deps-ok
 # every object includes; they are compiled once per build directory (the same flags as
 # the objects) and given to every compile with -include: about 3 s and 90 MB less per
 # object. Without it (or with a stale one, -Winvalid-pch says so) the code is the same.
+# GCC collects its garbage more often while it writes them (PCH_GC): about half a second more
+# each, and the library's stays under 500 MB, so that a first `make sod` needs no more
+# (every compiler call's memory: output/bench/build.txt).
+PCH_GC    := --param ggc-min-expand=20 --param ggc-min-heapsize=32768
 PCH       := build/pch/external.hpp
 PCH_DEBUG := build-debug/pch/external.hpp
 $(PCH).gch: src/core/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cp $< $(PCH)
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -x c++-header $(PCH) -o $@
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(PCH_GC) -x c++-header $(PCH) -o $@
 
 $(PCH_DEBUG).gch: src/core/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cp $< $(PCH_DEBUG)
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(PCH_DEBUG) -o $@
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(PCH_GC) -x c++-header $(PCH_DEBUG) -o $@
 
 # The tests' own: src/core/external.hpp and GoogleTest (tests/external.hpp).
 TEST_PCH       := build/pch/tests.hpp
@@ -92,12 +96,12 @@ TEST_PCH_DEBUG := build-debug/pch/tests.hpp
 $(TEST_PCH).gch: src/core/external.hpp tests/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cat $^ > $(TEST_PCH)
-	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) -x c++-header $(TEST_PCH) -o $@
+	$(CXX) $(STD) $(WARN) $(OPT) $(INCLUDE) $(PCH_GC) -x c++-header $(TEST_PCH) -o $@
 
 $(TEST_PCH_DEBUG).gch: src/core/external.hpp tests/external.hpp | build/.deps-ok
 	@mkdir -p $(@D)
 	cat $^ > $(TEST_PCH_DEBUG)
-	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) -x c++-header $(TEST_PCH_DEBUG) -o $@
+	$(CXX) $(STD) $(WARN) $(DEBUG) $(INCLUDE) $(PCH_GC) -x c++-header $(TEST_PCH_DEBUG) -o $@
 
 # --- objects: one per source file, in build/obj/ (optimised) or build-debug/obj/ ---------
 # build/obj/src/core/io.o from src/core/io.cpp, build/obj/problems/sod.o from problems/sod.cpp, ...
