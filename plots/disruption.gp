@@ -1,15 +1,15 @@
 # plots/disruption.gp -- the asteroid disruption (problems/disruption.cpp): for each case a
 # cross-section through the impact plane (one lattice layer, 0 < z < h) at t_end coloured by
 # density (top) and by damage (bottom; case 1 has none: its specific internal energy), like
-# the seed's figure 3, and the largest remnant M_lr/M_tot against time with the seed's value.
+# Jutzi (2015)'s figure 3, and the largest remnant M_lr/M_tot against time with the paper's value.
 # Usage: gnuplot -e "dir='output/disruption'; cases='1 2 3 4'" plots/disruption.gp
 #        (each case's run in dir/caseN)
 if (!exists("dir")) dir = 'output/disruption'
 if (!exists("cases")) cases = '4'
 if (!exists("png")) png = 'plots/disruption.png'
 n = words(cases)
-seed(c) = c == 1 ? 0.10 : c == 2 ? 0.67 : 0.82   # the seed's M_lr/M_tot, cases 1-4
-name(c) = c == 1 ? "1, hydro" : c == 2 ? "2, friction" : c == 3 ? "3, crushing" : "4, cohesion"   # the seed's names
+paper(c) = c == 1 ? 0.10 : c == 2 ? 0.67 : 0.82   # Jutzi (2015)'s M_lr/M_tot, cases 1-4
+name(c) = c == 1 ? "1, hydro" : c == 2 ? "2, friction" : c == 3 ? "3, crushing" : "4, cohesion"   # the paper's names
 load 'plots/lib.gp'
 last_snap(d) = sprintf("%s/snap_%04d.dat", d, int(system("ls ".d."/snap_*.dat | wc -l")) - 1)
 
@@ -41,7 +41,7 @@ set yrange [0:1]
 set key bottom right
 set title "largest remnant (energy iteration) against time"
 plot for [k = 1:n] sprintf("%s/case%s/remnant.dat", dir, word(cases, k)) u 1:2 w lp lw 2 pt 7 t "case ".word(cases, k), \
-     for [k = 1:n] seed(int(word(cases, k))) w l dt 2 lw 1 t sprintf("seed, case %s", word(cases, k))
+     for [k = 1:n] paper(int(word(cases, k))) w l dt 2 lw 1 t sprintf("Jutzi 2015, case %s", word(cases, k))
 unset key
 do for [k = 1:n] {
     c = int(word(cases, k))
@@ -68,14 +68,14 @@ do for [k = 1:n] {
 set size noratio
 set xlabel "case"
 set ylabel "M_{lr} / M_{tot}"
-set yrange [0:1.15]
+set yrange [0:1.05]
 set xrange [0.5:4.5]
 set xtics 1
 set ytics 0.2
-# the key above the bars and markers (M_lr/M_tot <= 1), so that it hides none of them
-set key top center horizontal
-set title "largest remnant at t_{end} against the seed (Jutzi 2015)"
+# the key below the axes, outside the plot, so that its samples are not read as cases
+set key below horizontal
+set title "largest remnant at t_{end} against Jutzi (2015)"
 set style fill solid 0.6
 plot sprintf("< for c in %s; do tail -1 %s/case$c/remnant.dat | awk -v c=$c '{print c, $2}'; done", cases, dir) u 1:2:(0.35) w boxes lc rgb "#1f77b4" t "SPH", \
-     "< printf '1 0.10\\n2 0.67\\n3 0.82\\n4 0.82\\n'" u 1:2 w p pt 5 ps 2 lc rgb "black" t "seed"
+     "< printf '1 0.10\\n2 0.67\\n3 0.82\\n4 0.82\\n'" u 1:2 w p pt 5 ps 2 lc rgb "black" t "Jutzi 2015"
 unset multiplot

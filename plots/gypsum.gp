@@ -1,6 +1,6 @@
 # plots/gypsum.gp -- a porous gypsum sphere hit at 3.3 km/s: a cross-section (one lattice
 # layer, 0 < z < h) coloured by damage and by the distention at t_end, and the cumulative
-# mass distribution of the fragments against the experiment's largest (the seed's fig. 2).
+# mass distribution of the fragments against the experiment's largest (Jutzi 2015, fig. 2).
 # Usage: gnuplot -e "dir='output/gypsum'" plots/gypsum.gp
 if (!exists("dir")) dir = 'output/gypsum'
 if (!exists("png")) png = 'plots/gypsum.png'

@@ -12,7 +12,7 @@
 //           starts in lithostatic equilibrium, P = rho0 g (H0 - y), S = 0. Fully damaged
 //           material, D = 1: Y = mu P with mu_d = tan 20.9 deg (default), or mu(I) with
 //           mu_s = tan 20.9 deg, mu_2 = tan 32.76 deg, I0 = 0.279, grain size d = H0/100 (the
-//           seed's values, tests/reference/02_granular_collapse_params.dat); the inertial
+//           paper's values, tests/reference/02_granular_collapse_params.dat); the inertial
 //           number takes the grain density rho_s = rho0 / packing (packing 0.6: glass beads). The result
 //           depends only on a and the friction (seed sec. 2.3.1), so the scale is free:
 //           L0 = 1 m, rho0 = 2600 kg/m^3, linear EOS with c0 = 15 sqrt(g H0) (elastic strain
@@ -21,7 +21,7 @@
 // Reference: scaling laws of the final deposit (tests/reference/02_granular_collapse_params.dat;
 //           all three are secondary: quoted by other sources, the primaries not read):
 //           runout (L_inf - L0)/L0 = 1.8 a (a < 3), 2.3 a^(2/3) (a > 3): Lajeunesse et al.
-//           2005, glass beads in a channel, the experiments the seed compares with and the
+//           2005, glass beads in a channel, the experiments Jutzi (2015) compares with and the
 //           material of its friction law: `runout_err` is against this one. Also printed:
 //           Lube et al. 2005, 1.2 a (a < 2.3), 1.9 a^(2/3) (quoted identically by two sources;
 //           a third gives 1.6 a, 2.2 a^(2/3): conflicting), and the 2-D mu(I) continuum

@@ -1,4 +1,4 @@
-// disruption.cpp -- a 100 km asteroid hit at 3 km/s and 45 degrees: the seed's own problem
+// disruption.cpp -- a 100 km asteroid hit at 3 km/s and 45 degrees: the problem of Jutzi (2015)
 // (Jutzi 2015 sec. 3.2, its figure 3), with targets that differ in friction, pore crushing
 // and cohesion, measured by the largest remnant M_lr/M_tot (src/compare/remnant.hpp).
 //
@@ -9,7 +9,7 @@
 //           make disruption CASES='1 2 3 4'    (the four targets)
 //           make build/disruption && build/disruption case=2 resolution=16 t_end=1200
 //           build/disruption case=5 yield=von_mises R_t=1e4 R_p=1375 resolution=8 refine=3 t_end=80
-// Cases:    (the seed's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
+// Cases:    (Jutzi 2015's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
 //           bulk density 1300 kg/m^3 (1.3 g/cm^3), mu_d = 0.8, Y_M = 3.5 GPa (3.5e10 dyn/cm^2):
 //           1 hydro     no strength, no crushing: Tillotson without tension (eos.hpp), a fluid of
 //                       rubble that cannot pull;
@@ -18,12 +18,12 @@
 //                       steep form), alpha_0 = rho_s0 / 1300;
 //           4 cohesion  intact (D = 0) porous rock: Collins mu_i = 1.5, Y_0 = 100 MPa (1e9
 //                       dyn/cm^2), Weibull flaws (damage.hpp).
-//           5 basalt    (the seed's sec. 3.1: Benz & Asphaug 1999's target) intact, non-porous
+//           5 basalt    (Jutzi 2015 sec. 3.1: Benz & Asphaug 1999's target) intact, non-porous
 //                       basalt_BA99 at its own 2700 kg/m^3, G = 22.7 GPa (`basalt_G`), flaws as 4;
 //                       yield=pressure: as 4 without pores; yield=von_mises: Y = (1 - D) Y_M
 //                       (strength.hpp), the damaged rock a fluid. Measured against BA99's Q*_D
 //                       (tests/qstar.sh): largest_remnant_of_target = M_lr/M_t.
-// Choices the seed does not state (lecture note 09 sec. 9.4):
+// Choices the paper does not state (lecture note 09 sec. 9.4):
 //           matrix: basalt_BA99 Tillotson (rho_s0 = 2700, so alpha_0 = 2.08 in cases 3-4), G from
 //           K = rho_bulk c_e^2 and nu = 0.25 (matrix_shear_modulus): 1.76 GPa for the bulk (case
 //           2, and G/alpha_0 of cases 3-4), alpha_0 times it, 3.65 GPa, for the porous matrix;
@@ -53,7 +53,7 @@
 // Measured: the largest remnant M_lr/M_tot (remnant.hpp R1-R2, seeded by the largest
 //           friends-of-friends body of all particles, bond 1.5 dx) at every dt_out and at t_end,
 //           and from a second seed (bond_check 1.0 dx; their difference remnant_seed_spread),
-//           against the seed's 0.10, 0.67, 0.82, 0.82; Q, Q_R, R_C1 (remnant.hpp R3-R5) and the
+//           against the paper's 0.10, 0.67, 0.82, 0.82; Q, Q_R, R_C1 (remnant.hpp R3-R5) and the
 //           universal-law Q*_RD of this one outcome (R6); momentum and energy (with the
 //           gravitational energy) conservation; the shares of CPU time in gravity, neighbours and
 //           the rest (hydrodynamics, strength, integration). impact=off: the change of the
@@ -84,8 +84,8 @@
 
 using namespace shatter;
 
-// The seed's largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C));
-// case 5, the intact basalt of Benz & Asphaug 1999 (the seed's sec. 3.1), has Q*_D, not a
+// Jutzi (2015)'s largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C));
+// case 5, the intact basalt of Benz & Asphaug 1999 (the paper's sec. 3.1), has Q*_D, not a
 // remnant of this impact, to compare with (tests/qstar.sh).
 const double seed_largest_remnant[4] = {0.10, 0.67, 0.82, 0.82};
 const char* const case_names[5] = {"hydro", "friction", "crushing", "cohesion", "basalt"};
@@ -98,7 +98,7 @@ Parameters disruption_parameters() {
                    "target: 1 hydro, 2 friction, 3 friction + crushing, 4 friction + crushing + cohesion, "
                    "5 intact basalt (Benz & Asphaug 1999, at the matrix density)");
     par.add_choice("yield", "pressure", {"pressure", "von_mises"},
-                   "case 5: the seed's pressure-dependent yield (Collins intact, friction damaged) or Benz & "
+                   "case 5: Jutzi (2015)'s pressure-dependent yield (Collins intact, friction damaged) or Benz & "
                    "Asphaug's von Mises, Y = Y_M (1 - D)");
     par.add_real("basalt_G", 2.27e10, "Pa", "case 5: shear modulus (Benz & Asphaug 1999 basalt)", between(1e6, 1e12));
     par.add_choice("impact", "on", {"on", "off"}, "off: the target alone (its equilibrium)");
@@ -117,7 +117,7 @@ Parameters disruption_parameters() {
     par.add_real("poisson", 0.25, "1", "Poisson ratio nu of the bodies' elastic response (gives G)",
                  between(0.0, 0.49));
     par.add_real("u_melt", 3.4e6, "J/kg", "melt energy", between(1e3, 1e9));
-    par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
+    par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as in Jutzi 2015)", between(1e5, 1e11));
     par.add_real("mu_d", 0.8, "1", "friction of damaged rock", between(0.0, 10.0));
     par.add_real("mu_i", 1.5, "1", "internal friction of intact rock (cases 2-3: the cap of Y_d)", between(0.0, 10.0));
     par.add_real("cohesion", 1e8, "Pa", "case 4: Collins Y_0", between(0.0, 1e10));
@@ -358,7 +358,7 @@ RunOptions case_run_options(const Parameters& par, const Scene& scene, const Por
     return opt;
 }
 
-// The outcome of an impact against the seed: the largest remnant at t_end (and at half of
+// The outcome of an impact against Jutzi (2015): the largest remnant at t_end (and at half of
 // it), the impact energies, the universal-law Q*_RD; the tables remnant.dat, fragments.dat.
 std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& history, const Particles<3>& p,
                                                             const RunOptions& opt, int number, double bond_dx,
@@ -511,7 +511,7 @@ int disruption(const Parameters& par, int number) {
     };
     const RunStats stats = run(p, Box<3>(), eos, opt, par, StepObserver<3>(observe));
 
-    // --- 4. against the seed ----------------------------------------------------------------------
+    // --- 4. against Jutzi (2015) ------------------------------------------------------------------
     std::vector<std::pair<std::string, double>> results;
     if (impact) {
         results = remnant_results(history, p, opt, number, par.real("bond"), m_p, M_t, v);

@@ -1,5 +1,5 @@
 // gypsum.cpp -- porous gypsum spheres broken in the laboratory (Okamoto & Arakawa 2009), the
-// seed's test of its whole failure model (Jutzi 2015 sec. 2.3.2, Table 1 runs 1 and 2):
+// test of its whole failure model in Jutzi (2015), sec. 2.3.2, Table 1 runs 1 and 2:
 // P-alpha porosity (src/physics/porosity.hpp), Collins strength with friction of damaged rock
 // (src/physics/friction.hpp), Grady-Kipp damage from Weibull flaws (src/physics/damage.hpp), fragments
 // (src/compare/fragments.hpp).
@@ -9,8 +9,8 @@
 // the free surface crack the sphere into a few large pieces.
 // Run:      make gypsum                      (run 1, dx = R/15: ~14,000 particles, ~80 s, to 50 us:
 //                                             m_l has settled by then, within 1% of its 60 us value)
-//           make gypsum ARGS='run=2'          (the seed's prediction with the k fitted on run 1)
-//           make gypsum ARGS='strength=von_mises'   (von Mises at Y = Y_M, the seed's comparison)
+//           make gypsum ARGS='run=2'          (the paper's prediction with the k fitted on run 1)
+//           make gypsum ARGS='strength=von_mises'   (von Mises at Y = Y_M, the paper's comparison)
 // Set-up:   tests/reference/00_seed_jutzi2015.dat (A): run 1: M_t = 12.1 g, D_t = 28.8 mm; run 2:
 //           8.44 g, 25.5 mm; hit head-on at 3.33 / 3.30 km/s by a projectile of
 //           m_p = 2 Q M_t / V_i^2 = 7.0 mg (from the tabled Q). The target's bulk density is
@@ -18,17 +18,17 @@
 //           Matrix: no Tillotson set for gypsum was found (tests/reference/04_tillotson_eos_SI.dat
 //           says so); we take `pumice_Spheral(matrix)`, the basalt form at rho_s0 = 2327 kg/m^3,
 //           the density of gypsum crystals (2.32 g/cm^3), so alpha_0 = rho_s0 / rho_bulk = 2.41 / 2.39.
-//           Crush curve (the seed): quadratic, P_e = 1e8 dyn/cm^2 = 1e7 Pa, P_s = 4e9 dyn/cm^2 =
+//           Crush curve (the paper): quadratic, P_e = 1e8 dyn/cm^2 = 1e7 Pa, P_s = 4e9 dyn/cm^2 =
 //           4e8 Pa; the elastic branch gives the measured longitudinal speed c_l = 2 km/s: with a
 //           Poisson ratio nu = 0.25 (our choice) the bulk elastic speed is c_e = c_l sqrt(5/9)
 //           = 1491 m/s, and the shear modulus of the porous solid G/alpha_0 = 3 rho c_l^2 / 4 (1 -
 //           5/9) = rho c_l^2 / 3.
-//           Strength (the seed, sqrt(J2) measure): Collins mu_i = 1.5, Y_M = 3.5 GPa, friction of
+//           Strength (the paper, sqrt(J2) measure): Collins mu_i = 1.5, Y_M = 3.5 GPa, friction of
 //           damaged rock mu_d = 0.55; the cohesion Y0 is not stated: we take 2.5 MPa, the
-//           measured tensile strength. Damage: Weibull m = 9.5 (the seed), E = 5.3e11 dyn/cm^2
-//           = 5.3e10 Pa in the local strain (damage.hpp W2), as the seed's statement of its
+//           measured tensile strength. Damage: Weibull m = 9.5 (the paper), E = 5.3e11 dyn/cm^2
+//           = 5.3e10 Pa in the local strain (damage.hpp W2), as the paper's statement of its
 //           strain threshold uses it; k = 8e50 m^-3 (8e44 cm^-3), fitted on run 1 with the cone
-//           rule at R/dx = 15 (the seed's 8e37 cm^-3 leaves the target nearly whole in this
+//           rule at R/dx = 15 (the paper's 8e37 cm^-3 leaves the target nearly whole in this
 //           model), kept for run 2; with today's defaults run 1 does not converge at any k
 //           tried, so it is not refitted (lecture note 08 sec. 8.7). Intact gypsum keeps Y0 in
 //           tension (intact_tension=constant, miluphcuda's rule; `cone`: the rule the fit was
@@ -38,7 +38,7 @@
 //           min(dx, r_p / projectile_resolution), 2 by default.
 // Measured: fragments (friends-of-friends, bond 1.5 dx, particles with D < 1) at every snapshot:
 //           the largest m_l / M_t against the experiment's 0.377 / 0.281; at t_end the fragment
-//           table N(>= m) (the seed's figure 2); the antipodal speed against ~5 m/s (5.08 /
+//           table N(>= m) (the paper's figure 2); the antipodal speed against ~5 m/s (5.08 /
 //           5.00), two ways: the mass-weighted mean velocity along the impact axis of the
 //           target's particles that start within 2 dx of the antipode (v_antipode), and, as the
 //           experiment films it, the speed of the antipodal fragment (fragments.hpp
@@ -63,7 +63,7 @@
 
 using namespace shatter;
 
-// Okamoto & Arakawa 2009 runs 1 and 2 (the seed's Table 1; tests/reference/00_seed_jutzi2015.dat).
+// Okamoto & Arakawa 2009 runs 1 and 2 (Jutzi 2015, Table 1; tests/reference/00_seed_jutzi2015.dat).
 struct GypsumShot {
     double M_t, D_t, largest, v_impact, Q, v_antipode;
 };
@@ -73,23 +73,23 @@ const GypsumShot gypsum_shots[2] = {{0.0121, 0.0288, 0.377, 3330.0, 3.21e3, 5.08
 // --- 1. parameters --------------------------------------------------------------
 Parameters gypsum_parameters() {
     Parameters par(problem_name);
-    par.add_choice("run", "1", {"1", "2"}, "Okamoto & Arakawa 2009 run (the seed's Table 1)");
+    par.add_choice("run", "1", {"1", "2"}, "Okamoto & Arakawa 2009 run (Jutzi 2015, Table 1)");
     par.add_int("resolution", 15, "-", "particles per target radius (dx = R / resolution)", between(6, 60));
     par.add_choice("matrix", "pumice_Spheral(matrix)", tillotson_material_names(), "Tillotson material of the matrix");
     par.add_real("c_l", 2000.0, "m/s", "longitudinal sound speed of the porous target (measured)", between(10.0, 1e4));
     add_crush_curve_parameters(par, {.P_e = 1e7, .P_s = 4e8, .c_solid = 3387.0, .c_elastic = 1491.0});
     par.add_choice("strength", "collins", {"collins", "von_mises"},
                    "Collins with friction of damaged rock (friction.hpp), or von Mises at Y = Y_M");
-    par.add_real("cohesion", 2.5e6, "Pa", "Collins Y0 (sqrt(J2) measure; not in the seed)", between(0.0, 1e10));
+    par.add_real("cohesion", 2.5e6, "Pa", "Collins Y0 (sqrt(J2) measure; not in Jutzi 2015)", between(0.0, 1e10));
     add_intact_tension_parameter(par);
     par.add_real("mu_i", 1.5, "1", "internal friction of intact rock", between(0.0, 10.0));
     par.add_real("mu_d", 0.55, "1", "friction of damaged rock", between(0.0, 10.0));
-    par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as the seed)", between(1e5, 1e11));
+    par.add_real("Y_M", 3.5e9, "Pa", "limiting strength (sqrt(J2) measure, as in Jutzi 2015)", between(1e5, 1e11));
     par.add_real("u_melt", 1e7, "J/kg", "target: melt energy", between(1e3, 1e9));
     add_damage_parameters(par, 8e50, 9.5);  // k fitted on run 1 (lecture note 08 sec. 8.7)
     add_compaction_damage_parameter(par);
     par.add_real("young_modulus", 5.3e10, "Pa",
-                 "the matrix's E of the local strain (damage.hpp W2, strain_modulus=matrix; the seed's)",
+                 "the matrix's E of the local strain (damage.hpp W2, strain_modulus=matrix; Jutzi 2015's)",
                  between(1e5, 1e13));
     par.add_choice("projectile", "lucite", tillotson_material_names(), "Tillotson material of the projectile (nylon)");
     par.add_real("G_projectile", 7.3e7, "Pa", "projectile: shear modulus", between(1e6, 1e12));

@@ -148,7 +148,7 @@ long_runs() {
 }
 # The asteroid disruption (problems/disruption.cpp): the resolution study of the four cases
 # (the honest error bar of M_lr/M_tot), its cost and shares; the sensitivity of the
-# hydrodynamic and the porous target to the elastic wave speed c_e the seed does not give.
+# hydrodynamic and the porous target to the elastic wave speed c_e Jutzi (2015) does not give.
 # Then gravity on its own step against gravity at every step (gravity_split_rows).
 # Alone: bash tests/bench.sh disruption (about 35 minutes; two runs at a time).
 disruption() {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/qstar.sh -- `make qstar`: the disruption threshold Q*_RD against the combined radius
-# R_C1 for the four targets of problems/disruption.cpp (the seed's figure 4), and Q*_D of the
-# intact basalt (case 5, the seed's sec. 3.1) with its pressure-dependent yield (5) and von
+# R_C1 for the four targets of problems/disruption.cpp (Jutzi 2015, figure 4), and Q*_D of the
+# intact basalt (case 5, Jutzi 2015 sec. 3.1) with its pressure-dependent yield (5) and von
 # Mises' (5vm) against Benz & Asphaug 1999's fit, at 3 km/s and 45 degrees, target radii 1, 10
 # and 100 km (QSTAR_SIZES), resolution 8 (QSTAR_RES), every projectile resolved by 3 spacings
 # per radius (QSTAR_REFINE: disruption refine=, the target graded towards the impact site;
@@ -22,7 +22,7 @@
 # remnant is measured by energy, not by waiting for the re-accumulation).
 # Restartable: a run whose result.txt exists is not repeated (delete its directory to redo).
 # Writes output/qstar/resR-refineN/qstar.dat (case R_t R_C1 Q*_RD bracketed cpu runs), the
-# ratios the seed reports (friction over hydro, crushing over friction, cohesion over
+# ratios Jutzi (2015) reports (friction over hydro, crushing over friction, cohesion over
 # crushing, von Mises over pressure-dependent basalt, basalt over the fit) in ratios.txt
 # beside it, and plots/qstar.png; the campaign's CPU seconds at the end. QSTAR_BIN: the
 # disruption binary (default build/disruption; a copy keeps a rebuild out of a running campaign).
@@ -145,7 +145,7 @@ done_cases=$(for c in 1 2 3 4 5 5vm; do [ -f "$out/case$c.dat" ] && echo "$out/c
 cat "$out/qstar.dat"
 awk "$ba99_awk"'
      !/^#/ {q[$1 " " $2] = $4; sizes[$2] = 1}
-     END {print "# ratios of Q*_RD per size (the seed: friction/hydro 5-10, crushing/friction 2-3, cohesion/crushing ~1 for R_t >= 1 km;";
+     END {print "# ratios of Q*_RD per size (Jutzi 2015: friction/hydro 5-10, crushing/friction 2-3, cohesion/crushing ~1 for R_t >= 1 km;";
           print "# basalt: von Mises / pressure-dependent within a few %, each against Benz & Asphaug 1999 fit)";
           for (R in sizes) {fit = ba99(R);
               printf "R_t=%s friction/hydro=%s crushing/friction=%s cohesion/crushing=%s basalt_vm/pressure=%s basalt/BA99=%s basalt_vm/BA99=%s\n", R,

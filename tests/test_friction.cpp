@@ -63,7 +63,7 @@ TEST(Friction, DamagedStrengthBlendAndCap) {
     weak.mu_d = 100.0;
     EXPECT_DOUBLE_EQ(yield_strength(weak, P, 0.0, inf, 1.0, 0.0), Y_i);
     EXPECT_DOUBLE_EQ(yield_strength(weak, P, 0.0, inf, 0.5, 0.0), Y_i);
-    // the seed's misprint (D - 1) Y_i would give a negative strength for intact rock
+    // the paper's misprint (D - 1) Y_i would give a negative strength for intact rock
     EXPECT_GT(yield_strength(f, P, 0.0, inf, 0.0, 0.0), 0.0);
 }
 

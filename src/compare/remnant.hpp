@@ -1,6 +1,6 @@
 // remnant.hpp -- the largest remnant of a disruption: the mass that its own gravity holds
 // together after the impact, found by the iterative energy balance of Benz & Asphaug
-// (1999, Icarus 142, sec. 3; used by the seed, Jutzi 2015 sec. 3).
+// (1999, Icarus 142, sec. 3; used by Jutzi 2015 sec. 3).
 //
 // Shortly after the impact the debris is still flying apart and has not re-accumulated; a
 // friends-of-friends fragment (fragments.hpp) then underestimates what will end up as one
@@ -21,7 +21,7 @@
 // and from a small seed in a hot remnant (particles moving faster than the seed's escape
 // speed) it does not grow at all (lecture note 09 sec. 9.3): the problems seed it with the
 // largest friends-of-friends body.
-// Impact energies (the seed's sec. 1; Leinhardt & Stewart 2012, "LS12"):
+// Impact energies (Jutzi 2015 sec. 1; Leinhardt & Stewart 2012, "LS12"):
 //   Q    = m_p v^2 / (2 M_t)                      specific impact energy              (R3)
 //   Q_R  = mu v^2 / (2 M_tot),  mu = m_p M_t / M_tot,  M_tot = m_p + M_t               (R4)
 //   R_C1 = (3 M_tot / (4 pi rho_1))^(1/3),  rho_1 = 1000 kg/m^3                        (R5)

@@ -29,7 +29,7 @@ void add_damage_parameters(Parameters& par, double k, double m) {
                    "a_j growing at c_g (volume)");
     par.add_choice("strain_modulus", "matrix", {"matrix", "state"},
                    "Young modulus E of the local strain (damage.hpp eq. W2): the matrix's constant E (miluphcuda, "
-                   "the seed's) or E = 9KG/(3K+G) of the particle's current state (eq. W3)");
+                   "Jutzi 2015's) or E = 9KG/(3K+G) of the particle's current state (eq. W3)");
     par.add_int("flaw_seed", 1, "-", "seed of the GSL mt19937 that deals the flaws", between(0, 4294967295.0));
 }
 

@@ -16,7 +16,7 @@
 //                  a particle carries (P with the damaged-tension rule below), and
 //   Young modulus  E = 9 K G / (3 K + G)                                            (W3)
 //                  by default the matrix's constant E (strain_modulus=matrix: miluphcuda's
-//                  material constant, and the seed's statement of its gypsum threshold,
+//                  material constant, and Jutzi (2015)'s statement of its gypsum threshold,
 //                  5.3e11 dyn/cm^2): each problem gives it, from its matrix's K_0 = rho_0 c_0^2
 //                  and G or as measured; or (strain_modulus=state) from the particle's
 //                  current state, K = rho c^2 from the EOS and G (G / alpha in a porous

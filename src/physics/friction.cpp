@@ -8,7 +8,7 @@ namespace shatter {
 
 void add_intact_tension_parameter(Parameters& par) {
     par.add_choice("intact_tension", "constant", {"constant", "cone"},
-                   "intact rock in tension (friction.hpp F1): constant Y_i = Y0 (miluphcuda, the seed's code), "
+                   "intact rock in tension (friction.hpp F1): constant Y_i = Y0 (miluphcuda, the code lineage of Jutzi 2015), "
                    "or the cone max(0, Y0 + mu_i P)");
 }
 

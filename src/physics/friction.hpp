@@ -6,7 +6,7 @@
 // the yield strength Y below, S is scaled by Y/sqrt(J2) onto the surface.
 //   intact     Y_i = Y0 + mu_i P / (1 + mu_i P / (Y_M - Y0))           for P >= 0      (F1)
 //              In tension (P < 0), a choice (IntactTension; parameter intact_tension):
-//              constant  Y_i = Y0 (default), as miluphcuda, the seed's code lineage, does:
+//              constant  Y_i = Y0 (default), as miluphcuda, Jutzi (2015)'s code lineage, does:
 //                        tension does not weaken intact rock (it fails in tension by
 //                        damage, Grady-Kipp, instead).
 //              cone      Y_i = max(0, Y0 + mu_i P)
@@ -18,7 +18,7 @@
 //   damaged    Y_d = mu_d max(P, 0),   Y_d <= Y_i                                        (F2)
 //              (no pressure, no friction: at P <= 0 a granular material has no strength)
 //   blend      Y = (1 - D) Y_i + D Y_d,   Y <= Y_i                                       (F3)
-//              (the seed prints (D - 1) Y_i: a typo, it would make intact rock strengthless)
+//              (Jutzi 2015 prints (D - 1) Y_i: a typo, it would make intact rock strengthless)
 //   mu(I)      mu = mu_s + (mu_2 - mu_s) / (I0/I + 1)   replaces mu_d in (F2) if chosen  (F4)
 //              I = |gamma_dot| d / sqrt(P / rho_s),   |gamma_dot| = sqrt(2 e:e),
 //              e = deviatoric strain rate (so |gamma_dot| is the shear rate of simple shear)

@@ -38,7 +38,7 @@
 //   deviator shared over the bulk (JBM08 sec. 3.3). With Hooke's law for S_s,
 //   dS/dt = 2 (G/alpha) (eps_dot - tr eps_dot/3 I) + Jaumann terms - (dalpha/dt / alpha) S (P6)
 //   so the bulk shear modulus is G/alpha; the yield strength takes the bulk pressure P
-//   (the seed, Jutzi 2015 sec. 2.3.2); its cohesion is the matrix's, not divided by alpha
+//   (Jutzi 2015 sec. 2.3.2); its cohesion is the matrix's, not divided by alpha
 //   (miluphcuda's plasticity.cu; JBM08 share the stress, not the strength).
 // Damage from compaction (JBM08; miluphcuda's internal_forces.cu and damage.cu; option
 //   compaction_damage, on by default in scenes with damage): crushing the pores breaks the

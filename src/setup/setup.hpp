@@ -160,7 +160,7 @@ inline double lithostatic_pressure(double r, double R, double rho, double G) {
 // Where an oblique impact starts: the projectile (radius r_p) moves along +x towards a
 // target of radius R at the origin, at the impact angle theta from the normal of the
 // surface at the first contact (theta = 0: head-on; the convention of Benz & Asphaug 1999
-// and the seed), so its path passes b = (R + r_p) sin(theta) from the target's centre;
+// and Jutzi 2015), so its path passes b = (R + r_p) sin(theta) from the target's centre;
 // its centre starts `gap` short of contact along the path.
 inline Vec<3> oblique_impact_start(double R, double r_p, double theta, double gap) {
     const double b = (R + r_p) * std::sin(theta);
