@@ -12,7 +12,7 @@
 //           rho0 = rho_s0 / alpha_0, u = 0, P = 0, meet at x = 0 at +-u_p: in the frame of
 //           the contact that is a piston at u_p driving into material at rest. Quadratic crush
 //           curve P_e = 8e7 Pa, P_s = 7e8 Pa, c_s = 5350 m/s, c_e = 4110 m/s (JBM08 sec. 5.1,
-//           the values of the issue and of miluphcuda's example). No strength: a porous fluid,
+//           the values of miluphcuda's example). No strength: a porous fluid,
 //           as JBM08's test. The run ends at 0.6 L/U_e, before the precursor reaches the far
 //           ends.
 // Exact:    compaction_waves() (src/compare/hugoniot.hpp), printed: U_e, P_e (its plateau), U_c, and

@@ -159,7 +159,7 @@ private:
         gsl_interp_init(elastic_.get(), elastic_P_.data(), elastic_alpha_.data(), n);
     }
 
-    // The bounds the issue and the physics ask for: a clear error, before anything runs.
+    // The bounds the physics asks for: a clear error, before anything runs.
     void check() const {
         const auto fail = [](const std::string& why) { throw InputError("porosity: " + why); };
         if (!(q_.alpha_0 >= 1.0 && std::isfinite(q_.alpha_0))) fail("alpha_0 must be >= 1 (alpha_0 = " + show(q_.alpha_0) + ")");
