@@ -208,7 +208,6 @@ GravityRuns run_direct_and_tree(const Parameters& par, const Sphere& s, const st
             seconds[quad] = seconds_since(t0);
             err[quad] = do_direct ? rms_relative(runs.tree.a, runs.direct.a, s, false) : std::nan("");
         }
-        if (!do_direct) runs.direct.a = runs.tree.a;  // no reference: keep the last for the profile
         table.stream() << theta << ' ' << err[0] << ' ' << seconds[0] << ' ' << err[1] << ' ' << seconds[1] << ' '
                        << direct_seconds << '\n';
         std::printf("theta %.2f: rms error monopole %.3e (%.3f s), quadrupole %.3e (%.3f s); direct %.3f s\n", theta,
