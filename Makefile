@@ -10,14 +10,19 @@
 #   make exercises       the lecture notes' exercises, run and checked; the answer sheet lecture-notes/answers.md
 #   make debug           the same binaries with assertions and sanitizers, in build-debug/
 #   make test-debug      the tests under the sanitizers
-#   make bench           work-precision tables and plots, particle-updates per second
+#   make movie-NAME      NAME's snapshots as an animated GIF, plots/NAME.gif (disruption, gypsum,
+#                        nakamura, rings, cliff, sedov)
+#   make gallery         every problem's default plot and the disruption's animation: docs/gallery.md
+#   make bench           the validation report docs/validation.md: every check at several
+#                        resolutions, work-precision, particle-updates per second (tests/bench.sh)
 #   make times           every problem's build and run time, into the README's table
 #   make qstar           Q*_RD against R_C1 for the four disruption targets, Q*_D of the basalt (long)
 #   make stress          Courant sweep, perturbed lattices, the non-finite guard
 #   make mutants         the mutation check: deliberate physics errors the tests must catch
 #   make deps            install missing Debian packages (as root), or print the command
 #
-# Dependencies (Debian packages): libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time
+# Dependencies (Debian packages): libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time;
+# for make check, bench and gallery also python3 python3-vtk9 (CHECK_PACKAGES)
 
 # Build the binaries in parallel on every core (the tests themselves run one at a time).
 MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
@@ -44,16 +49,22 @@ LIB_SOURCES  := $(wildcard src/*/*.cpp)
 LIB       := build/libshatter.a
 LIB_DEBUG := build-debug/libshatter.a
 PACKAGES := libeigen3-dev libgsl-dev gnuplot-nox libgtest-dev g++ make time
+# what `make check`, `make bench` and `make gallery` need besides: Python for the report and
+# VTK's Python reader for the test of the ParaView output
+CHECK_PACKAGES := python3 python3-vtk9
 
-.PHONY: all deps test check exercises copy-problem times debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
+.PHONY: all deps test check exercises copy-problem gallery times debug test-debug bench stress fuzz mutants qstar clean $(PROBLEMS)
 .DELETE_ON_ERROR:
 
 all: $(addprefix build/,$(PROBLEMS))
 
 # --- dependencies -------------------------------------------------------------
-build/.deps-ok: Makefile
+# build/.deps-ok: the packages a build needs; build/.check-deps-ok: also those of the checks
+build/.deps-ok: PACKAGE_LIST = $(PACKAGES)
+build/.check-deps-ok: PACKAGE_LIST = $(PACKAGES) $(CHECK_PACKAGES)
+build/.deps-ok build/.check-deps-ok: Makefile
 	@missing=""; \
-	for p in $(PACKAGES); do \
+	for p in $(PACKAGE_LIST); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -67,7 +78,7 @@ build/.deps-ok: Makefile
 	fi
 	@mkdir -p build && touch $@
 
-deps: build/.deps-ok
+deps: build/.check-deps-ok
 
 # --- the precompiled library headers ----------------------------------------------
 # src/core/external.hpp lists the headers of Eigen, the standard library and GSL that nearly
@@ -187,6 +198,30 @@ disruption: build/disruption
 	else echo "no remnant.dat (impact=off): no plot"; fi
 	@echo "result lines: output/disruption/summary.dat"
 
+# make movie-NAME: NAME run with its defaults (plus ARGS) and a snapshot at every frame's time
+# (movie_run_NAME) into output/NAME-movie, each snapshot drawn as one frame of an animated GIF,
+# plots/NAME.gif (plots/movie.gp: the cross-section coloured by density and by damage or speed)
+MOVIES := disruption gypsum nakamura rings cliff sedov
+MOVIE_DIR ?= plots
+MOVIE_RUN ?= output
+movie_run_disruption := dt_out=20
+movie_view_disruption := scale=1e-3; unit='km'; zoom=3.2
+movie_run_gypsum := dt_out=1e-6
+movie_view_gypsum := scale=1e3; unit='mm'; zoom=1.4
+movie_run_nakamura := dt_out=1e-6
+movie_view_nakamura := scale=1e3; unit='mm'; zoom=1.4
+movie_run_rings := dt_out=1e-5
+movie_view_rings := scale=1e3; unit='mm'; zoom=1.3
+movie_run_cliff := a=2 dt_out=0.025
+movie_view_cliff := zoom=2.6
+movie_run_sedov := dt_out=0.00125
+movie_view_sedov := zoom=1.0
+.PHONY: $(addprefix movie-,$(MOVIES))
+$(addprefix movie-,$(MOVIES)): movie-%: build/%
+	@rm -rf $(MOVIE_RUN)/$*-movie && mkdir -p $(MOVIE_RUN) $(MOVIE_DIR)
+	./build/$* out=$(MOVIE_RUN)/$*-movie $(movie_run_$*) $(ARGS)
+	gnuplot -e "dir='$(MOVIE_RUN)/$*-movie'; gif='$(MOVIE_DIR)/$*.gif'; title='$*'; $(movie_view_$*)" plots/movie.gp
+
 # --- tests --------------------------------------------------------------------
 # one object per test file: `make -j` builds them side by side, an edit rebuilds one
 TEST_OBJECTS := $(patsubst tests/%.cpp,build/obj/tests/%.o,$(TEST_SOURCES) tests/main.cpp)
@@ -202,7 +237,7 @@ space := $(empty) $(empty)
 filter_list = $(subst $(space),:,$(strip $(1)))
 
 # Two tiers. `make test`, the fast tier a student runs after each change: every test but
-# the long ones below (its time: the README, build and test times). `make check`, the whole
+# the long ones below (its time: docs/validation.md, Performance). `make check`, the whole
 # suite (what .ci/run calls): the fast tier and the long tests, the convergence studies,
 # the plate, the blast series, the rings, the cliff and the heaps.
 # TESTS='Tillotson*' runs a subset (a GoogleTest filter) of either.
@@ -215,7 +250,7 @@ LONG_TESTS := $(call filter_list,Problems.PlatePeriod* Problems.SedovAtGammaOneP
     Problems.DisruptionGradedTarget*)
 # Both tiers run as two shards side by side (tests/run_tests.sh). The fast tier splits by
 # GoogleTest's own sharding, every other test; the whole suite puts the longest tests,
-# about half of its time (README: the suite's time), in the first shard and every other
+# about half of its time (docs/validation.md: the suite's time), in the first shard and every other
 # test, every new one included, in the second.
 CHECK_FIRST_SHARD := $(call filter_list,Problems.PlatePeriod* Problems.SedovAtGammaOnePointFour* \
     Problems.SedovThreeDimensional* Problems.TensionFirstCrack*)
@@ -227,15 +262,18 @@ else
 endif
 
 # `make check` also checks that the includes of src/ only run down its layers (tests/layers.sh),
-# copies a problem as a student would (tests/copy_problem.sh) and runs the
+# copies a problem as a student would (tests/copy_problem.sh), makes a small movie
+# (tests/movie.sh), reads the ParaView output back with VTK's reader (tests/vtk.sh) and runs the
 # lecture notes' exercises (tests/exercises.sh), then the suite, whose summary line comes last.
-check: build/tests all
+check: build/tests all | build/.check-deps-ok
 ifneq ($(TESTS),)
 	./build/tests --bin=build --gtest_filter='$(TESTS)'
 else
-	@bash tests/layers.sh; layered=$$?; bash tests/copy_problem.sh; copied=$$?; bash tests/exercises.sh; exercised=$$?; \
+	@bash tests/layers.sh; layered=$$?; bash tests/copy_problem.sh; copied=$$?; \
+	  bash tests/movie.sh; movie=$$?; bash tests/vtk.sh; vtk=$$?; bash tests/exercises.sh; exercised=$$?; \
 	  bash tests/run_tests.sh build '$(CHECK_FIRST_SHARD)' '-$(CHECK_FIRST_SHARD)'; tested=$$?; \
-	  [ $$layered -eq 0 ] && [ $$copied -eq 0 ] && [ $$exercised -eq 0 ] && [ $$tested -eq 0 ]
+	  [ $$layered -eq 0 ] && [ $$copied -eq 0 ] && [ $$movie -eq 0 ] && [ $$vtk -eq 0 ] && \
+	  [ $$exercised -eq 0 ] && [ $$tested -eq 0 ]
 endif
 
 # the exercises of the lecture notes, run and checked; their answer sheet, lecture-notes/answers.md
@@ -259,15 +297,22 @@ debug: $(addprefix build-debug/,$(PROBLEMS)) build-debug/tests
 test-debug: debug
 	./build-debug/tests --bin=build-debug
 
+# every problem's default plot and the disruption's animation, in docs/gallery.md (tests/gallery.sh;
+# about 10 minutes)
+gallery: all | build/.check-deps-ok
+	bash tests/gallery.sh
+
 # --- benchmark and stress (minutes; not part of the tests) --------------------
 build/bench_search: build/obj/tests/bench_search.o $(LIB)
 	$(CXX) $(STD) $(OPT) $^ -o $@ $(LIBS)
 
-bench: all build/bench_search
+# the validation report, docs/validation.md, from every section of the benchmark (about 3 hours;
+# `bash tests/bench.sh SECTION ...` runs some, and rewrites the report from the tables in docs/data/)
+bench: all build/bench_search | build/.check-deps-ok
 	bash tests/bench.sh
 
 # the Q*_RD curves of the four disruption targets and Q*_D of the intact basalt, every projectile resolved
-# (tests/qstar.sh; about an hour on two cores, restartable: the README table has its CPU time)
+# (tests/qstar.sh; about an hour on two cores, restartable: docs/studies.md has its CPU time)
 qstar: build/disruption
 	bash tests/qstar.sh
 

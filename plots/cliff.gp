@@ -21,16 +21,17 @@ set title "runout (L_{inf} - L0)/L0"
 set xlabel "a = H0 / L0"
 set ylabel "(L_{inf} - L0) / L0"
 set key top left
-set xrange [0:*]
+set xrange [0:3.2]
 lube(a) = a < 2.3 ? 1.2 * a : 1.9 * a**(2.0/3)
 laj(a) = a < 3.0 ? 1.8 * a : 2.3 * a**(2.0/3)
 lsp(a) = a < 7.0 ? 2.2 * a : 3.9 * a**0.7
 plot val("runout") u 1:2 w p pt 7 ps 1.5 lc rgb "#d62728" t "SPH", \
-     laj(x) w l lw 2 lc rgb "black" t "Lajeunesse et al. 2005 (glass beads)", \
-     lube(x) w l lw 2 dt 2 lc rgb "black" t "Lube et al. 2005", \
-     lsp(x) w l lw 1 dt 3 lc rgb "#555555" t "Lagree et al. 2011, 2-D mu(I) continuum"
+     laj(x) w l lw 2 lc rgb "black" t "Lajeunesse 2005", \
+     lube(x) w l lw 2 dt 2 lc rgb "black" t "Lube 2005", \
+     lsp(x) w l lw 1 dt 3 lc rgb "#555555" t "Lagree 2011, mu(I)"
 set title "final height H_{inf} / L0"
 set ylabel "H_{inf} / L0"
 hlaw(a) = a < 1.15 ? a : a**0.4
+set key bottom right
 plot val("height") u 1:2 w p pt 7 ps 1.5 lc rgb "#d62728" t "SPH", hlaw(x) w l lw 2 lc rgb "black" t "a (a < 1.15), a^{0.4}"
 unset multiplot

@@ -40,8 +40,8 @@ set ylabel "M_{lr} / M_{tot}"
 set yrange [0:1]
 set key bottom right
 set title "largest remnant (energy iteration) against time"
-plot for [k = 1:n] sprintf("%s/case%s/remnant.dat", dir, word(cases, k)) u 1:2 w lp lw 2 pt 7 t "case ".word(cases, k), \
-     for [k = 1:n] paper(int(word(cases, k))) w l dt 2 lw 1 t sprintf("Jutzi 2015, case %s", word(cases, k))
+plot for [k = 1:n] sprintf("%s/case%s/remnant.dat", dir, word(cases, k)) u 1:2 w lp lw 2 pt 7 lc k t "case ".word(cases, k), \
+     for [k = 1:n] paper(int(word(cases, k))) w l dt 2 lw 1 lc k t sprintf("Jutzi 2015, case %s", word(cases, k))
 unset key
 do for [k = 1:n] {
     c = int(word(cases, k))

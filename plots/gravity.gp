@@ -8,16 +8,18 @@ set output png
 N = int(system("sed -n 's/.*N = \\([0-9]*\\).*/\\1/p;q' ".dir."/profile.dat"))
 set multiplot layout 1,3 title sprintf("Self-gravity of a sphere of %d particles: direct summation and the Barnes-Hut tree", N)
 set grid
-set xlabel "r"
-set ylabel "|a|"
+set xlabel "r [R]"
+set ylabel "|a| [G M / R^2]"
 set key top right
 plot dir.'/profile.dat' u 1:2 w p pt 7 ps 0.2 lc rgb "#1f77b4" t "direct summation", \
      dir.'/profile.dat' u 1:3 w p pt 7 ps 0.2 lc rgb "black" t "analytic"
-set ylabel "phi"
+set ylabel "phi [G M / R]"
 set key bottom right
 plot dir.'/profile.dat' u 1:4 w p pt 7 ps 0.2 lc rgb "#1f77b4" t "direct summation", \
      dir.'/profile.dat' u 1:5 w p pt 7 ps 0.2 lc rgb "black" t "analytic"
 set logscale y
+set format y "10^{%L}"
+set xrange [0.2:1.1]
 set xlabel "opening angle theta"
 set ylabel "rms relative force error against direct"
 set key top left

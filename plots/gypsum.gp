@@ -35,7 +35,7 @@ set xrange [1e-4:1]
 set yrange [0.8:*]
 set xlabel "m / M_t"
 set ylabel "N(>= m)"
-set key top right
+set key bottom left
 set title "fragments (friends-of-friends over D < 1)"
 set arrow from largest, graph 0 to largest, graph 1 nohead dt 2 lw 2 lc rgb "black"
 plot dir.'/fragments.dat' u 2:1 w steps lw 2 lc rgb "#1f77b4" t "SPH", 1/0 w l dt 2 lw 2 lc rgb "black" t "experiment: largest"

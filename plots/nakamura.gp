@@ -8,6 +8,7 @@ last = int(system("ls ".dir."/snap_*.dat | wc -l")) - 1
 set terminal pngcairo size 1200,1000 font ",11"
 set output png
 set multiplot layout 2,2 title "Nakamura and Fujiwara basalt sphere, 3.2 km/s at 30 deg: damage D (src/physics/damage.hpp)"
+set cblabel "damage D"
 set size ratio -1
 set xrange [-45:45]
 set yrange [-45:45]
@@ -26,6 +27,8 @@ do for [j=1:3] {
 set size noratio
 set autoscale xy
 set logscale xy
+set format x "10^{%L}"
+set format y "10^{%L}"
 set xlabel "m / M_t"
 set ylabel "N(>= m)"
 set title "fragments at t_end (friends-of-friends over D < 1)"

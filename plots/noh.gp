@@ -16,5 +16,5 @@ plot dir.'/profile.dat' u 1:2 w p pt 7 ps 0.2 lc rgb "#1f77b4" t "SPH", \
 set ylabel "radial velocity"
 set key bottom right
 plot dir.'/profile.dat' u 1:3 w p pt 7 ps 0.2 lc rgb "#1f77b4" t "SPH", \
-     dir.'/profile.dat' u 1:($1 < 0.2 ? 0 : -1) smooth unique w l lw 2 lc rgb "black" t "exact (t = 0.6)"
+     dir.'/profile.dat' u 1:($1 < t / 3.0 ? 0 : -1) smooth unique w l lw 2 lc rgb "black" t sprintf("exact (t = %g)", t)
 unset multiplot

@@ -10,12 +10,14 @@ set output png
 frames = "0000 0004 0007 0010"
 set multiplot layout 2,5 title "Colliding rubber rings: with artificial stress (top), without (bottom); colour sqrt(J2) [Pa]"
 set size ratio -1
-set xrange [-0.09:0.09]
-set yrange [-0.05:0.05]
+set xrange [-0.11:0.11]
+set yrange [-0.07:0.07]
 set xtics 0.04
+set xlabel "x [m]"
+set ylabel "y [m]"
 set cbrange [0:2e6]
 set palette rgbformulae 33,13,10
-unset colorbox
+set colorbox horizontal user origin 0.35,0.925 size 0.3,0.012
 do for [row = 1:2] {
   d = row == 1 ? dir : dir_off
   do for [k = 1:words(frames)] {
@@ -29,16 +31,18 @@ do for [row = 1:2] {
   set yrange [*:*]
   set xtics autofreq
   set xlabel "t [us]"
+  set ylabel ""
   set title row == 1 ? "closest pair / dx" : "left ring velocity / c0"
   if (row == 1) {
     plot dir.'/rings.dat' u ($1*1e6):3 w l lw 2 t "with", dir_off.'/rings.dat' u ($1*1e6):3 w l lw 2 t "without"
   } else {
     plot dir.'/rings.dat' u ($1*1e6):4 w l lw 2 t "with", dir_off.'/rings.dat' u ($1*1e6):4 w l lw 2 t "without"
   }
-  unset xlabel
+  set xlabel "x [m]"
+  set ylabel "y [m]"
   set xtics 0.04
   set size ratio -1
-  set xrange [-0.09:0.09]
-  set yrange [-0.05:0.05]
+  set xrange [-0.11:0.11]
+  set yrange [-0.07:0.07]
 }
 unset multiplot

@@ -7,7 +7,7 @@ set output png
 load 'plots/lib.gp'
 t = header_time(dir.'/profile.dat')
 N = int(param("N"))
-set multiplot layout 1,2 title sprintf("Sedov-Taylor blast, N = %d per side, at t = %g: SPH (points, binned mean) and the exact solution (line)", N, t)
+set multiplot layout 1,2 title sprintf("Sedov-Taylor blast, N = %d per side, at t = %g: SPH (points; density also binned) and the exact solution (line)", N, t)
 set xrange [0:0.5]
 set xlabel "r"
 set ylabel "density"

@@ -14,7 +14,7 @@
 //           mu_s = tan 20.9 deg, mu_2 = tan 32.76 deg, I0 = 0.279, grain size d = H0/100 (the
 //           paper's values, tests/reference/02_granular_collapse_params.dat); the inertial
 //           number takes the grain density rho_s = rho0 / packing (packing 0.6: glass beads). The result
-//           depends only on a and the friction (seed sec. 2.3.1), so the scale is free:
+//           depends only on a and the friction (Jutzi 2015 sec. 2.3.1), so the scale is free:
 //           L0 = 1 m, rho0 = 2600 kg/m^3, linear EOS with c0 = 15 sqrt(g H0) (elastic strain
 //           at the base ~0.4%), nu = 0.3. Corrected gradient, artificial viscosity
 //           alpha = 0.1 (a larger alpha adds a viscous shear stress comparable to the friction).
@@ -34,7 +34,7 @@
 //           runout of one run scatters by up to ~20% with the particle arrangement.
 // Correct:  the runout near Lajeunesse's law up to a = 2, above it at a = 3; the height
 //           below the height law above a = 0.5 (the measured ensembles: lecture note 05,
-//           README table).
+//           docs/validation.md).
 // Heap:     shape=heap: a trapezoid of height H0 = a L0, top 2 L0 wide, side slopes `slope`
 //           [deg], 2 L0 of floor on either side. A slope below atan(mu_d) must stay at rest
 //           (max speed near t_end), mu_d = 0 spreads; a steeper heap settles to a flank slope

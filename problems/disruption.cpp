@@ -9,7 +9,7 @@
 //           make disruption CASES='1 2 3 4'    (the four targets)
 //           make build/disruption && build/disruption case=2 resolution=16 t_end=1200
 //           build/disruption case=5 yield=von_mises R_t=1e4 R_p=1375 resolution=8 refine=3 t_end=80
-// Cases:    (Jutzi 2015's list, sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C)), all with
+// Cases:    (Jutzi 2015's list, sec. 3.2; tests/reference/00_jutzi2015.dat (C)), all with
 //           bulk density 1300 kg/m^3 (1.3 g/cm^3), mu_d = 0.8, Y_M = 3.5 GPa (3.5e10 dyn/cm^2):
 //           1 hydro     no strength, no crushing: Tillotson without tension (eos.hpp), a fluid of
 //                       rubble that cannot pull;
@@ -63,7 +63,7 @@
 // Refused:  R_p >= R_t, v <= 0, an angle outside [0, 90) degrees, an unknown case, rho_bulk
 //           given to case 5.
 // Output:   output/disruption/{params.txt, snap_*.dat, conserved.dat, remnant.dat, fragments.dat},
-//           `result: ... largest_remnant= seed_value= largest_remnant_err= Q= Q_R= ...`.
+//           `result: ... largest_remnant= paper_value= largest_remnant_err= Q= Q_R= ...`.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -84,10 +84,10 @@
 
 using namespace shatter;
 
-// Jutzi (2015)'s largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_seed_jutzi2015.dat (C));
+// Jutzi (2015)'s largest remnants of cases 1-4 (sec. 3.2; tests/reference/00_jutzi2015.dat (C));
 // case 5, the intact basalt of Benz & Asphaug 1999 (the paper's sec. 3.1), has Q*_D, not a
 // remnant of this impact, to compare with (tests/qstar.sh).
-const double seed_largest_remnant[4] = {0.10, 0.67, 0.82, 0.82};
+const double paper_largest_remnant[4] = {0.10, 0.67, 0.82, 0.82};
 const char* const case_names[5] = {"hydro", "friction", "crushing", "cohesion", "basalt"};
 constexpr int basalt_case = 5;
 
@@ -132,7 +132,7 @@ Parameters disruption_parameters() {
     add_compaction_damage_parameter(par);   // case 4 (the one with damage)
     par.add_real("G_newton", 6.674e-11, "m^3/(kg s^2)", "gravitational constant", between(0.0, 1.0));
     par.add_real("theta", 0.5, "1", "tree opening angle", between(0.0, 1.5));
-    add_gravity_split_parameters(par, 0.0025);  // chosen from the target at rest and M_lr: README table
+    add_gravity_split_parameters(par, 0.0025);  // chosen from the target at rest and M_lr: docs/validation.md
     par.add_real("bond", 1.5, "dx", "friends-of-friends bond of the remnant's seed and the fragments",
                  between(1.0, 3.0));
     par.add_real("bond_check", 1.0, "dx", "the bond of a second seed of the remnant, reported beside it (0: none)",
@@ -374,8 +374,8 @@ std::vector<std::pair<std::string, double>> remnant_results(RemnantHistory<3>& h
     std::vector<std::pair<std::string, double>> results = {{"largest_remnant", largest},
                                                            {"largest_remnant_of_target", remnant.mass / M_t}};
     if (number < basalt_case) {
-        const double seed = seed_largest_remnant[number - 1];
-        results.insert(results.end(), {{"seed_value", seed}, {"largest_remnant_err", largest - seed}});
+        const double paper = paper_largest_remnant[number - 1];
+        results.insert(results.end(), {{"paper_value", paper}, {"largest_remnant_err", largest - paper}});
     }
     results.insert(results.end(), {
         {"remnant_iterations", static_cast<double>(remnant.iterations)},

@@ -11,7 +11,7 @@
 //                                             m_l has settled by then, within 1% of its 60 us value)
 //           make gypsum ARGS='run=2'          (the paper's prediction with the k fitted on run 1)
 //           make gypsum ARGS='strength=von_mises'   (von Mises at Y = Y_M, the paper's comparison)
-// Set-up:   tests/reference/00_seed_jutzi2015.dat (A): run 1: M_t = 12.1 g, D_t = 28.8 mm; run 2:
+// Set-up:   tests/reference/00_jutzi2015.dat (A): run 1: M_t = 12.1 g, D_t = 28.8 mm; run 2:
 //           8.44 g, 25.5 mm; hit head-on at 3.33 / 3.30 km/s by a projectile of
 //           m_p = 2 Q M_t / V_i^2 = 7.0 mg (from the tabled Q). The target's bulk density is
 //           M_t / (pi D_t^3 / 6) (967 / 972 kg/m^3).
@@ -63,7 +63,7 @@
 
 using namespace shatter;
 
-// Okamoto & Arakawa 2009 runs 1 and 2 (Jutzi 2015, Table 1; tests/reference/00_seed_jutzi2015.dat).
+// Okamoto & Arakawa 2009 runs 1 and 2 (Jutzi 2015, Table 1; tests/reference/00_jutzi2015.dat).
 struct GypsumShot {
     double M_t, D_t, largest, v_impact, Q, v_antipode;
 };

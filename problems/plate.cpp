@@ -25,7 +25,7 @@
 //           (Richardson extrapolation lands on thin-plate theory); energy conserved to ~1e-6.
 //           Without the artificial stress the stretched surface softens the plate; with the
 //           plain gradient the surface misses half its strain rate. The measured values:
-//           lecture note 04 sec. 4.7 and the README table.
+//           lecture note 04 sec. 4.7 and the validation report (docs/validation.md).
 #include <cmath>
 #include <numbers>
 #include <set>

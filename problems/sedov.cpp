@@ -31,7 +31,7 @@
 //           similarity solution is for a cold gas).
 // Correct:  R_err a few per cent, positive (the shell runs ahead) and falling with N;
 //           rho_peak below the exact jump of 4 (the thin shell is smeared over 2h), rising
-//           with N. Measured values: README table and `make bench`.
+//           with N. Measured values: docs/validation.md and `make bench`.
 // Output:   output/sedov/{params.txt, snap_*.dat, conserved.dat, profile.dat, radial.dat,
 //           exact.dat} and `result: ... R_err R_front R_exact L1_rho L1_rho_particles ...`.
 #include <algorithm>

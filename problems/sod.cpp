@@ -17,7 +17,7 @@
 // Refused:  a t_end after the fastest wave has left the window [0, 1] (then the waves of
 //           the periodic image enter it): 0.285 s for the default states.
 // Correct:  the L1 density error on [0, 1] falls as 1/N (shocks and contacts are first
-//           order in any shock-capturing scheme; the measured values: README table); the
+//           order in any shock-capturing scheme; the measured values: docs/validation.md); the
 //           plot shows the particles on the exact curves, with a small pressure blip at the
 //           contact.
 // Output:   output/sod/{params.txt, snap_*.dat, conserved.dat, profile.dat, exact.dat},

@@ -29,7 +29,7 @@
 //           `result: ... slope= slope_grady_kipp= first_crack_err= size_exponent= ...`.
 // Correct:  the first cracking stress and the size exponent -1/m to round-off (the
 //           stress is the bar's mean, the crack the weakest particle's); the slope and the resolution spread are what the model gives
-//           (lecture note 07 sec. 7.5 says why they are not 3/(m+3); the values: README table).
+//           (lecture note 07 sec. 7.5 says why they are not 3/(m+3); the values: docs/validation.md).
 // Refused:  rate_max below rate_min, and (by damage.hpp) k, m outside their ranges; a run
 //           refused after the study began (its step count) takes back what the study wrote
 //           (io.hpp StudyOutput).

@@ -1,31 +1,43 @@
 #!/usr/bin/env bash
-# tests/bench.sh -- `make bench`: work-precision (error against CPU seconds) and
-# particle-updates per second for Sod (1-D, 5 resolutions; 2-D and 3-D planar) and 3-D
-# Sedov (3 resolutions), the elastic plate (period error, 5 resolutions) and the rings
-# (speed of the solid scene), the granular cliff (runout, 4 resolutions). Writes
-# output/bench/*.dat, plots/bench_{sod,sedov,plate,cliff}.png and the table
-# output/bench/table.txt; self-gravity (tree error against CPU for theta 0.3-1.0 and direct
-# summation at N = 1e3, 1e4, 1e5; tree cost against N up to 1e6 with its fitted slope,
-# plots/bench_gravity.png); the shock tests that decide the default kernel gradient (blast
-# at gamma 5/3 and 1.4 in 2-D and 3-D, the strong planar shock, Noh; normalised against
-# standard) and the flyer plate (output/bench/shocks.txt); tensile fracture (the tension
-# study per growth law, the basalt sphere at three resolutions and without damage;
-# output/bench/fracture.txt, plots/bench_{tension,nakamura}.png); porosity (compaction
-# errors against CPU, the gypsum impacts at three resolutions; output/bench/porosity.txt,
-# plots/bench_gypsum.png); long 3-D runs (the group walk against the walk per particle at
-# N = 1e4-1e6, the neighbour search with far ejecta, the collapse with and without the
-# h-terms and its share of gravity; output/bench/long.txt); the asteroid disruption (four
-# cases at three resolutions, the sensitivity to c_e; output/bench/disruption.txt);
-# individual time steps against the global step (output/bench/timesteps.txt); the viscosity
-# switch beside the fixed alpha (output/bench/viscosity.txt); the build and test times
-# (output/bench/build.txt). Takes ~3 hours. `bash tests/bench.sh shocks`, `... fracture`,
-# `... porosity`, `... long`, `... disruption`, `... timesteps`, `... viscosity` and
-# `... build [BASE]` run only that section.
+# tests/bench.sh -- `make bench`: what the validation report (docs/validation.md) is written
+# from. Each section runs its problems, writes its table (output/bench/SECTION.txt, its runs
+# beside it), copies the table into docs/data/ and its plots into docs/plots/, and rewrites
+# the report (tests/report.py), so one section refreshes its part of the report:
+#   table       Sod (1-D at 5 resolutions, 2-D and 3-D planar), the 3-D blast (3), the plate
+#               (5), the rings, the cliff (3 resolutions x 3 seeds), the tree's error and cost
+#               against N (bench_{sod,sedov,plate,cliff,gravity}.png)
+#   shocks      the blasts at gamma 5/3 and 1.4 in 2-D and 3-D, the strong planar shock, Noh,
+#               both gradients; the deposition; the flyer plate
+#   fracture    the bar per growth law, the basalt sphere at three resolutions and without
+#               damage (bench_{tension,nakamura}.png)
+#   porosity    compaction at five resolutions, the steep curve, the cost of pores, the
+#               gypsum impacts (bench_gypsum.png)
+#   long        the group walk against the walk per particle to N = 1e6, the neighbour
+#               search with far ejecta, the collapse with and without the h-terms
+#   disruption  the four cases at three resolutions, c_e, case 4's choices, gravity on its
+#               own step (two runs at a time)
+#   timesteps   individual time steps against the global step
+#   viscosity   the viscosity switch beside the fixed alpha (two runs at a time)
+#   build       the build and test times of a clean clone (`build BASE`: also BASE's, and the
+#               speed of the hot loops against BASE in alternating runs)
+# `bash tests/bench.sh` runs every section (about 3 hours); `bash tests/bench.sh shocks
+# fracture` runs those.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
 mkdir -p "$out"
 get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
+# A section's table into docs/data/ (what the report is written from), with its date and
+# revision in docs/data/stamp.txt; then the report, docs/validation.md (tests/report.py).
+publish() {  # section file
+    mkdir -p docs/data docs/plots
+    cp "$out/$2" "docs/data/$2"
+    local stamp
+    stamp="$1: $(date -u +%F), revision $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
+    { grep -v "^$1: " docs/data/stamp.txt 2>/dev/null || true; echo "$stamp"; } | sort > docs/data/stamp.new
+    mv docs/data/stamp.new docs/data/stamp.txt
+    python3 tests/report.py
+}
 # The shock tests, normalised against standard gradient: what decides the default.
 shocks() {
     local f=$out/shocks.txt
@@ -76,7 +88,7 @@ fracture() {
         line=$(./build/tension weibull_m=$1 weibull_k=$2 out=$out/tension | grep '^result:')
         echo "tension count N=200 m=$1 $(echo "$line" | get slope) $(echo "$line" | get slope_grady_kipp) $(echo "$line" | get resolution_spread) $(echo "$line" | get first_crack_err) $(echo "$line" | get size_exponent) $(echo "$line" | get cpu_s)" | tee -a $f
     done
-    ./build/tension out=$out/tension-plot > /dev/null && gnuplot -e "dir='$out/tension-plot'; png='plots/bench_tension.png'" plots/tension.gp
+    ./build/tension out=$out/tension-plot > /dev/null && gnuplot -e "dir='$out/tension-plot'; png='docs/plots/bench_tension.png'" plots/tension.gp
     echo "# nakamura (basalt sphere, 3.2 km/s, 50 us): resolution fracture N steps cpu_s updates_per_s bytes_per_particle largest_fraction largest_fraction_half_time fragments damaged_fraction energy_drift" | tee -a $f
     for res in 10 15 20; do for fr in on off; do
         [ $res = 20 ] && [ $fr = off ] && continue
@@ -84,7 +96,7 @@ fracture() {
         echo "nakamura $res $fr $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_fraction_half_time) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done; done
     gnuplot -e "
-set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_nakamura.png';
+set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_nakamura.png';
 set logscale xy; set grid; set xlabel 'm / M_t'; set ylabel 'N(>= m)';
 set title 'Basalt sphere at 3.2 km/s: fragments at 50 us (D < 1, bond 1.5 dx)';
 plot for [r in '10 15 20'] '$out/nakamura'.r.'on/fragments.dat' u 2:1 w steps lw 2 t 'R/dx = '.r"
@@ -122,7 +134,7 @@ porosity() {
         line=$(./build/gypsum run=$1 resolution=$2 strength=$3 intact_tension=$4 ${*:5} out=$dir | grep '^result:')
         echo "gypsum $1 $2 $3 $4 ${extra:--} $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get largest_fraction) $(echo "$line" | get largest_experiment) $(echo "$line" | get v_antipode) $(echo "$line" | get v_antipodal_fragment) $(echo "$line" | get fragments) $(echo "$line" | get damaged_fraction) $(echo "$line" | get crushed_fraction) $(echo "$line" | get energy_drift)" | tee -a $f
     done
-    gnuplot -e "dir='$out'" plots/bench_gypsum.gp
+    gnuplot -e "dir='$out'; png='docs/plots/bench_gypsum.png'" plots/bench_gypsum.gp
 }
 # Long 3-D runs: the group walk against the walk per particle in one run (error
 # and CPU at theta 0.5, N = 1e4 / 1e5 / 1e6; at 1e6 without direct summation), the
@@ -160,7 +172,7 @@ disruption() {
         ./build/disruption case=$c resolution=$r quiet=true out=$dir "$@" > $dir.log 2>&1
         local line
         line=$(grep '^result:' $dir.log)
-        echo "case=$c resolution=$r $* N=$(echo "$line" | get particles) | M_lr=$(echo "$line" | get largest_remnant) ($(echo "$line" | get seed_value)) | half_time=$(echo "$line" | get largest_remnant_half_time) | momentum=$(echo "$line" | get momentum_drift) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) steps=$(echo "$line" | get steps) | gravity=$(echo "$line" | get gravity_share) neighbours=$(echo "$line" | get neighbour_share) hydro=$(echo "$line" | get hydro_share)"
+        echo "case=$c resolution=$r $* N=$(echo "$line" | get particles) | M_lr=$(echo "$line" | get largest_remnant) ($(echo "$line" | get paper_value)) | half_time=$(echo "$line" | get largest_remnant_half_time) | momentum=$(echo "$line" | get momentum_drift) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) steps=$(echo "$line" | get steps) | gravity=$(echo "$line" | get gravity_share) neighbours=$(echo "$line" | get neighbour_share) hydro=$(echo "$line" | get hydro_share)"
     }
     for r in 8 12 16; do
         for pair in "1 2" "3 4"; do
@@ -381,131 +393,130 @@ speed_pairs() {
     done
     rm -rf "$dir"
 }
-if [ "${1:-}" = speed ]; then speed_pairs "$2" "${3:-build}"; exit 0; fi
-if [ "${1:-}" = build ]; then build_times "${2:-}"; exit 0; fi
-if [ "${1:-}" = timesteps ]; then timesteps; exit 0; fi
-if [ "${1:-}" = viscosity ]; then viscosity; exit 0; fi
-if [ "${1:-}" = disruption ]; then disruption; exit 0; fi
-if [ "${1:-}" = long ]; then long_runs; exit 0; fi
-if [ "${1:-}" = shocks ]; then shocks; exit 0; fi
-if [ "${1:-}" = fracture ]; then fracture; exit 0; fi
-if [ "${1:-}" = porosity ]; then porosity; exit 0; fi
-row() {  # problem label args...
-    local problem=$1 label=$2; shift 2
-    local line
-    line=$(./build/$problem "$@" out=$out/run | grep '^result:')
-    printf '%-8s %-22s %8s %6s %10s %12s %8s %12s\n' "$problem" "$label" \
-        "$(echo "$line" | get particles)" "$(echo "$line" | get steps)" "$(echo "$line" | get cpu_s)" \
-        "$(echo "$line" | get updates_per_s)" "$(echo "$line" | get bytes_per_particle)" \
-        "$(echo "$line" | get L1_rho)"
-}
-{
-    echo "# shatter benchmark $(date -u +%F) on $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2)"
-    echo "# problem label N steps cpu_s updates_per_s bytes_per_particle L1_rho"
-} > $out/table.txt
-: > $out/sod.dat
-for N in 200 400 800 1600 3200; do row sod "1-D N=$N" N=$N | tee -a $out/sod.dat; done
-row sod "1-D N=800 standard" N=800 gradient=standard | tee -a $out/table.txt
-row sod "2-D N=400" dim=2 N=400 | tee -a $out/table.txt
-row sod "3-D N=200" dim=3 N=200 width=6 | tee -a $out/table.txt
-cat $out/sod.dat >> $out/table.txt
-: > $out/sedov.dat
-for N in 24 32 48; do
-    line=$(./build/sedov N=$N out=$out/run | grep '^result:')
-    echo "sedov 3-D N=$N^3 $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err) $(echo "$line" | get L1_rho_particles)" | tee -a $out/sedov.dat
-done
-echo "# sedov: label N steps cpu_s updates_per_s bytes_per_particle L1_rho R_err L1_rho_particles" >> $out/table.txt
-cat $out/sedov.dat >> $out/table.txt
-# Solids: plate (Vf = 0.01, one period and a half) and rings; pairs per particle for the
-# cost per pair against the hydro-only scenes.
-: > $out/plate.dat
-for ny in 5 7 10 14 20; do
-    line=$(./build/plate ny=$ny Vf=0.01 t_end=0.35 out=$out/run | grep '^result:')
-    echo "plate ny=$ny $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get period_err)" | tee -a $out/plate.dat
-done
-echo "# plate (Vf=0.01, t_end=0.35): label N steps cpu_s updates_per_s bytes_per_particle pairs_per_particle period_err" >> $out/table.txt
-cat $out/plate.dat >> $out/table.txt
-line=$(./build/rings out=$out/run | grep '^result:')
-echo "rings dx=1e-3 $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get energy_drift)" | tee -a $out/table.txt
-line=$(./build/sod dim=2 N=400 out=$out/run | grep '^result:')
-echo "# hydro-only reference: sod 2-D N=400 updates_per_s=$(echo "$line" | get updates_per_s) pairs_per_particle=$(echo "$line" | get pairs_per_particle)" | tee -a $out/table.txt
-gnuplot -e "
-set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_sod.png';
-set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error';
-set title 'Sod tube (1-D): work-precision, N = 200 ... 3200';
-plot '$out/sod.dat' u 5:9 w lp pt 7 lw 2 t 'shatter, cubic kernel, normalised gradient'"
-gnuplot -e "
-set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_sedov.png';
-set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error (r < 1.2 R)';
-set title 'Sedov blast (3-D): work-precision, 24^3, 32^3, 48^3';
-plot '$out/sedov.dat' u 6:9 w lp pt 7 lw 2 t 'shatter, cubic kernel'"
-# Cliff a = 2: runout against CPU seconds, an ensemble of 3 displaced lattices (perturb 0.1 dx,
-# seeds 1-3) per resolution: mean and standard deviation of the runout, its mean error
-# against Lajeunesse et al. (2005), and the CPU seconds of one run.
-: > $out/cliff.dat
-for n in 14 20 28; do
-    : > $out/cliff-runs.dat
-    for seed in 1 2 3; do
-        line=$(./build/cliff a=2 n=$n perturb=0.1 seed=$seed out=$out/run | grep '^result:')
-        echo "$(echo "$line" | get particles) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get runout) $(echo "$line" | get runout_lajeunesse)" >> $out/cliff-runs.dat
+# The main table (`table`): Sod at five resolutions (1-D; 2-D and 3-D planar), the 3-D blast at
+# three, the plate at five, the rings, the cliff ensemble, the tree's error and cost.
+main_table() {
+    row() {  # problem label args...
+        local problem=$1 label=$2; shift 2
+        local line
+        line=$(./build/$problem "$@" out=$out/run | grep '^result:')
+        printf '%-8s %-22s %8s %6s %10s %12s %8s %12s\n' "$problem" "$label" \
+            "$(echo "$line" | get particles)" "$(echo "$line" | get steps)" "$(echo "$line" | get cpu_s)" \
+            "$(echo "$line" | get updates_per_s)" "$(echo "$line" | get bytes_per_particle)" \
+            "$(echo "$line" | get L1_rho)"
+    }
+    {
+        echo "# shatter benchmark $(date -u +%F) on $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2)"
+        echo "# problem label N steps cpu_s updates_per_s bytes_per_particle L1_rho"
+    } > $out/table.txt
+    : > $out/sod.dat
+    for N in 200 400 800 1600 3200; do row sod "1-D N=$N" N=$N | tee -a $out/sod.dat; done
+    row sod "1-D N=800 standard" N=800 gradient=standard | tee -a $out/table.txt
+    row sod "2-D N=400" dim=2 N=400 | tee -a $out/table.txt
+    row sod "3-D N=200" dim=3 N=200 width=6 | tee -a $out/table.txt
+    cat $out/sod.dat >> $out/table.txt
+    : > $out/sedov.dat
+    for N in 24 32 48; do
+        line=$(./build/sedov N=$N out=$out/run | grep '^result:')
+        echo "sedov 3-D N=$N^3 $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get L1_rho) $(echo "$line" | get R_err) $(echo "$line" | get L1_rho_particles)" | tee -a $out/sedov.dat
     done
-    awk -v n=$n '{N=$1; cpu+=$2; ups+=$3; r+=$4; r2+=$4*$4; ref=$5; k++}
-        END{m=r/k; sd=sqrt((r2/k-m*m)*k/(k-1)); printf "cliff n=%d %d %.3f %.4e %.4f %.4f %.4f\n", n, N, cpu/k, ups/k, m, sd, (m-ref)/ref}' \
-        $out/cliff-runs.dat | tee -a $out/cliff.dat
+    echo "# sedov: label N steps cpu_s updates_per_s bytes_per_particle L1_rho R_err L1_rho_particles" >> $out/table.txt
+    cat $out/sedov.dat >> $out/table.txt
+    # Solids: plate (Vf = 0.01, one period and a half) and rings; pairs per particle for the
+    # cost per pair against the hydro-only scenes.
+    : > $out/plate.dat
+    for ny in 5 7 10 14 20; do
+        line=$(./build/plate ny=$ny Vf=0.01 t_end=0.35 out=$out/run | grep '^result:')
+        echo "plate ny=$ny $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get period_err)" | tee -a $out/plate.dat
+    done
+    echo "# plate (Vf=0.01, t_end=0.35): label N steps cpu_s updates_per_s bytes_per_particle pairs_per_particle period_err" >> $out/table.txt
+    cat $out/plate.dat >> $out/table.txt
+    line=$(./build/rings out=$out/run | grep '^result:')
+    echo "rings dx=1e-3 $(echo "$line" | get particles) $(echo "$line" | get steps) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get bytes_per_particle) $(echo "$line" | get pairs_per_particle) $(echo "$line" | get energy_drift)" | tee -a $out/table.txt
+    line=$(./build/sod dim=2 N=400 out=$out/run | grep '^result:')
+    echo "# hydro-only reference: sod 2-D N=400 updates_per_s=$(echo "$line" | get updates_per_s) pairs_per_particle=$(echo "$line" | get pairs_per_particle)" | tee -a $out/table.txt
+    gnuplot -e "
+    set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_sod.png';
+    set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error';
+    set title 'Sod tube (1-D): work-precision, N = 200 ... 3200';
+    plot '$out/sod.dat' u 5:9 w lp pt 7 lw 2 t 'shatter, cubic kernel, normalised gradient'"
+    gnuplot -e "
+    set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_sedov.png';
+    set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error (r < 1.2 R)';
+    set title 'Sedov blast (3-D): work-precision, 24^3, 32^3, 48^3';
+    plot '$out/sedov.dat' u 6:9 w lp pt 7 lw 2 t 'shatter, cubic kernel'"
+    # Cliff a = 2: runout against CPU seconds, an ensemble of 3 displaced lattices (perturb 0.1 dx,
+    # seeds 1-3) per resolution: mean and standard deviation of the runout, its mean error
+    # against Lajeunesse et al. (2005), and the CPU seconds of one run.
+    : > $out/cliff.dat
+    for n in 14 20 28; do
+        : > $out/cliff-runs.dat
+        for seed in 1 2 3; do
+            line=$(./build/cliff a=2 n=$n perturb=0.1 seed=$seed out=$out/run | grep '^result:')
+            echo "$(echo "$line" | get particles) $(echo "$line" | get cpu_s) $(echo "$line" | get updates_per_s) $(echo "$line" | get runout) $(echo "$line" | get runout_lajeunesse)" >> $out/cliff-runs.dat
+        done
+        awk -v n=$n '{N=$1; cpu+=$2; ups+=$3; r+=$4; r2+=$4*$4; ref=$5; k++}
+            END{m=r/k; sd=sqrt((r2/k-m*m)*k/(k-1)); printf "cliff n=%d %d %.3f %.4e %.4f %.4f %.4f\n", n, N, cpu/k, ups/k, m, sd, (m-ref)/ref}' \
+            $out/cliff-runs.dat | tee -a $out/cliff.dat
+    done
+    echo "# cliff (a=2, 3 seeds): label N cpu_s_per_run updates_per_s runout_mean runout_std runout_err(Lajeunesse)" >> $out/table.txt
+    cat $out/cliff.dat >> $out/table.txt
+    gnuplot -e "
+    set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_cliff.png';
+    set logscale x; set grid; set xlabel 'CPU seconds per run'; set ylabel '(L_{inf} - L0)/L0';
+    set title 'Granular cliff (2-D, a = 2): runout against CPU, n = 14, 20, 28 across L0 (3 seeds each)';
+    plot '$out/cliff.dat' u 4:6:7 w yerrorlines pt 7 lw 2 t 'shatter, mu_d = tan 20.9 deg (mean, std)', 3.6 w l dt 2 lw 2 t 'Lajeunesse et al. 2005: 1.8 a'"
+    gnuplot -e "
+    set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_plate.png';
+    set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'period error (T - T_exact)/T_exact';
+    set title 'Elastic plate (2-D, Vf = 0.01): work-precision, H/dx = 5 ... 20';
+    plot '$out/plate.dat' u 5:(abs(\$9)) w lp pt 7 lw 2 t 'shatter, corrected gradient, artificial stress'"
+    # Self-gravity: error against CPU (uniform sphere) and the cost of one tree evaluation
+    : > $out/gravity.dat
+    for N in 1000 10000 100000; do
+        ./build/gravity N=$N out=$out/gravity$N > /dev/null
+        awk -v N=$N '!/^#/{print N, $0}' $out/gravity$N/tree.dat | tee -a $out/gravity.dat
+    done
+    echo "# gravity (uniform sphere): N theta err_monopole cpu_monopole err_quadrupole cpu_quadrupole cpu_direct" >> $out/table.txt
+    cat $out/gravity.dat >> $out/table.txt
+    : > $out/gravity-scaling.dat
+    for N in 1000 10000 100000 1000000; do
+        ./build/gravity N=$N thetas=0.5 direct_max=0 out=$out/gravity-scaling > /dev/null
+        awk -v N=$N '!/^#/{print N, $5}' $out/gravity-scaling/tree.dat | tee -a $out/gravity-scaling.dat
+    done
+    slope=$(awk '{x=log($1); y=log($2); sx+=x; sy+=y; sxx+=x*x; sxy+=x*y; n++} END{printf "%.3f", (n*sxy-sx*sy)/(n*sxx-sx*sx)}' $out/gravity-scaling.dat)
+    echo "# gravity tree (theta=0.5, quadrupole) cost against N: N cpu_s; fitted slope d log t / d log N = $slope (N log N: ~1.1)" | tee -a $out/table.txt
+    cat $out/gravity-scaling.dat >> $out/table.txt
+    gnuplot -e "
+    set terminal pngcairo size 1200,500 font ',11'; set output 'docs/plots/bench_gravity.png';
+    set multiplot layout 1,2;
+    set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'rms relative force error against direct';
+    set title 'Tree: error against CPU (theta 0.3-1.0), quadrupole (solid) and monopole (dashed)';
+    plot for [N in '1000 10000 100000'] '$out/gravity.dat' u (\$1==N+0?\$6:1/0):(\$1==N+0?\$5:1/0) w lp pt 7 lw 2 t 'N = '.N, \
+         for [N in '1000 10000 100000'] '$out/gravity.dat' u (\$1==N+0?\$4:1/0):(\$1==N+0?\$3:1/0) w lp pt 6 dt 2 notitle;
+    set title 'One tree evaluation (theta = 0.5, quadrupole): slope $slope';
+    set xlabel 'N'; set ylabel 'CPU seconds';
+    plot '$out/gravity-scaling.dat' u 1:2 w lp pt 7 lw 2 t 'tree', '$out/gravity.dat' u 1:(\$2==0.5?\$7:1/0) w p pt 5 ps 1.5 t 'direct summation';
+    unset multiplot"
+}
+# Every section, one after the other (about 3 hours), or the sections named:
+# bash tests/bench.sh [table shocks fracture porosity long disruption timesteps viscosity build [BASE]]
+sections=${*:-table shocks fracture porosity long disruption timesteps viscosity build}
+case "${1:-}" in
+    speed) speed_pairs "$2" "${3:-build}"; exit 0 ;;
+    build) build_times "${2:-}"; publish build build.txt; exit 0 ;;
+esac
+for section in $sections; do
+    case $section in
+        table) main_table; publish table table.txt ;;
+        shocks) shocks; publish shocks shocks.txt ;;
+        fracture) fracture; publish fracture fracture.txt ;;
+        porosity) porosity; publish porosity porosity.txt ;;
+        long) long_runs; publish long long.txt ;;
+        disruption) disruption; publish disruption disruption.txt ;;
+        timesteps) timesteps; publish timesteps timesteps.txt ;;
+        viscosity) viscosity; publish viscosity viscosity.txt ;;
+        build) build_times; publish build build.txt ;;
+        *) echo "bench.sh: unknown section '$section' (table shocks fracture porosity long disruption timesteps viscosity build)" >&2; exit 2 ;;
+    esac
 done
-echo "# cliff (a=2, 3 seeds): label N cpu_s_per_run updates_per_s runout_mean runout_std runout_err(Lajeunesse)" >> $out/table.txt
-cat $out/cliff.dat >> $out/table.txt
-gnuplot -e "
-set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_cliff.png';
-set logscale x; set grid; set xlabel 'CPU seconds per run'; set ylabel '(L_{inf} - L0)/L0';
-set title 'Granular cliff (2-D, a = 2): runout against CPU, n = 14, 20, 28 across L0 (3 seeds each)';
-plot '$out/cliff.dat' u 4:6:7 w yerrorlines pt 7 lw 2 t 'shatter, mu_d = tan 20.9 deg (mean, std)', 3.6 w l dt 2 lw 2 t 'Lajeunesse et al. 2005: 1.8 a'"
-gnuplot -e "
-set terminal pngcairo size 800,600 font ',11'; set output 'plots/bench_plate.png';
-set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'period error (T - T_exact)/T_exact';
-set title 'Elastic plate (2-D, Vf = 0.01): work-precision, H/dx = 5 ... 20';
-plot '$out/plate.dat' u 5:(abs(\$9)) w lp pt 7 lw 2 t 'shatter, corrected gradient, artificial stress'"
-# Self-gravity: error against CPU (uniform sphere) and the cost of one tree evaluation
-: > $out/gravity.dat
-for N in 1000 10000 100000; do
-    ./build/gravity N=$N out=$out/gravity$N > /dev/null
-    awk -v N=$N '!/^#/{print N, $0}' $out/gravity$N/tree.dat | tee -a $out/gravity.dat
-done
-echo "# gravity (uniform sphere): N theta err_monopole cpu_monopole err_quadrupole cpu_quadrupole cpu_direct" >> $out/table.txt
-cat $out/gravity.dat >> $out/table.txt
-: > $out/gravity-scaling.dat
-for N in 1000 10000 100000 1000000; do
-    ./build/gravity N=$N thetas=0.5 direct_max=0 out=$out/gravity-scaling > /dev/null
-    awk -v N=$N '!/^#/{print N, $5}' $out/gravity-scaling/tree.dat | tee -a $out/gravity-scaling.dat
-done
-slope=$(awk '{x=log($1); y=log($2); sx+=x; sy+=y; sxx+=x*x; sxy+=x*y; n++} END{printf "%.3f", (n*sxy-sx*sy)/(n*sxx-sx*sx)}' $out/gravity-scaling.dat)
-echo "# gravity tree (theta=0.5, quadrupole) cost against N: N cpu_s; fitted slope d log t / d log N = $slope (N log N: ~1.1)" | tee -a $out/table.txt
-cat $out/gravity-scaling.dat >> $out/table.txt
-gnuplot -e "
-set terminal pngcairo size 1200,500 font ',11'; set output 'plots/bench_gravity.png';
-set multiplot layout 1,2;
-set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'rms relative force error against direct';
-set title 'Tree: error against CPU (theta 0.3-1.0), quadrupole (solid) and monopole (dashed)';
-plot for [N in '1000 10000 100000'] '$out/gravity.dat' u (\$1==N+0?\$6:1/0):(\$1==N+0?\$5:1/0) w lp pt 7 lw 2 t 'N = '.N, \
-     for [N in '1000 10000 100000'] '$out/gravity.dat' u (\$1==N+0?\$4:1/0):(\$1==N+0?\$3:1/0) w lp pt 6 dt 2 notitle;
-set title 'One tree evaluation (theta = 0.5, quadrupole): slope $slope';
-set xlabel 'N'; set ylabel 'CPU seconds';
-plot '$out/gravity-scaling.dat' u 1:2 w lp pt 7 lw 2 t 'tree', '$out/gravity.dat' u 1:(\$2==0.5?\$7:1/0) w p pt 5 ps 1.5 t 'direct summation';
-unset multiplot"
-shocks
-cat $out/shocks.txt >> $out/table.txt
-fracture
-cat $out/fracture.txt >> $out/table.txt
-porosity
-cat $out/porosity.txt >> $out/table.txt
-long_runs
-cat $out/long.txt >> $out/table.txt
-disruption
-cat $out/disruption.txt >> $out/table.txt
-timesteps
-cat $out/timesteps.txt >> $out/table.txt
-viscosity
-cat $out/viscosity.txt >> $out/table.txt
-build_times
-cat $out/build.txt >> $out/table.txt
-echo "table: $out/table.txt; plots: plots/bench_sod.png plots/bench_sedov.png plots/bench_plate.png plots/bench_cliff.png plots/bench_gravity.png plots/bench_tension.png plots/bench_nakamura.png plots/bench_gypsum.png"

@@ -522,7 +522,7 @@ if wants 06; then
         eval "tg$g=$(tree_seconds $out/$ex/g$g.log)"
     done
     measured "tree time at N = 3e4 (cheap variant of 1e5), group_size 0 / 8 / 64 / 256: $tg0 / $tg8 / $tg64 / $tg256 s"
-    # a timing, so not checked here (make bench measures the group walk: output/bench/long.txt)
+    # a timing, so not checked here (make bench measures the group walk: docs/data/long.txt)
 
     exercise 06.6 "A centrally condensed sphere"
     ./$bin/gravity N=30000 out=$out/$ex/uniform > $out/$ex/uniform.log 2>&1

@@ -341,7 +341,7 @@ TEST(Damage, FragmentsSeparateByCracksAndByDistance) {
 
 // The tension problem: first cracking at E (kV)^(-1/m), its V^(-1/m) size law, the peak
 // stress against the strain rate and the resolution. The bounds are a few times the
-// measured errors (README table); the slope is the model's, not Grady-Kipp's 3/(m+3)
+// measured errors (docs/validation.md); the slope is the model's, not Grady-Kipp's 3/(m+3)
 // (lecture note 07 sec. 7.5): a law that ignores the flaw count (single) gives ~0.4.
 TEST(Problems, TensionFirstCrackSizeLawAndRateScaling) {
     const auto r = run_ok("tension", "out=" + fresh_dir("tension"));
@@ -355,7 +355,7 @@ TEST(Problems, TensionFirstCrackSizeLawAndRateScaling) {
 
 // The basalt sphere (nylon projectile) at a coarse resolution, to 20 us: the impact damages most of the target
 // and breaks it, conserving momentum to round-off and energy to the integrator's accuracy.
-// Bounds a few times around the measured (README table); a crack speed or growth law that
+// Bounds a few times around the measured (docs/validation.md); a crack speed or growth law that
 // is off moves the damaged fraction and the largest fragment out of them.
 TEST(Problems, NakamuraSphereBreaks) {
     const auto r = run_ok("nakamura", "resolution=8 t_end=2e-5 dt_out=1e-5 out=" + fresh_dir("nakamura"));

@@ -337,7 +337,7 @@ TEST(Porosity, ConservationWhileCrushing) {
 }
 
 // The compaction problem at 400 particles per plate: the errors against the exact two-wave
-// solution, bounds a few times the measured (README table), and first-order convergence
+// solution, bounds a few times the measured (docs/validation.md), and first-order convergence
 // of the smeared fronts (the error halves from 200 to 400).
 TEST(Problems, CompactionWavesMatchTheExactSolution) {
     const auto coarse = run_ok("compaction", "N=200 out=" + fresh_dir("compaction-200"));
@@ -355,7 +355,7 @@ TEST(Problems, CompactionWavesMatchTheExactSolution) {
 
 // The gypsum sphere (run 1) at a coarse resolution, to 40 us: crushed under the projectile,
 // broken by damage into a largest piece well below the whole. Bands a few times around
-// the measured (README table; coarser than the default, so m_l is smaller than there).
+// the measured (docs/validation.md; coarser than the default, so m_l is smaller than there).
 TEST(Problems, GypsumSphereCrushesAndBreaks) {
     const auto r = run_ok("gypsum", "resolution=8 t_end=4e-5 dt_out=2e-5 out=" + fresh_dir("gypsum"));
     EXPECT_GT(r.value("largest_fraction"), 0.1);

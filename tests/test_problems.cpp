@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -30,7 +31,7 @@ TEST(Problems, SodConvergesAtFirstOrder) {
         const auto fine = run_ok("sod", scheme + "N=800 out=" + fresh_dir("sod800" + tag));
         const double order = std::log(coarse.value("L1_rho") / fine.value("L1_rho")) / std::log(4.0);
         EXPECT_GE(order, 0.8) << "L1_rho " << coarse.value("L1_rho") << " -> " << fine.value("L1_rho");
-        EXPECT_LT(fine.value("L1_rho"), 8e-3);  // measured: README table
+        EXPECT_LT(fine.value("L1_rho"), 8e-3);  // measured: docs/validation.md
         EXPECT_LT(fine.value("L1_v"), 2e-2);
         EXPECT_LT(fine.value("L1_P"), 8e-3);
     }
@@ -66,7 +67,7 @@ TEST(Problems, SodViscositySwitchRisesAtTheShockAndDecaysOnItsTime) {
             }
         }
         EXPECT_LT(undisturbed, 1e-5);  // measured 2e-6 (the weak waves of the smoothed jump)
-        EXPECT_GT(peak, 0.4);  // measured ~0.5: README table; at most 0.58 (note 01 sec. 1.7)
+        EXPECT_GT(peak, 0.4);  // measured ~0.5: docs/validation.md; at most 0.58 (note 01 sec. 1.7)
         const double n = static_cast<double>(xs.size());
         ASSERT_GE(n, 20);
         double intercept, slope, c00, c01, c11, sum_sq;
@@ -109,7 +110,7 @@ TEST(Problems, SodPlanarTubeIn2DAnd3D) {
 }
 
 // Two thresholds (as for Sod): the error at the finer resolution, and that it falls
-// (first order: the shell runs ~h ahead). Measured values: README table, make bench.
+// (first order: the shell runs ~h ahead). Measured values: docs/validation.md, make bench.
 TEST(Problems, SedovShockRadiusWithinThreePercentAndConverging) {
     for (const std::string scheme : schemes) {
         SCOPED_TRACE(scheme);
@@ -172,7 +173,7 @@ TEST(Problems, UniformStateWithIndividualStepsIsTheGlobalStep) {
 
 // The energy of the 3-D blast with individual steps, and that the limiter matters: without
 // it a cold particle on a long step sits through the shock's arrival. At courant = 0.15 (at
-// 0.3 the error is a few 1e-3: README table). Measured: README table, make bench.
+// 0.3 the error is a few 1e-3: docs/validation.md). Measured: docs/validation.md, make bench.
 TEST(Problems, SedovEnergyWithIndividualSteps) {
     const std::string args = "N=32 timestep=individual courant=0.15 ";
     const auto energy_error = [](const std::string& dir) {
@@ -262,7 +263,7 @@ TEST(Problems, BadInputIsRejectedWithAMessage) {
 
 // A glancing collision (offset in y, so the rings carry angular momentum), coarse and
 // short: momentum and angular momentum to round-off (corrected gradient, central
-// artificial stress), energy to ~5x the measured (README table).
+// artificial stress), energy to ~5x the measured (docs/validation.md).
 TEST(Problems, RingsConserveMomentumAngularMomentumAndEnergy) {
     const auto r = run_ok("rings", "dx=2e-3 offset_y=0.03 t_end=1e-4 dt_out=1e-4 out=" +
                                             fresh_dir("rings-conserve"));
@@ -316,7 +317,7 @@ TEST(Problems, NonFiniteGuardStopsAndKeepsLastGoodSnapshot) {
 }
 
 // The cantilever plate (Vf = 0.01: small amplitude, where thin-plate theory holds), one
-// and a half periods. The error falls at about first order with H/dx (README table,
+// and a half periods. The error falls at about first order with H/dx (docs/validation.md,
 // make bench): here the bound at H/dx = 10 and the fall.
 TEST(Problems, PlatePeriodWithinTenPercentAndConverging) {
     const std::string args = "Vf=0.01 t_end=0.35 dt_out=0.35 out=";
@@ -506,73 +507,52 @@ TEST(Problems, GravitySplitWithItsStepEqualToTheHydrodynamicOneIsTheSingleStep) 
         EXPECT_TRUE(file_text(single + name) == file_text(split + name)) << name << " differs";
     }
     // a split with two substeps per field (eta_g = 0.2) differs, and keeps the energy to the
-    // split's accuracy (measured: README table; a field never refreshed would not)
+    // split's accuracy (measured: docs/validation.md; a field never refreshed would not)
     const auto c = run_ok("collapse", args + fresh_dir("collapse-split2") + " gravity_step=0.2");
     EXPECT_LT(c.value("gravity_evaluations"), 0.6 * a.value("gravity_evaluations"));
     EXPECT_NE(c.value("energy_drift"), a.value("energy_drift"));
     EXPECT_LT(c.value("energy_drift_max"), 4e-3);
 }
 
-// vtk=true: each snapshot also as a VTK legacy polydata file (ParaView). It follows the
-// format's rules (header, POINTS N, one vertex each, POINT_DATA N, SCALARS with N values)
-// and holds the same positions and field values as the text snapshot.
+// vtk=true: each snapshot also as a VTK XML polydata file (vtk_output.hpp), and snapshots.pvd
+// lists them with their times. The points and the velocity (a 3-component vector, z = 0 in
+// 2-D) are the text snapshot's to its ten digits; their byte counts are the format's. (VTK's
+// own reader reads every array back in tests/vtk_check.py, part of make check.)
 TEST(Problems, VtkSnapshotsHoldTheTextSnapshot) {
     const std::string dir = fresh_dir("sedov-vtk");
-    run_ok("sedov", "dim=2 N=16 t_end=0.02 dt_out=0.02 vtk=true out=" + dir);
-    std::ifstream vtk(dir + "/snap_0001.vtk");
-    std::string line, word;
-    std::getline(vtk, line);
-    EXPECT_EQ(line, "# vtk DataFile Version 3.0");
-    std::getline(vtk, line);  // title
-    std::getline(vtk, line);
-    EXPECT_EQ(line, "ASCII");
-    std::getline(vtk, line);
-    EXPECT_EQ(line, "DATASET POLYDATA");
-    std::size_t n = 0;
-    vtk >> word >> n >> line;
-    ASSERT_EQ(word, "POINTS");
-    const auto snapshot = read_table(dir + "/snap_0001.dat");  // id x y v_x v_y m rho ...
-    ASSERT_EQ(n, snapshot.size());
-    for (std::size_t i = 0; i < n; ++i) {
-        double x, y, z;
-        vtk >> x >> y >> z;
-        EXPECT_EQ(x, snapshot[i][1]);
-        EXPECT_EQ(y, snapshot[i][2]);
-        EXPECT_EQ(z, 0.0);
+    run_ok("sedov", "dim=2 N=16 t_end=0.02 dt_out=0.01 vtk=true out=" + dir);
+    const std::string pvd = file_text(dir + "/snapshots.pvd");
+    for (const char* entry : {"timestep=\"0\" part=\"0\" file=\"snap_0000.vtp\"",
+                              "timestep=\"0.01\" part=\"0\" file=\"snap_0001.vtp\"",
+                              "timestep=\"0.02\" part=\"0\" file=\"snap_0002.vtp\""}) {
+        EXPECT_NE(pvd.find(entry), std::string::npos) << entry << " not in\n" << pvd;
     }
-    std::size_t vertices = 0, size = 0;
-    vtk >> word >> vertices >> size;
-    EXPECT_EQ(word, "VERTICES");
-    EXPECT_EQ(vertices, n);
-    EXPECT_EQ(size, 2 * n);
+    const std::string vtp = file_text(dir + "/snap_0001.vtp");
+    const auto snapshot = read_table(dir + "/snap_0001.dat");  // id x y v_x v_y ...
+    const std::size_t n = snapshot.size();
+    EXPECT_NE(vtp.find("NumberOfPoints=\"" + std::to_string(n) + "\""), std::string::npos);
+    EXPECT_NE(vtp.find("Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">0.01<"), std::string::npos);
+    const std::size_t data = vtp.find("<AppendedData encoding=\"raw\">\n_") + 31;
+    // an appended array's values, by the offset its DataArray declares after `tag`
+    const auto block = [&](const std::string& tag, std::size_t count) {
+        const std::size_t at = vtp.find(tag);
+        EXPECT_NE(at, std::string::npos) << tag;
+        const std::size_t offset = std::stoul(vtp.substr(vtp.find("offset=\"", at) + 8));
+        std::uint64_t bytes = 0;
+        std::memcpy(&bytes, vtp.data() + data + offset, sizeof bytes);
+        EXPECT_EQ(bytes, count * sizeof(double)) << tag;
+        std::vector<double> values(count);
+        std::memcpy(values.data(), vtp.data() + data + offset + sizeof bytes, count * sizeof(double));
+        return values;
+    };
+    const auto points = block("<Points>", 3 * n);
+    const auto v = block("Name=\"v\" NumberOfComponents=\"3\"", 3 * n);
     for (std::size_t i = 0; i < n; ++i) {
-        std::size_t one, index;
-        vtk >> one >> index;
-        EXPECT_EQ(one, 1u);
-        EXPECT_EQ(index, i);
-    }
-    std::size_t points = 0;
-    vtk >> word >> points;
-    EXPECT_EQ(word, "POINT_DATA");
-    EXPECT_EQ(points, n);
-    // every SCALARS array in the order of the snapshot's columns after x, y
-    const std::size_t columns = snapshot[0].size();
-    std::size_t arrays = 0;
-    std::string name, type, table, label;
-    int components = 0;
-    while (vtk >> word) {
-        ASSERT_EQ(word, "SCALARS");
-        vtk >> name >> type >> components >> table >> label;
-        EXPECT_EQ(type, "double");
-        EXPECT_EQ(components, 1);
-        const std::size_t column = arrays == 0 ? 0 : arrays + 2;  // id first, then after x and y
-        ASSERT_LT(column, columns) << name;
-        for (std::size_t i = 0; i < n; ++i) {
-            double value;
-            vtk >> value;
-            EXPECT_EQ(value, snapshot[i][column]) << name << " particle " << i;
+        for (int d = 0; d < 2; ++d) {
+            EXPECT_NEAR(points[3 * i + d], snapshot[i][1 + d], 1e-10 * std::abs(snapshot[i][1 + d]) + 1e-300);
+            EXPECT_NEAR(v[3 * i + d], snapshot[i][3 + d], 1e-10 * std::abs(snapshot[i][3 + d]) + 1e-300);
         }
-        ++arrays;
+        EXPECT_EQ(points[3 * i + 2], 0.0);
+        EXPECT_EQ(v[3 * i + 2], 0.0);
     }
-    EXPECT_EQ(arrays + 2, columns);  // every column but x and y
 }

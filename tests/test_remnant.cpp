@@ -200,7 +200,7 @@ TEST(Setup, GradedBallCarriesTheBallsVolumeExactly) {
 // (setup.hpp L1): it stays at rest over 400 s (10 sound crossings), radius and central density
 // far inside the 1%: the fluid (case 1) and the porous solid on its crush curve
 // (case 3), with gravity at every step, on its own step (the default, gravity_split.hpp) and
-// with individual steps inside it. Bands a few times the measured (README table); without the
+// with individual steps inside it. Bands a few times the measured (docs/validation.md); without the
 // lithostatic start the fluid's centre is compressed by ~P_c/K ~ 1e-3. The split's impulses
 // set the body breathing by Delta^2 g / 8, and the viscosity turns that motion into heat
 // every gravity step: its energy drift is that heat, not the single step's round-off.

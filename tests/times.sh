@@ -3,15 +3,18 @@
 # README's table "Every problem's time" (written between its markers, not by hand).
 #
 # Usage: bash tests/times.sh [NAME ...]   (default: every problem; about 15 minutes)
-# First a student's first plot: `make sod` in a fresh clone of the last commit (the package
-# check, the precompiled headers, the library with the engine, sod, its run and its plot).
+# First the README's quick start in a fresh clone of the last commit, one command after the
+# other as a newcomer types them: `make sod` (the package check, the precompiled headers,
+# the library with the engine, sod, its run and its plot), `make disruption` (its object,
+# the run, the plot), `make test` (the tests and every other problem built, the fast tier).
 # Then for each problem:
 #   first build   its object and the link, with the library (the engine of every
 #                 physics) and the precompiled headers built (make build/NAME);
 #   after an edit `touch problems/NAME.cpp; make build/NAME`: the object and the link;
 #   make NAME     the default run and its plot (wall and CPU seconds).
 # The times are this machine's, one run each, beside whatever else runs (they drift by
-# 15-30% between runs). Writes output/bench/times.md; with every problem, also README.md.
+# 15-30% between runs). Writes output/bench/times.md and docs/data/times.md (the validation
+# report's copy, which tests/report.py then rewrites); with every problem, also README.md.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -26,9 +29,12 @@ table=$out/times.md
 fresh=$(mktemp -d)
 git clone -q . $fresh/shatter
 read -r f_wall f_cpu < <(timed make -C $fresh/shatter sod)
+read -r d_wall d_cpu < <(timed make -C $fresh/shatter disruption)
+read -r t_wall t_cpu < <(timed make -C $fresh/shatter test)
 rm -rf $fresh
 {
-    echo "A student's first plot, \`make sod\` in a fresh clone (everything built): $f_wall s of wall, $f_cpu s of CPU."
+    echo "The quick start in a fresh clone, one command after the other: \`make sod\` $f_wall s of wall ($f_cpu s of CPU:"
+    echo "the first build), then \`make disruption\` $d_wall s ($d_cpu s), then \`make test\` $t_wall s ($t_cpu s)."
     echo
     echo "| problem | first build: wall / CPU s | after an edit: wall / CPU s | \`make NAME\`: wall / CPU s |"
     echo "|---|---|---|---|"
@@ -48,3 +54,4 @@ if [ $# -eq 0 ]; then  # the README's table, between its markers
         /<!-- times:end/ {skip = 0} !skip' README.md > README.md.partial && mv README.md.partial README.md
     echo "times: written to $table and README.md"
 fi
+mkdir -p docs/data && cp $table docs/data/times.md && python3 tests/report.py

@@ -208,49 +208,4 @@ void write_snapshot(const std::string& path, const Particles<D>& p, double time,
     file.commit();
 }
 
-// The same snapshot for ParaView: a VTK legacy ASCII polydata file, the positions as points
-// (z = 0 in 2-D), one vertex per particle, and every other snapshot column as a point-data
-// scalar named as its column (without the unit), with the snapshot's ten digits.
-template <int D>
-void write_vtk_snapshot(const std::string& path, const Particles<D>& p, double time, const std::string& problem) {
-    const std::size_t n = p.size();
-    std::vector<std::string> names;
-    std::vector<std::vector<double>> columns;  // per column, the values of every particle
-    p.for_each_field([&](const FieldSpec& s, const auto& field, const auto&...) {
-        if (!s.snapshot || !s.on || std::string(s.name) == "x") return;
-        std::vector<std::string> field_names;
-        add_snapshot_columns<D>(field_names, s, field);
-        const std::size_t first = columns.size();
-        columns.resize(first + field_names.size(), std::vector<double>(n));
-        for (std::size_t i = 0; i < n; ++i) {
-            std::size_t c = first;
-            for_each_snapshot_number(field[i], [&](double x) { columns[c++][i] = x; });
-        }
-        for (const std::string& name : field_names) names.push_back(name.substr(0, name.find(' ')));
-    });
-    AtomicFile file(path);
-    auto& out = file.stream();
-    char buffer[64];
-    out << "# vtk DataFile Version 3.0\nshatter snapshot of " << problem << ", t = " << time
-        << " s\nASCII\nDATASET POLYDATA\nPOINTS " << n << " double\n";
-    for (std::size_t i = 0; i < n; ++i) {
-        for (int d = 0; d < 3; ++d) {
-            std::snprintf(buffer, sizeof buffer, d ? " %.10e" : "%.10e", d < D ? p.x[i][d] : 0.0);
-            out << buffer;
-        }
-        out << '\n';
-    }
-    out << "VERTICES " << n << ' ' << 2 * n << '\n';
-    for (std::size_t i = 0; i < n; ++i) out << "1 " << i << '\n';
-    out << "POINT_DATA " << n << '\n';
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-        out << "SCALARS " << names[c] << " double 1\nLOOKUP_TABLE default\n";
-        for (double x : columns[c]) {
-            std::snprintf(buffer, sizeof buffer, "%.10e\n", x);
-            out << buffer;
-        }
-    }
-    file.commit();
-}
-
 }  // namespace shatter

@@ -62,7 +62,7 @@ private:
 
     // Stage: a gravity step opens at a block's start (every particle synchronised): its
     // length (G8: 2^k times the smallest particle step, cut to end at the next snapshot),
-    // the opening kick and the fast rates after it (gravity_split.hpp; measured: README
+    // the opening kick and the fast rates after it (gravity_split.hpp; measured: docs/validation.md
     // table). Their search's order is the next reordering's (a restart's stored order is
     // that of the evaluation before it).
     void open_gravity_step(Stepping<D>& s, double dt_smallest) {

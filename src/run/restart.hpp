@@ -17,7 +17,7 @@
 // Random numbers are drawn at set-up only (the flaws, a perturbed lattice); the problem
 // deals them again from the same seed, which the parameter check below makes sure of.
 // The file is binary (native byte order; doubles as stored, so exact), written whole or
-// not at all (io.hpp), a few hundred bytes per particle (README: bytes per particle).
+// not at all (io.hpp), a few hundred bytes per particle (docs/validation.md: bytes per particle).
 // A restart refuses, with InputError (exit 2, nothing written): an unreadable or foreign
 // file, another problem, another scene or set of fields, another particle count, and any
 // parameter changed other than those that steer the run without entering its arithmetic

@@ -59,7 +59,7 @@ void add_run_parameters(Parameters& par, const RunDefaults& d) {
     par.add_real("max_cpu_s", 0.0, "s", "stop the run after this much CPU time (0: no limit)", between(0.0, 1e9));
     par.add_bool("quiet", false, "no progress line (t / t_end, step, dt, updates/s, ETA every few seconds)");
     par.add_real("progress_every", 5.0, "s", "wall time between progress lines", between(1e-3, 1e6));
-    par.add_bool("vtk", false, "also write each snapshot as snap_NNNN.vtk (VTK legacy polydata, for ParaView)");
+    par.add_bool("vtk", false, "also write each snapshot as snap_NNNN.vtp (VTK XML polydata, binary) and the time series snapshots.pvd, for ParaView");
     par.add_text("restart", "none", "continue from this snapshot (output/NAME/snap_NNNN.dat, its .state beside it), or none");
     add_module_parameters(par);  // those every problem has (modules.hpp)
     for (const char* key : {"t_end", "dt_out", "out", "restart", "quiet", "progress_every", "vtk", "max_steps",

@@ -28,7 +28,7 @@
 //   max_steps                    refuse a run whose first time step puts t_end more than
 //                                max_steps steps away (exit 2, nothing written); stop a run
 //                                that reaches max_steps (exit 3)
-//   vtk                          also write every snapshot as snap_NNNN.vtk (ParaView)
+//   vtk                          also write every snapshot as snap_NNNN.vtp and snapshots.pvd (ParaView)
 //   restart                      continue from a snapshot, bit for bit (restart.hpp):
 //                                restart=output/NAME/snap_NNNN.dat reads snap_NNNN.state,
 //                                which every snapshot is written with

@@ -1,5 +1,6 @@
-// run_output.hpp -- what a run writes: params.txt once, the snapshots (text, VTK, and the
-// state a restart reads), conserved.dat.
+// run_output.hpp -- what a run writes: params.txt once, the snapshots (text; with vtk=true
+// also VTK for ParaView and its collection, vtk_output.hpp; and the state a restart reads),
+// conserved.dat.
 #pragma once
 
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "core/particles.hpp"
 #include "run/restart.hpp"
 #include "run/run_options.hpp"
+#include "run/vtk_output.hpp"
 
 namespace shatter {
 
@@ -45,7 +47,10 @@ public:
         char name[64];
         std::snprintf(name, sizeof name, "/snap_%04d", number_++);
         write_snapshot(opt_.out + name + ".dat", p, t, opt_.problem);
-        if (opt_.vtk) write_vtk_snapshot(opt_.out + name + ".vtk", p, t, opt_.problem);
+        if (opt_.vtk) {
+            write_vtk_snapshot(opt_.out + name + ".vtp", p, t, opt_.problem);
+            write_vtk_collection(opt_.out, number_);
+        }
         state.snapshot_number = number_;
         state.initial = initial_;
         state.conserved_text = conserved_text_;

@@ -17,8 +17,9 @@
 // Every check on the input (the parameters, the initial state, the particle count against
 // the memory, the number of steps and snapshots) comes before the first file is written.
 // Output files: params.txt (resolved parameters with units), snap_NNNN.dat (t = 0, every
-// dt_out, t_end; with vtk=true also snap_NNNN.vtk) and snap_NNNN.state (the whole state,
-// from which restart=output/NAME/snap_NNNN.dat continues; restart.hpp).
+// dt_out, t_end; with vtk=true also snap_NNNN.vtp and snapshots.pvd, for ParaView:
+// vtk_output.hpp) and snap_NNNN.state (the whole state, from which
+// restart=output/NAME/snap_NNNN.dat continues; restart.hpp).
 #pragma once
 
 #include <functional>

@@ -27,11 +27,11 @@
 //       and its drift so far are corrected to the shorter step (the kick it took,
 //       dt_old/2 dq/dt, becomes dt_new/2 dq/dt). Without (2) a cold particle with a long
 //       step sits through a shock that arrives mid-step and its energy is not conserved:
-//       lecture note 03, sec. 3.5 and the README table have the measured difference.
+//       lecture note 03, sec. 3.5 and the validation report (docs/validation.md) have the measured difference.
 // Conservation: on a substep an active particle feels its inactive neighbours' force, and
 // they feel its reaction only at the end of their own steps, at another state: momentum
 // and energy are no longer conserved pair by pair, only to the accuracy of the scheme
-// (measured: README table). Mass is (m is constant) and so is the identity of the global
+// (measured: docs/validation.md). Mass is (m is constant) and so is the identity of the global
 // step where every particle is on one level.
 #pragma once
 

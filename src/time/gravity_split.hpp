@@ -18,9 +18,9 @@
 // closing kick with the old field. The rates of rho, u and S the first substep holds were
 // evaluated before the opening kick (tried: a fresh evaluation after it, one more per
 // gravity step, made the energy error of the ball of tests/test_conservation.cpp several
-// times larger and no longer second order; README table). With individual steps, where a
+// times larger and no longer second order; docs/validation.md). With individual steps, where a
 // particle holds those rates for its whole (long) step, the fresh evaluation after the
-// opening kick is taken: there it keeps the target at rest's energy far better (README).
+// opening kick is taken: there it keeps the target at rest's energy far better (docs/validation.md).
 // What it costs: within a gravity step the fast system carries the slow impulses. A body
 // in equilibrium is kicked inwards by Delta/2 a_g and pushed back by its pressure over
 // Delta: its displacement peaks at Delta^2 a_g / 8, a strain of Delta^2 |grad a_g| / 8 =
@@ -29,7 +29,7 @@
 // that strain is (pi/6) eta_g^2: 5e-5 at eta_g = 0.01, whose pressure swing (3 K times it)
 // crushes a porous body on its crush curve; 3e-6 at the disruption's eta_g = 0.0025, where
 // the target at rest keeps its radius and central density as with gravity at every step
-// (README table). The viscosity turns the breathing motion into heat every gravity step:
+// (docs/validation.md). The viscosity turns the breathing motion into heat every gravity step:
 // a small energy drift of the body at rest that the single step does not have. Delta is the
 // largest power-of-two multiple 2^k dt of the hydrodynamic step at its start that (G8)
 // admits (k <= max_gravity_levels; 1 where (G8) is below dt: gravity at every step), cut to
@@ -43,7 +43,7 @@
 // fast part, as above. The tree is walked only at gravity-step ends, for every particle.
 // `stale` (OpenSPH's production setting): the field of the last evaluation is used at every
 // substep as a constant force (w = 1 on every kick) and refreshed every Delta: not
-// symplectic; the same Delta, measured beside the impulse form (README table).
+// symplectic; the same Delta, measured beside the impulse form (docs/validation.md).
 // Parameters: gravity_step eta_g [1] (0: gravity at every step), gravity_kick impulse | stale.
 // Fields: a_g in Particles::a_grav (state: the next gravity step opens with it), zeta of
 // the h-terms (softening.hpp G6) in Particles::zeta; phi and W are those of the last
