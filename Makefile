@@ -212,7 +212,7 @@ movie_run_nakamura := dt_out=1e-6
 movie_view_nakamura := scale=1e3; unit='mm'; zoom=1.4
 movie_run_rings := dt_out=1e-5
 movie_view_rings := scale=1e3; unit='mm'; zoom=1.3
-movie_run_cliff := a=2 dt_out=0.025
+movie_run_cliff := a=2 snapshots=40
 movie_view_cliff := zoom=2.6
 movie_run_sedov := dt_out=0.00125
 movie_view_sedov := zoom=1.0

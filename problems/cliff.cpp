@@ -82,6 +82,9 @@ Parameters cliff_parameters() {
                  between(0.0, 100.0));
     par.add_real("t_tau", 6.0, "1", "end time in units of tau = sqrt(H0/g)", between(0.01, 100.0));
     par.mark_run_control("t_tau");  // a restart may run on to another end
+    par.add_int("snapshots", 6, "-", "snapshots after the first, evenly over t_tau (make movie-cliff: 40)",
+                between(1, 1000));
+    par.mark_run_control("snapshots");
     par.add_real("perturb", 0.1, "dx", "random displacement of the granular particles (+-perturb dx)",
                  between(0.0, 0.3));
     par.add_int("seed", 1, "-", "GSL mt19937 seed of the perturbation", at_least(0));
@@ -229,11 +232,11 @@ Particles<D> cliff_particles(const std::vector<Seed>& seeds, const CliffGeometry
 RunOptions cliff_run_options(const Parameters& par, const CliffGeometry& c) {
     if (par.given("t_end") || par.given("dt_out")) {
         throw InputError("the times are set in units of tau = sqrt(H0/g): use t_tau "
-                         "(snapshots every t_tau/6), not t_end or dt_out");
+                         "(and `snapshots`, evenly over it), not t_end or dt_out");
     }
     RunOptions opt = read_run_options(par, problem_name);
     opt.t_end = par.real("t_tau") * c.tau;
-    opt.dt_out = opt.t_end / 6.0;
+    opt.dt_out = opt.t_end / par.integer("snapshots");
     opt.external_g = c.g;
     opt.strength = {c.G, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                     read_artificial_stress(par, c.dx)};

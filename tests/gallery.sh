@@ -46,16 +46,16 @@ TABLE
 )
 # value KEY FILE [FORMAT]: KEY's value in the result line of FILE, printed with FORMAT
 value() { sed -n "s/.* $1=\([^ ]*\).*/\1/p" "$2" | head -1 | awk -v f="${3:-%.3g}" '{printf f, $1}'; }
-percent() { value "$1" "$2" | awk '{printf "%+.1f%%", 100 * $1}'; }
+percent() { value "$1" "$2" | awk -v d="${3:-1}" '{printf "%+." d "f%%", 100 * $1}'; }
 headline() {  # the default run's headline numbers, from its result line
     local r=output/$1/result.txt
     case $1 in
         sod) echo "L1(rho) $(value L1_rho $r %.2e), L1(v) $(value L1_v $r %.2e), L1(P) $(value L1_P $r %.2e)" ;;
         sedov) echo "shock radius $(percent R_err $r), L1(rho) $(value L1_rho $r)" ;;
         noh) echo "shocked density $(percent rho_err $r), radius $(percent R_err $r)" ;;
-        flyer) echo "rho $(percent rho_err $r), P $(percent P_err $r), shock speed $(percent U_err $r)" ;;
+        flyer) echo "rho $(percent rho_err $r 2), P $(percent P_err $r 2), shock speed $(percent U_err $r 2)" ;;
         plate) echo "period $(percent period_err $r), energy $(value energy_drift $r %.1e)" ;;
-        rings) echo "whole: $(value whole $r %.0f) (1: yes), restitution $(value restitution $r), energy $(value energy_drift $r %.1e)" ;;
+        rings) echo "$( [ "$(value whole $r %.0f)" = 1 ] && echo "both stay whole" || echo "a ring breaks"), restitution $(value restitution $r), energy $(value energy_drift $r %.1e)" ;;
         cliff) echo "runout $(for f in output/cliff/a*/result.txt; do percent runout_err $f; echo -n ' / '; done | sed 's| / $||') at a = 0.5 / 1 / 2 / 3" ;;
         gravity) echo "tree (theta 0.5) $(value tree_err_theta05 $r %.1e) rms, $(value speedup_theta05 $r %.0f)x faster than direct" ;;
         collapse) echo "energy $(value energy_drift_max $r %.1e) of W at most, W(0) $(percent W0_err $r)" ;;
@@ -67,6 +67,7 @@ headline() {  # the default run's headline numbers, from its result line
     esac
 }
 problems=$(echo "$captions" | cut -d'|' -f1)
+if [ "${1:-}" != table ]; then  # `bash tests/gallery.sh table`: only the README's table, from the runs on disk
 for p in $problems; do
     make --no-print-directory "$p" > "output/gallery-$p.log" 2>&1 || { tail -5 "output/gallery-$p.log"; echo "gallery: make $p failed"; exit 1; }
     cp "plots/$p.png" "docs/gallery/$p.png"
@@ -98,6 +99,7 @@ cp plots/disruption.gif docs/gallery/disruption.gif
         echo
     done
 } > docs/gallery.md
+fi
 {
     echo "| make | what | reference | at the default |"
     echo "|---|---|---|---|"
@@ -107,4 +109,4 @@ cp plots/disruption.gif docs/gallery/disruption.gif
 } > output/gallery-problems.md
 awk -v table=output/gallery-problems.md '/<!-- problems:begin/ {print; while ((getline l < table) > 0) print l; skip = 1; next}
     /<!-- problems:end/ {skip = 0} !skip' README.md > README.md.partial && mv README.md.partial README.md
-echo "gallery: docs/gallery.md, and the table of problems in README.md"
+echo "gallery: the table of problems in README.md${1:+ (from the runs on disk)}"; [ "${1:-}" = table ] || echo "gallery: docs/gallery.md"

@@ -54,6 +54,13 @@ def g(x, digits=3):
     return f"{x:.{digits - 1}e}"
 
 
+def count(n):
+    """A particle number: 1e5 for a power of ten, else the integer."""
+    n = int(num(n))
+    k = round(math.log10(n)) if n > 0 else 0
+    return f"1e{k}" if n == 10 ** k and n >= 1000 else str(n)
+
+
 def pct(x, digits=1):
     x = num(x)
     return "-" if math.isnan(x) else f"{100 * x:+.{digits}f}%"
@@ -126,7 +133,8 @@ def main_table():
                         blocks["hydro-only"] = kv(l)
                     break
             continue
-        blocks.setdefault(block, []).append(l.split())
+        row = l.split()
+        blocks.setdefault("rings" if row[0] == "rings" else block, []).append(row)
     return blocks
 
 
@@ -301,8 +309,7 @@ def solids():
             rows.append(["plate 2-D (Vf = 0.01): period", "thin-plate theory", "H/dx = " + series(ny, str) +
                          " (" + series([r[2] for r in pl], str) + " particles)", series([r[8] for r in pl], pct),
                          orders(ny, [r[8] for r in pl]), series([r[4] for r in pl])])
-        rings = [r for blk in b.values() if isinstance(blk, list) for r in blk if r and r[0] == "rings"]
-        for r in rings:
+        for r in b.get("rings", []):
             rows.append(["rings 2-D: energy drift", "conservation", f"dx = 1 mm ({r[2]} particles)", g(r[8]), "", g(r[4])])
     out.append(table(rows))
     out.append("The plate's period converges at first order towards thin-plate theory (the plate is "
@@ -343,14 +350,14 @@ def gravity():
             rs = [r for r in b["gravity"] if r[0] == N]
             half = [r for r in rs if num(r[1]) == 0.5]
             th = [r[1] for r in rs]
-            rows.append([f"tree, uniform sphere, N = {g(N)}: rms force error, quadrupole (monopole)", "direct summation",
+            rows.append([f"tree, uniform sphere, N = {count(N)}: rms force error, quadrupole (monopole)", "direct summation",
                          "theta = " + series(th, str),
                          series([r[4] for r in rs], lambda x: g(x, 2)) + " (" + series([r[2] for r in rs], lambda x: g(x, 2)) + ")",
                          "", f"{g(half[0][5])} at theta 0.5; direct {g(half[0][6])}" if half else ""])
         if b.get("gravity tree"):
             sc = b["gravity tree"]
             rows.append(["one tree evaluation (theta 0.5): cost against N", "N log N: slope ~1.1",
-                         "N = " + series([r[0] for r in sc]), f"slope {b.get('slope', '-')}", "", series([r[1] for r in sc])])
+                         "N = " + series([r[0] for r in sc], count), f"slope {b.get('slope', '-')}", "", series([r[1] for r in sc])])
     lo = lines("long.txt")
     if lo is None:
         out.append(missing("long"))
@@ -359,16 +366,16 @@ def gravity():
         for kind in ("group-64", "per-particle"):
             w = [r for r in walk if r[1] == kind]
             rows.append([f"tree walk {'per group of 64' if kind == 'group-64' else 'per particle'} (theta 0.5): rms error",
-                         "direct summation", "N = " + series([r[0] for r in w]),
+                         "direct summation", "N = " + series([r[0] for r in w], count),
                          series([r[2] for r in w], lambda x: g(x, 2)), "", series([r[3] for r in w])])
         sp = [re.search(r"N = (\d+): ([\d.]+)x", l).groups() for l in lo if "speed-up" in l]
         if sp:
             rows.append(["the group walk's speed-up over the walk per particle", "goal 5x",
-                         "N = " + series([n for n, _ in sp]), series([x + "x" for _, x in sp], str), "", ""])
+                         "N = " + series([n for n, _ in sp], count), series([x + "x" for _, x in sp], str), "", ""])
         search = [l.split() for l in lo if re.match(r"^\d+ [\d.e+-]+ [\d.e+-]+ [\d.]+ \d+ \d+", l)]
         if search:
             rows.append(["neighbour search, 3-D cloud with 1% flung far: its cost over the compact cloud's",
-                         "exact pairs (brute force, in the tests); goal 1.5x", "N = " + series([r[0] for r in search]),
+                         "exact pairs (brute force, in the tests); goal 1.5x", "N = " + series([r[0] for r in search], count),
                          series([r[3] + "x" for r in search], str), "", series([r[2] for r in search])])
         col = [l.split() for l in lo if l.startswith("collapse h_terms")]
         if col:
@@ -491,6 +498,8 @@ def disruption_rows(d):
     """The resolution study: {case: [(resolution, kv)]} of the rows without other arguments."""
     study = {}
     for l in d:
+        if l.startswith("# sensitivity"):
+            break  # the rows after it are the choices and gravity's step
         if not l.startswith("case="):
             continue
         head = l.split("|")[0].split()
@@ -525,7 +534,7 @@ def disruption():
         if l.startswith("case=") and len(head) > 3:
             k = kv(l)
             args = " ".join(head[2:-1])
-            rows.append([f"case {k['case']}, `{args}`: M_lr/M_tot; field evaluations", "the same case without it",
+            rows.append([f"case {k['case']}, `{args}`: M_lr/M_tot", "the same case without it",
                          f"R_t/dx = {k['resolution']}", f"{g(k['M_lr'], 4)}; energy {g(k['energy'], 2)}, momentum "
                          f"{g(k['momentum'], 2)}; gravity {pct(k['gravity'], 0).lstrip('+')} of a step", "", g(k["cpu_s"])])
     rest = [l for l in d if l.startswith("gravity_step=") or l.startswith("timestep=")]
@@ -645,9 +654,7 @@ def performance():
             perf.append((f"Sedov 3-D {r[2].split('=')[1]}", r[3], r[6], r[7]))
         for r in b.get("plate", []):
             perf.append((f"plate H/dx = {r[1].split('=')[1]}", r[2], r[5], r[6]))
-        for blk in b.values():
-            if isinstance(blk, list):
-                perf += [("rings dx = 1 mm", r[2], r[5], r[6]) for r in blk if r and r[0] == "rings"]
+        perf += [("rings dx = 1 mm", r[2], r[5], r[6]) for r in b.get("rings", [])]
         for r in b.get("cliff", []):
             perf.append((f"cliff a = 2, {r[1]}", r[2], r[4], "-"))
         out.append("| scene | particles | particle-updates/s | bytes/particle |\n|---|---|---|---|\n" +
