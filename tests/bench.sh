@@ -21,7 +21,7 @@
 #   build       the build and test times of a clean clone (`build BASE`: also BASE's, and the
 #               speed of the hot loops against BASE in alternating runs)
 # `bash tests/bench.sh` runs every section (about 3 hours); `bash tests/bench.sh shocks
-# fracture` runs those.
+# fracture` runs those. BENCH_NOTE='...' adds a remark to the sections' stamps (what else ran).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=output/bench
@@ -33,7 +33,7 @@ publish() {  # section file
     mkdir -p docs/data docs/plots
     cp "$out/$2" "docs/data/$2"
     local stamp
-    stamp="$1: $(date -u +%F), revision $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
+    stamp="$1: $(date -u +%F), revision $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))${BENCH_NOTE:+; $BENCH_NOTE}"
     { grep -v "^$1: " docs/data/stamp.txt 2>/dev/null || true; echo "$stamp"; } | sort > docs/data/stamp.new
     mv docs/data/stamp.new docs/data/stamp.txt
     python3 tests/report.py
@@ -50,7 +50,7 @@ shocks() {
     }
     for g in normalised standard; do
         for N in 24 32 40 48; do srow sedov $g N=$N; done
-        srow sedov $g N=32 gamma=1.4
+        for N in 32 48; do srow sedov $g N=$N gamma=1.4; done
         for N in 64 128 192; do srow sedov $g dim=2 N=$N t_end=0.09; done
         for N in 96 128 192; do srow sedov $g dim=2 N=$N t_end=0.09 gamma=1.4; done
         for N in 400 1600 6400; do

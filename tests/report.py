@@ -107,8 +107,9 @@ def gnuplot(script):
 
 
 def datafile(name, rows):
-    """A small table for gnuplot, written beside the report's data."""
-    path = os.path.join(DATA, "plot-" + name + ".dat")
+    """A small table for gnuplot (output/report/, not committed: the report's plots are)."""
+    os.makedirs("output/report", exist_ok=True)
+    path = os.path.join("output/report", name + ".dat")
     with open(path, "w") as f:
         f.write("".join(" ".join(str(c) for c in r) + "\n" for r in rows))
     return path
@@ -197,25 +198,27 @@ def shock_disagreements(sh):
     said = []
     for (problem, args), runs in shock_groups(sh).items():
         a = kv(args)
-        if "deposit_h" in a or problem == "sod" or len(runs) < 2 or a["gradient"] != "normalised":
+        if "deposit_h" in a or problem == "sod" or a["gradient"] != "normalised":
             continue
         key = "R_err" if problem == "sedov" else "rho_err"
         e = [num(k[key]) for _, k in runs]
-        if abs(e[-1]) > abs(e[0]) * 0.95:
-            dim = a.get("dim", "2" if problem == "noh" else "3")
-            name = ("the blast" if problem == "sedov" else "Noh's implosion") + f" in {dim}-D"
-            name += f" at gamma = {a['gamma']}" if a.get("gamma") else ""
-            what = "shock radius" if problem == "sedov" else "shocked density"
-            said.append(f"{name}: its {what} error goes from {pct(e[0])} to {pct(e[-1])} between N = "
-                        f"{runs[0][0]} and {runs[-1][0]}, not towards zero")
+        dim = a.get("dim", "2" if problem == "noh" else "3")
+        name = ("the blast" if problem == "sedov" else "Noh's implosion") + f" in {dim}-D"
+        name += f" at gamma = {a['gamma']}" if a.get("gamma") else ""
+        what = "shock radius" if problem == "sedov" else "shocked density"
+        if len(e) > 1 and abs(e[-1]) > abs(e[-2]):
+            said.append(f"{name}: its {what} error is {series(e, pct)} at N = {series([n for n, _ in runs], str)}, "
+                        f"growing between the two finest")
+        elif len(e) == 1 and abs(e[0]) > 0.05:
+            said.append(f"{name}: its {what} error is {pct(e[0])} at N = {runs[0][0]}, the one resolution run")
     if not said:
         return "Every shock row's error falls with N.\n\n"
-    return ("Where a row disagrees with its reference: " + "; ".join(said) + ". At gamma = 1.4 the "
-            "shock radius is measured by the mass whose entropy exceeds half the post-shock value, "
-            "and the entropy jump there is 6, not 4; whether the measurement or the dynamics sets the "
-            "growth is not yet shown. Noh's over-compression depends on the viscosity at the front "
-            "(a ceiling alpha of 2 brings N = 50 to 16; docs/studies.md). Both are open (lecture "
-            "note 01).\n\n")
+    return ("Where a row disagrees with its reference (the default gradient): " + "; ".join(said) + ". At gamma = 1.4 the "
+            "shock radius is measured by the mass whose entropy P/rho^gamma exceeds half the post-shock "
+            "value, and the density jump there is 6, not 4; whether the measurement or the dynamics "
+            "sets the error is not yet shown. Noh's shocked density depends on the viscosity at the "
+            "front (a ceiling alpha of 2 brings 2-D N = 50 to 16; docs/studies.md). Both are open "
+            "(lecture note 01).\n\n")
 
 
 def shock_rows(sh):
@@ -268,10 +271,11 @@ def shock_plot(sh):
         rows.append([])
     path = datafile("shocks", rows)
     gnuplot(f"""set terminal pngcairo size 900,600 font ',11'; set output '{PLOTS}/report_shocks.png';
-set logscale x; set grid; set xlabel 'N (particles per unit length)'; set ylabel 'error [%]';
-set key outside right; set title 'Blasts: shock-radius error; Noh: shocked-density error';
+set logscale x; set xrange [20:250]; set grid; set xlabel 'N (particles per unit length)'; set ylabel 'error [%]';
+set key outside right noenhanced; set title 'Blasts: shock-radius error; Noh: shocked-density error (standard gradient dashed)';
 names = system("awk 'NF {{print $1}}' {path} | uniq | tr '\\n' ' '");
-plot for [s in names] '{path}' u (strcol(1) eq s ? $2 : 1/0):3 w lp pt 7 lw 2 t s, 0 w l lc 'black' notitle""")
+set xzeroaxis lt -1;
+plot for [s in names] '{path}' u (strcol(1) eq s ? $2 : 1/0):3 w lp pt 7 lw 2 dt 1 + (strstrt(s, 'standard') > 0) t s""")
 
 
 # --- solids in shock: the flyer plate; the elastic plate and the rings ------------------------
@@ -462,7 +466,9 @@ def porosity():
         on = [num(k["updates_per_s"]) for k in po if k["pores"] == "pores=on"]
         rows.append(["the cost of pores: updates/s without / with (N = 1600)", "", "3200 particles",
                      f"{g(sum(off) / len(off))} / {g(sum(on) / len(on))} ({sum(off) / sum(on):.2f}x)", "", ""])
-    gy = [l.split() for l in p if l.startswith("gypsum")]
+    # gypsum run resolution strength tension extra... particles steps cpu_s largest largest_experiment
+    # v_antipode v_fragment fragments damaged crushed energy: the extra arguments joined into one column
+    gy = [r[:5] + [" ".join(r[5:-11])] + r[-11:] for r in (l.split() for l in p if l.startswith("gypsum"))]
     variants = []
     for r in gy:
         key = (r[1], r[3], r[4], r[5])
@@ -629,10 +635,10 @@ def viscosity_plot(vi):
     rows.sort(key=lambda r: (r[0], num(r[1])))
     path = datafile("viscosity", rows)
     gnuplot(f"""set terminal pngcairo size 1000,600 font ',10'; set output '{PLOTS}/report_viscosity.png';
-set logscale x; set grid; set xlabel 'N'; set ylabel 'error [%]'; set key outside right;
+set logscale x; set grid; set xlabel 'N'; set ylabel 'error [%]'; set key outside right noenhanced;
 set title 'Viscosity switch (solid) against alpha = 1 (dashed)';
 names = system("awk '{{print $1}}' {path} | uniq | tr '\\n' ' '");
-plot for [s in names] '{path}' u (strcol(1) eq s ? $2 : 1/0):3 w lp pt 7 lw 2 dt (strstrt(s, 'switch') ? 1 : 2) t s""")
+plot for [s in names] '{path}' u (strcol(1) eq s ? $2 : 1/0):3 w lp pt 7 lw 2 dt 2 - (strstrt(s, 'switch') > 0) t s""")
 
 
 # --- performance ------------------------------------------------------------------------------
