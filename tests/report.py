@@ -591,33 +591,75 @@ def timesteps_and_viscosity():
     if ts is None:
         out.append(missing("timesteps"))
     else:
-        for l in ts:
-            if l.startswith("#"):
-                continue
-            parts = [p.strip() for p in l.split("|")]
-            k = kv(l)
-            errs = kv(parts[2])
-            rows.append([f"`{parts[0]}`", "", "", "; ".join(f"{e} {g(v)}" for e, v in errs.items()) +
-                         f"; energy {g(k['energy'], 2)}; updates {g(k['updates'])}", "", g(k["cpu_s"])])
+        rows += timestep_rows(ts)
     vi = lines("viscosity.txt")
     if vi is None:
         out.append(missing("viscosity"))
     else:
-        keys = ["R_err", "L1_rho_particles", "rho_err", "L1_rho", "L1_v", "period_err", "runout_err",
-                "restitution", "largest_remnant", "P_err", "U_err"]
-        for l in vi:
-            if l.startswith("#"):
-                continue
-            parts = [p.strip() for p in l.split("|")]
-            k = kv(parts[1])
-            meas = "; ".join(f"{e} {g(k[e])}" for e in keys if e in k)
-            rows.append([f"`{parts[0]}`", "", "", meas, "", g(k.get("cpu_s"))])
+        rows += viscosity_rows(vi)
     out.append(table(rows))
     if vi is not None:
         viscosity_plot(vi)
         out.append(figure("report_viscosity.png", "The viscosity switch against the fixed alpha: Sedov's "
                           "shock radius and Noh's density against resolution"))
     return "".join(out)
+
+
+def timestep_rows(ts):
+    """Individual steps beside the global step of the same problem and arguments: the ratios of
+    particle-updates and CPU, the errors of both (the global step's in brackets)."""
+    runs = {}
+    for l in ts:
+        if l.startswith("#"):
+            continue
+        parts = [p.strip() for p in l.split("|")]
+        head = parts[0].split()
+        step = next(a for a in head if a.startswith("timestep=")).split("=")[1]
+        key = " ".join(a for a in head if not a.startswith("timestep="))
+        runs.setdefault(key, {})[step] = kv(parts[1]) | kv(parts[2]) | kv(parts[3]) | {"errors": kv(parts[2])}
+    rows = []
+    for key, r in runs.items():
+        ind, glo = r.get("individual"), r.get("global")
+        if ind is None:
+            continue
+        if glo is None:  # a variant of individual steps: against the global step of the plain arguments
+            base = " ".join(w for w in key.split() if not w.startswith(("step_limiter", "courant")))
+            glo = runs.get(base, {}).get("global")
+        errs = "; ".join(f"{e} {g(v)} ({g(glo['errors'].get(e)) if glo else '-'})" for e, v in ind["errors"].items()
+                         if e not in ("energy_drift", "momentum_drift"))
+        ratio = (f"global / individual: updates {num(glo['updates']) / num(ind['updates']):.2f}x, "
+                 f"CPU {num(glo['cpu_s']) / num(ind['cpu_s']):.2f}x; " if glo else "")
+        rows.append([f"`{key} timestep=individual`", "the global step (in brackets)", "",
+                     ratio + errs + f"; energy {g(ind['energy'], 2)} ({g(glo['energy'], 2) if glo else '-'})", "",
+                     f"{g(ind['cpu_s'])} ({g(glo['cpu_s']) if glo else '-'})"])
+    return rows
+
+
+def viscosity_rows(vi):
+    """The viscosity switch (or alpha = 0.5, Balsara) beside the fixed alpha = 1 of the same run:
+    each error of the result line, the fixed alpha's in brackets."""
+    keys = ["R_err", "L1_rho_particles", "L1_rho", "rho_err", "L1_v", "period_err", "energy_drift", "runout_err",
+            "restitution", "largest_remnant", "P_err", "U_err"]
+    runs, order = {}, []
+    for l in vi:
+        if l.startswith("#"):
+            continue
+        head, k = l.split("|")[0].split(), kv(l.split("|")[1])
+        variant = [a for a in head[1:] if a.split("=")[0] in ("alpha_switch", "alpha_visc", "balsara")]
+        key = " ".join([head[0]] + [a for a in head[1:] if a not in variant])
+        if key not in runs:
+            order.append(key)
+        runs.setdefault(key, {})[" ".join(variant) or "fixed"] = k
+    rows = []
+    for key in order:
+        fixed = runs[key].get("fixed", {})
+        for variant, k in runs[key].items():
+            if variant == "fixed":
+                continue
+            meas = "; ".join(f"{e} {g(k[e])} ({g(fixed.get(e))})" for e in keys if e in k)
+            rows.append([f"`{key}`, `{variant}`", "alpha = 1 (in brackets)", "", meas, "",
+                         f"{g(k.get('cpu_s'))} ({g(fixed.get('cpu_s'))})"])
+    return rows
 
 
 def viscosity_plot(vi):
