@@ -87,7 +87,7 @@ deps: build/.check-deps-ok
 # object. Without it (or with a stale one, -Winvalid-pch says so) the code is the same.
 # GCC collects its garbage more often while it writes them (PCH_GC): about half a second more
 # each, and the library's stays under 500 MB, so that a first `make sod` needs no more
-# (every compiler call's memory: output/bench/build.txt).
+# (every compiler call's memory: docs/data/build.txt).
 PCH_GC    := --param ggc-min-expand=20 --param ggc-min-heapsize=32768
 PCH       := build/pch/external.hpp
 PCH_DEBUG := build-debug/pch/external.hpp
@@ -287,8 +287,8 @@ exercises: build/tests all
 copy-problem: all
 	bash tests/copy_problem.sh
 
-# every problem's first build, rebuild after an edit and default run, timed: the README's table
-# "Every problem's time" (tests/times.sh; about 15 minutes)
+# the quick start's and every problem's first build, rebuild after an edit and default run, timed:
+# the README's table under "Quick start" (tests/times.sh; about 15 minutes)
 times: build/.deps-ok
 	bash tests/times.sh
 

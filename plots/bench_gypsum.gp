@@ -1,9 +1,10 @@
 # plots/bench_gypsum.gp -- make bench: the fragment distributions of the gypsum runs 1 and 2
 # at R/dx = 15 and 20 (tests/bench.sh porosity), with the largest fragment of each experiment.
-# Usage: gnuplot -e "dir='output/bench'" plots/bench_gypsum.gp
+# Usage: gnuplot -e "dir='output/bench'; png='docs/plots/bench_gypsum.png'" plots/bench_gypsum.gp
 if (!exists("dir")) dir = 'output/bench'
 set terminal pngcairo size 800,600 font ",11"
-set output 'plots/bench_gypsum.png'
+if (!exists("png")) png = 'plots/bench_gypsum.png'
+set output png
 set logscale xy
 set grid
 set xlabel "m / M_t"

@@ -66,8 +66,8 @@ shocks() {
         line=$(./build/flyer N=$N out=$out/run | grep '^result:')
         echo "flyer N=$N rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err) cpu_s=$(echo "$line" | get cpu_s)" | tee -a $f
     done
-    line=$(./build/flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000 out=$out/run | grep '^result:')
-    echo "flyer iron 3 km/s rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err)" | tee -a $f
+    line=$(./build/flyer material=iron_Melosh1989 G=8e10 Y=1e9 u_melt=1e6 v_impact=3000 N=400 out=$out/run | grep '^result:')
+    echo "flyer iron 3 km/s N=400 rho_err=$(echo "$line" | get rho_err) P_err=$(echo "$line" | get P_err) sigma_err=$(echo "$line" | get sigma_err) U_err=$(echo "$line" | get U_err)" | tee -a $f
 }
 # Tensile fracture (damage.hpp): the tension study for each growth law at two resolutions
 # (count and cube_root at two more), and two more Weibull exponents; the basalt sphere at
@@ -141,6 +141,7 @@ porosity() {
 # neighbour search with far ejecta against the compact cloud, and the collapse: its
 # energy drift with and without the h-terms, and the share of a step spent in gravity.
 long_runs() {
+    make -s build/bench_search
     local f=$out/long.txt
     echo "# gravity walk (uniform sphere, theta = 0.5, quadrupole): N walk err cpu_s (err: against direct; nan at 1e6)" | tee $f
     for N in 10000 100000 1000000; do
@@ -165,10 +166,11 @@ long_runs() {
 # Alone: bash tests/bench.sh disruption (about 35 minutes; two runs at a time).
 disruption() {
     local f=$out/disruption.txt
-    echo "# disruption: case resolution N | M_lr/M_tot (seed) | largest at t_end/2 | momentum energy drift | cpu_s steps | gravity neighbour hydro shares" | tee $f
+    echo "# disruption: case resolution N | M_lr/M_tot (paper) | largest at t_end/2 | momentum energy drift | cpu_s steps | gravity neighbour hydro shares" | tee $f
     drow() {  # case resolution args...
         local c=$1 r=$2; shift 2
-        local dir=$out/disruption-c$c-r$r${1:+-${1//[=.]/}}
+        local tag="$*"  # every argument names the run's directory: two side by side never share one
+        local dir=$out/disruption-c$c-r$r${tag:+-${tag//[=. ]/}}
         ./build/disruption case=$c resolution=$r quiet=true out=$dir "$@" > $dir.log 2>&1
         local line
         line=$(grep '^result:' $dir.log)
@@ -210,7 +212,8 @@ gravity_split_rows() {
     drow 4 8 timestep=individual > $f.a & drow 2 8 timestep=individual > $f.b; wait; cat $f.a $f.b | tee -a $f
     echo "# the target alone (case 4, impact=off, resolution 8, 800 s): gravity_step kick | radius central_density energy (of |W|) | cpu_s gravity_evaluations steps" | tee -a $f
     restrow() {  # args...
-        local dir=$out/disruption-rest${1:+-${1//[=.]/}}
+        local tag="$*"
+        local dir=$out/disruption-rest${tag:+-${tag//[=. ]/}}
         local line
         line=$(./build/disruption impact=off resolution=8 quiet=true out=$dir "$@" | grep '^result:')
         echo "$* | radius=$(echo "$line" | get radius_change) central_density=$(echo "$line" | get central_density_change) energy=$(echo "$line" | get energy_drift) | cpu_s=$(echo "$line" | get cpu_s) gravity_evaluations=$(echo "$line" | get gravity_evaluations) steps=$(echo "$line" | get steps)"
@@ -439,7 +442,7 @@ main_table() {
     set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_sod.png';
     set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error';
     set title 'Sod tube (1-D): work-precision, N = 200 ... 3200';
-    plot '$out/sod.dat' u 5:9 w lp pt 7 lw 2 t 'shatter, cubic kernel, normalised gradient'"
+    plot '$out/sod.dat' u 6:9 w lp pt 7 lw 2 t 'shatter, cubic kernel, normalised gradient'"
     gnuplot -e "
     set terminal pngcairo size 800,600 font ',11'; set output 'docs/plots/bench_sedov.png';
     set logscale xy; set grid; set xlabel 'CPU seconds'; set ylabel 'L1 density error (r < 1.2 R)';

@@ -28,19 +28,19 @@ TABLE
 # name | what | reference: the README's table of problems, whose last column, the headline
 # numbers of the default run, headline() reads from its result line
 problems_table=$(cat <<'TABLE'
-sod|Sod shock tube, 1-D (`dim=2`, `dim=3`: planar)|exact Riemann solver
-sedov|Sedov-Taylor blast, 3-D (`dim=2`: cylindrical)|similarity solution
-noh|Noh implosion, 2-D (`dim=3`: spherical)|exact: shocked density 16 (2-D), 64 (3-D)
+sod|Sod shock tube, 1-D (`ARGS='dim=2'`, `'dim=3'`: planar)|exact Riemann solver
+sedov|Sedov-Taylor blast, 3-D (`ARGS='dim=2'`: cylindrical)|similarity solution
+noh|Noh implosion, 2-D (`ARGS='dim=3'`: spherical)|exact: shocked density 16 (2-D), 64 (3-D)
 flyer|planar impact, basalt on basalt at 4 km/s, Tillotson EOS with strength|Rankine-Hugoniot jump conditions
-plate|elastic plate clamped at one end, its first bending mode (`ny=5`: 7 s)|thin-plate theory, T = 0.254 s
+plate|elastic plate clamped at one end, its first bending mode (`ARGS='ny=5'`: a 7 s run)|thin-plate theory, T = 0.254 s
 rings|rubber rings collide and rebound, with and without artificial stress|stay whole; conservation
-cliff|granular column collapse, a = 0.5, 1, 2, 3 (`CLIFF_A`)|Lajeunesse et al. 2005 runout law
+cliff|granular column collapse, a = 0.5, 1, 2, 3 (`CLIFF_A='2'`: one)|Lajeunesse et al. 2005 runout law
 gravity|static particle sphere: direct summation and the tree, theta 0.3-1.0|analytic field; direct summation
 collapse|Evrard collapse of a self-gravitating gas sphere, 3-D|energy conservation, analytic W(0)
 tension|basalt bar pulled apart at 1e2-1e4 1/s, Weibull flaws|first crack E (kV)^(-1/m); Grady-Kipp slope 3/(m+3)
 nakamura|basalt sphere hit at 3.2 km/s (Nakamura & Fujiwara 1991)|no published outcome: its change with resolution
 compaction|piston into porous aluminium, P-alpha|exact two-wave solution
-gypsum|porous gypsum sphere hit at 3.3 km/s (Okamoto & Arakawa 2009, run 1; `run=2`)|the experiment: largest fragment 0.377 (run 2: 0.281)
+gypsum|porous gypsum sphere at 3.3 km/s (Okamoto & Arakawa 2009 run 1; `ARGS='run=2'`)|the experiment's largest fragment 0.377 (run 2: 0.281)
 disruption|Jutzi (2015)'s 100 km porous asteroid, case 4 (`CASES='1 2 3 4'`)|Jutzi (2015): M_lr/M_tot 0.82
 TABLE
 )

@@ -20,13 +20,14 @@ PLOTS = os.path.join(os.path.dirname(REPORT), "plots")
 
 
 # --- reading the bench's tables ---------------------------------------------------------------
-def lines(name):
-    """The rows of docs/data/NAME (comments included), or None when it was not measured."""
+def lines(name, blank=False):
+    """The rows of docs/data/NAME (comments included; blank lines only if asked), or None when it
+    was not measured."""
     path = os.path.join(DATA, name)
     if not os.path.exists(path):
         return None
     with open(path) as f:
-        return [l.rstrip("\n") for l in f if l.strip()]
+        return [l.rstrip("\n") for l in f if blank or l.strip()]
 
 
 def kv(text):
@@ -129,7 +130,8 @@ def main_table():
                 if l.startswith("# " + name):
                     block = name
                     if name == "gravity tree":
-                        blocks["slope"] = re.search(r"slope[^=]*= ([-\d.]+)", l).group(1)
+                        m = re.search(r"slope[^=]*= ([-\d.]+)", l)
+                        blocks["slope"] = m.group(1) if m else "nan"
                     if name == "hydro-only":
                         blocks["hydro-only"] = kv(l)
                     break
@@ -145,12 +147,13 @@ def hydrodynamics():
            "similarity solution, Noh's implosion against its exact shocked density (16 in 2-D, 64 "
            "in 3-D), the strong planar shock (Toro's test 3). Lecture notes 01 and 03. The kernel "
            "gradient is the normalised one unless the row says `standard`; the shock radius R is "
-           "measured by the mass behind the front (problems/sedov.cpp).\n\n"]
+           "measured by the mass behind the front (problems/sedov.cpp). Bench sections: table, shocks.\n\n"]
     rows = []
     b = main_table()
     if b is None:
         out.append(missing("table"))
     else:
+        b.setdefault("sod", [])
         sod = [r for r in b["sod"] if r[1] == "1-D" and len(r) == 9]
         ns = [r[2].split("=")[1] for r in sod]
         rows.append(["Sod 1-D, L1(rho)", "exact Riemann solver", series(ns, str), series([r[8] for r in sod]),
@@ -188,7 +191,7 @@ def shock_groups(sh):
             continue
         head = l.split("|")[0].split()
         problem, args = head[0], [a for a in head[1:] if not a.startswith("N=")]
-        n = next(a for a in head[1:] if a.startswith("N=")).split("=")[1]
+        n = next((a for a in head[1:] if a.startswith("N=")), "N=-").split("=")[1]
         groups.setdefault((problem, " ".join(args)), []).append((n, kv(l)))
     return groups
 
@@ -198,7 +201,14 @@ def shock_disagreements(sh):
     said = []
     for (problem, args), runs in shock_groups(sh).items():
         a = kv(args)
-        if "deposit_h" in a or problem == "sod" or a["gradient"] != "normalised":
+        if "deposit_h" in a or a["gradient"] != "normalised":
+            continue
+        if problem == "sod":  # the strong planar shock: does L1(rho) converge?
+            ns, e = [n for n, _ in runs], [num(k["L1_rho"]) for _, k in runs]
+            p = -math.log(e[-1] / e[0]) / math.log(num(ns[-1]) / num(ns[0])) if len(e) > 1 else 1.0
+            if p < 0.5:
+                said.append(f"the strong planar shock: L1(rho) {series(e)} at N = {series(ns, str)} (order "
+                            f"{p:.2f}), while L1(v) converges at first order")
             continue
         key = "R_err" if problem == "sedov" else "rho_err"
         e = [num(k[key]) for _, k in runs]
@@ -213,12 +223,19 @@ def shock_disagreements(sh):
             said.append(f"{name}: its {what} error is {pct(e[0])} at N = {runs[0][0]}, the one resolution run")
     if not said:
         return "Every shock row's error falls with N.\n\n"
-    return ("Where a row disagrees with its reference (the default gradient): " + "; ".join(said) + ". At gamma = 1.4 the "
-            "shock radius is measured by the mass whose entropy P/rho^gamma exceeds half the post-shock "
-            "value, and the density jump there is 6, not 4; whether the measurement or the dynamics "
-            "sets the error is not yet shown. Noh's shocked density depends on the viscosity at the "
-            "front (a ceiling alpha of 2 brings 2-D N = 50 to 16; docs/studies.md). Both are open "
-            "(lecture note 01).\n\n")
+    why = []
+    if any("gamma = 1.4" in x for x in said):
+        why.append("At gamma = 1.4 the shock radius is measured by the mass whose entropy P/rho^gamma exceeds "
+                   "half the post-shock value, and the density jump there is 6, not 4; whether the measurement "
+                   "or the dynamics sets the error is not yet shown.")
+    if any("Noh" in x for x in said):
+        why.append("Noh's shocked density depends on the viscosity at the front (a ceiling alpha of 2 brings "
+                   "2-D N = 50 to 16; docs/studies.md).")
+    if any("planar shock" in x for x in said):
+        why.append("The strong shock's density error stalls while its velocity converges; what sets it is not "
+                   "measured.")
+    return ("Where a row disagrees with its reference (the default gradient): " + "; ".join(said) + ". " +
+            " ".join(why) + " These are open (lecture note 01).\n\n")
 
 
 def shock_rows(sh):
@@ -241,15 +258,16 @@ def shock_rows(sh):
             rows.append([label + ": shock radius R; L1(rho) (r < 1.2 R; all particles)", "similarity solution", res,
                          "R " + series(R, pct) + "; L1 " + series([k["L1_rho"] for _, k in runs]) +
                          "; all particles " + series([k["L1_rho_particles"] for _, k in runs]),
-                         orders(ns, R), cpu])
+                         "R " + orders(ns, R), cpu])
         elif problem == "noh":
             rho = [k["rho_err"] for _, k in runs]
             rows.append([label + ": shocked density", "exact: 16 (2-D), 64 (3-D)", res, series(rho, pct),
-                         orders(ns, rho), cpu])
+                         orders(ns, rho), cpu])  # the one error of the row
         else:
             v = [k["L1_v"] for _, k in runs]
             rows.append([label + ": L1(rho); L1(v)", "exact Riemann solver", res,
-                         series([k["L1_rho"] for _, k in runs]) + "; L1(v) " + series(v), orders(ns, v), cpu])
+                         series([k["L1_rho"] for _, k in runs]) + "; L1(v) " + series(v),
+                         "L1(rho) " + orders(ns, [k["L1_rho"] for _, k in runs]) + "; L1(v) " + orders(ns, v), cpu])
     dep = [(kv(l)["deposit_h"], kv(l)) for l in sh if "deposit_h=" in l]
     if dep:
         rows.append(["Sedov 3-D, the energy deposited over deposit_h = " + series([d for d, _ in dep], str) +
@@ -283,7 +301,8 @@ def solids():
     out = ["## Solids: shocks, elasticity and plasticity\n\n"
            "The flyer plate (Tillotson basalt on basalt at 4 km/s, with strength) against the "
            "Rankine-Hugoniot state (lecture note 02); the cantilever plate's period against "
-           "thin-plate theory (T = 0.254 s) and the rubber rings' conservation (lecture note 04).\n\n"]
+           "thin-plate theory (T = 0.254 s) and the rubber rings' conservation (lecture note 04). Bench "
+           "sections: shocks, table.\n\n"]
     rows = []
     sh = lines("shocks.txt")
     if sh is None:
@@ -301,7 +320,7 @@ def solids():
                          "U " + orders(ns, [k["U_err"] for k in fl]), series([k["cpu_s"] for k in fl])])
         iron = [kv(l) for l in sh if l.startswith("flyer iron")]
         for k in iron:
-            rows.append(["flyer 1-D, iron 3 km/s", "Rankine-Hugoniot", "100 per plate",
+            rows.append(["flyer 1-D, iron 3 km/s", "Rankine-Hugoniot", (k["N"] + " per plate") if "N" in k else "the default N",
                          f"rho {pct(k['rho_err'], 3)}; P {pct(k['P_err'], 2)}; U {pct(k['U_err'], 2)}", "", ""])
     b = main_table()
     if b is None:
@@ -325,7 +344,7 @@ def solids():
 def friction():
     out = ["## Friction: granular flows\n\n"
            "The column collapse at aspect ratio a = 2, three displaced lattices per resolution (seeds "
-           "1-3), against the runout law of Lajeunesse et al. (2005) (lecture note 05).\n\n"]
+           "1-3), against the runout law of Lajeunesse et al. (2005) (lecture note 05). Bench section: table.\n\n"]
     b = main_table()
     if b is None or not b.get("cliff"):
         return "".join(out) + missing("table")
@@ -335,6 +354,12 @@ def friction():
              series([r[5] for r in c]) + " (std " + series([r[6] for r in c], lambda x: g(x, 2)) + "); error " +
              series([r[7] for r in c], pct), "", series([r[3] for r in c])]]
     out.append(table(rows))
+    err = [num(r[7]) for r in c]
+    if abs(err[-1]) > 0.1:
+        out.append(f"Where it disagrees: the mean runout is {series(err, pct)} off the law at n = "
+                   f"{series([r[1].split('=')[1] for r in c], str)}, and the finest is the farthest; the "
+                   f"spread of the three lattices ({series([r[6] for r in c], lambda x: g(x, 2))}) is as large "
+                   f"as the change with n, so three seeds do not settle it (lecture note 05 sec. 5.4).\n\n")
     out.append(figure("bench_cliff.png", "The cliff: runout against CPU seconds, with the law of Lajeunesse et al."))
     return "".join(out)
 
@@ -344,7 +369,7 @@ def gravity():
            "The tree's force error against direct summation in a uniform sphere, its cost against N, "
            "the walk per group against the walk per particle, and the Evrard collapse's energy "
            "(lecture note 06). The neighbour search with far ejecta is here too, since it is what "
-           "a disruption's debris costs.\n\n"]
+           "a disruption's debris costs. Bench sections: table, long.\n\n"]
     rows = []
     b = main_table()
     if b is None or not b.get("gravity"):
@@ -374,20 +399,43 @@ def gravity():
                          series([r[2] for r in w], lambda x: g(x, 2)), "", series([r[3] for r in w])])
         sp = [re.search(r"N = (\d+): ([\d.]+)x", l).groups() for l in lo if "speed-up" in l]
         if sp:
-            rows.append(["the group walk's speed-up over the walk per particle", "goal 5x",
+            rows.append(["the group walk's speed-up over the walk per particle", "aimed at 5x",
                          "N = " + series([n for n, _ in sp], count), series([x + "x" for _, x in sp], str), "", ""])
         search = [l.split() for l in lo if re.match(r"^\d+ [\d.e+-]+ [\d.e+-]+ [\d.]+ \d+ \d+", l)]
         if search:
             rows.append(["neighbour search, 3-D cloud with 1% flung far: its cost over the compact cloud's",
-                         "exact pairs (brute force, in the tests); goal 1.5x", "N = " + series([r[0] for r in search], count),
+                         "exact pairs (brute force, in the tests); aimed at 1.5x", "N = " + series([r[0] for r in search], count),
                          series([r[3] + "x" for r in search], str), "", series([r[2] for r in search])])
         col = [l.split() for l in lo if l.startswith("collapse h_terms")]
         if col:
             rows.append(["collapse 3-D (Evrard), tree: energy drift (of W) with / without the h-terms", "conservation",
                          "2176", series([r[2] for r in col]), "", series([r[4] for r in col])])
     out.append(table(rows))
+    out.append(gravity_disagreements(b, lo))
     out.append(figure("bench_gravity.png", "The tree: force error against CPU seconds (left), cost against N (right)"))
     return "".join(out)
+
+
+def gravity_disagreements(b, lo):
+    said = []
+    slope = num(b.get("slope")) if b else float("nan")
+    if slope > 1.15:
+        said.append(f"one tree evaluation grows as N^{slope:.2f} from 1e3 to 1e6, more than N log N's ~1.1 "
+                    f"(not measured: whether the cache or the tree's depth sets it)")
+    if lo is not None:
+        sp = [(n, num(x)) for n, x in (re.search(r"N = (\d+): ([\d.]+)x", l).groups() for l in lo if "speed-up" in l)]
+        low = [f"{x:.1f}x at N = {count(n)}" for n, x in sp if x < 5]
+        if low:
+            said.append("the group walk is " + ", ".join(low) + " faster than the walk per particle, short of "
+                        "the 5x aimed at (lecture note 06 sec. 6.3)")
+        search = [l.split() for l in lo if re.match(r"^\d+ [\d.e+-]+ [\d.e+-]+ [\d.]+ \d+ \d+", l)]
+        far = [f"{num(r[3]):.2f}x at N = {count(r[0])}" for r in search if num(r[3]) > 1.5]
+        if far:
+            said.append("the search with far ejecta costs " + ", ".join(far) + " the compact cloud's, above the "
+                        "1.5x aimed at (what sets it at small N is not measured)")
+    if not said:
+        return ""
+    return "Where it disagrees: " + "; ".join(said) + ". These are timings, and the stamp says what else ran.\n\n"
 
 
 # --- fracture ----------------------------------------------------------------------------------
@@ -396,7 +444,7 @@ def fracture():
            "The bar pulled apart (1-D basalt, Weibull flaws m = 9, each growth law): the first crack "
            "against E (kV)^(-1/m), its size exponent against -1/m, and the peak stress against strain "
            "rate, whose slope Grady & Kipp give as 3/(m+3); the basalt sphere of Nakamura & Fujiwara "
-           "(1991) at three resolutions (lecture note 07).\n\n"]
+           "(1991) at three resolutions (lecture note 07). Bench section: fracture.\n\n"]
     f = lines("fracture.txt")
     if f is None:
         return "".join(out) + missing("fracture")
@@ -422,16 +470,19 @@ def fracture():
             continue
         label = "nakamura 3-D (basalt, 3.2 km/s, 50 us): m_l/M_t; fragments; fully damaged" if fr == "on" \
             else "nakamura without damage (`fracture=off`): m_l/M_t"
-        meas = series([r[9] for r in rs]) + (f"; {series([r[11] for r in rs], str)}; " +
-                                             series([r[12] for r in rs], pct) if fr == "on" else "")
+        meas = series([r[8] for r in rs]) + (f"; {series([r[10] for r in rs], lambda x: f'{num(x):.0f}')}; " +
+                                             series([r[11] for r in rs], lambda x: f"{100 * num(x):.0f}%")
+                                             if fr == "on" else "")
         rows.append([label, "no published outcome: its change with resolution", "R/dx = " +
                      series([r[1] for r in rs], str) + " (" + series([r[3] for r in rs], str) + ")", meas, "",
                      series([r[5] for r in rs])])
     out.append(table(rows))
-    out.append("Where it disagrees: no growth law gives Grady & Kipp's rate slope 3/(m+3); every law's "
-               "slope falls with N towards 1/(m+1), because the crack's growth time is R_s / c_g with "
-               "R_s ~ h (lecture note 07 sec. 7.5). The first crack and its size law are exact.\n\n")
-    out.append(figure("bench_tension.png", "The bar: peak stress against strain rate, each resolution"))
+    out.append("Where it disagrees: no growth law gives Grady & Kipp's rate slope 3/(m+3) at every "
+               "resolution; where a law was run at more than two resolutions its slope keeps falling with N, "
+               "to 1/(m+1) and below it, because the crack's growth time is R_s / c_g with R_s ~ h (lecture "
+               "note 07 sec. 7.5). The first crack and its size law agree with E (kV)^(-1/m) to round-off.\n\n")
+    out.append(figure("bench_tension.png", "The bar at N = 200 (`count`): stress against strain at five rates, "
+                      "and the peak stress against the rate with the Grady-Kipp slope"))
     out.append(figure("bench_nakamura.png", "The basalt sphere: fragment mass distribution at three resolutions"))
     return "".join(out)
 
@@ -441,7 +492,7 @@ def porosity():
     out = ["## Porosity\n\n"
            "Planar compaction of porous aluminium against its exact two-wave solution (elastic "
            "precursor U_e, compaction wave U_c), and the porous gypsum spheres of Okamoto & Arakawa "
-           "(2009) against the experiment's largest fragment (lecture note 08).\n\n"]
+           "(2009) against the experiment's largest fragment (lecture note 08). Bench section: porosity.\n\n"]
     p = lines("porosity.txt")
     if p is None:
         return "".join(out) + missing("porosity")
@@ -461,7 +512,7 @@ def porosity():
                      series(ns, str), "U_e " + series([r[2] for r in s], pct) + "; U_c " + series([r[3] for r in s], pct) +
                      "; P " + series([r[5] for r in s], pct), "", series([r[7] for r in s])])
     po = [kv(l) | {"pores": l.split()[1]} for l in p if l.startswith("compaction pores=")]
-    if po:
+    if any(k["pores"] == "pores=off" for k in po) and any(k["pores"] == "pores=on" for k in po):
         off = [num(k["updates_per_s"]) for k in po if k["pores"] == "pores=off"]
         on = [num(k["updates_per_s"]) for k in po if k["pores"] == "pores=on"]
         rows.append(["the cost of pores: updates/s without / with (N = 1600)", "", "3200 particles",
@@ -491,7 +542,7 @@ def porosity():
         exp = num(gy[0][10])
         out.append(f"Where it disagrees: the gypsum's largest fragment at the default flaw density is "
                    f"{g(min(lf))}-{g(max(lf))} of the target against the experiment's {g(exp)} (run 1): "
-                   f"the flaw density k was kept at the value fitted under an earlier tension rule, and no "
+                   f"the flaw density k is a value fitted with another tension rule, and no "
                    f"k converges with resolution (lecture note 08 sec. 8.7; the k studies: "
                    f"[studies](studies.md)). The steep pumice curve's compacted state does not converge "
                    f"(lecture note 08 sec. 8.5).\n\n")
@@ -512,7 +563,8 @@ def disruption_rows(d):
         if len(head) != 3:  # case= resolution= N=: the default physics
             continue
         k = kv(l)
-        k["paper"] = re.search(r"M_lr=\S+ \((\S+)\)", l).group(1)
+        m = re.search(r"M_lr=\S+ \((\S+)\)", l)
+        k["paper"] = m.group(1) if m else "nan"  # (a case without the paper's value: the basalt)
         study.setdefault(k["case"], []).append((k["resolution"], k))
     return study
 
@@ -522,7 +574,8 @@ def disruption():
            "Jutzi (2015)'s 100 km targets (case 1 hydrodynamic, 2 friction, 3 crushing, 4 cohesion) "
            "hit at 3 km/s and 45 degrees, to 800 s: the largest remnant M_lr/M_tot by the energy "
            "iteration of Benz & Asphaug (1999), against the paper's values (lecture note 09). The "
-           "momentum and energy drifts are of the impact's momentum and kinetic energy.\n\n"]
+           "momentum and energy drifts are of the impact's momentum and kinetic energy. Bench section: "
+           "disruption.\n\n"]
     d = lines("disruption.txt")
     if d is None:
         return "".join(out) + missing("disruption")
@@ -585,7 +638,8 @@ def timesteps_and_viscosity():
     out = ["## Time steps and the viscosity switch\n\n"
            "Individual time steps against the global step, and the viscosity switch (Morris & "
            "Monaghan 1997) against the fixed alpha = 1, each pair run side by side (lecture notes 01 "
-           "and 03). Errors as each problem's result line names them.\n\n"]
+           "and 03). Errors as each problem's result line names them. Bench sections: timesteps, "
+           "viscosity.\n\n"]
     ts = lines("timesteps.txt")
     rows = []
     if ts is None:
@@ -689,13 +743,13 @@ def performance():
            "Particle-updates per second and bytes per particle of each scene (one core), and the "
            "build and test times of a clean clone on this machine's two cores. Timings on this "
            "virtual machine drift by 15-30% between runs; speed ratios come from alternating runs "
-           "in one session.\n\n"]
+           "in one session. Bench sections: table, build; `make times`.\n\n"]
     b = main_table()
     if b is None:
         out.append(missing("table"))
     else:
         perf = []
-        for r in b["sod"]:
+        for r in b.get("sod", []):
             j = 1 if len(r) == 10 else 0  # '1-D N=800 standard'
             perf.append((f"Sod {r[1]} N={r[2].split('=')[1]}" + (" `gradient=standard`" if j else ""), r[3 + j], r[6 + j], r[7 + j]))
         for r in b.get("sedov", []):
@@ -718,15 +772,22 @@ plot '{path}' u ($2/2):0:($2/2):(0.35):yticlabels(1) w boxxyerror""")
     if build is None:
         out.append(missing("build"))
     else:
-        head = [l.lstrip("# ") for l in build if l.startswith("# wall") or l.startswith("# all compiler") or
-                l.startswith("# tests") or l.startswith("# exercises") or l.startswith("# build of")]
+        head = []
+        for l in build:
+            if l.startswith("# build of"):
+                head.append(l.lstrip("# ").split(":")[0])
+            elif l.startswith(("# wall", "# all compiler", "# exercises")):
+                head.append(l.lstrip("# "))
+            elif l.startswith("# tests"):  # make test's count, then make check's
+                head.append(("make test: " if not any("make test:" in h for h in head[-3:]) else "make check: ")
+                            + l.lstrip("# "))
         out.append("The build (`bash tests/bench.sh build BASE`, a clean clone with `make -j2`):\n\n" +
                    "".join(f"- {h}\n" for h in head) + "\n")
         pairs = [l for l in build if "|" in l and not l.startswith("#")]
         if pairs:
             out.append("| probe | updates/s: this revision, the base (medians) | ratio |\n|---|---|---|\n" +
                        "".join("| " + " | ".join(p.strip() for p in l.split("|")) + " |\n" for l in pairs) + "\n")
-    times = lines("times.md")
+    times = lines("times.md", blank=True)
     if times is None:
         out.append(missing("times"))
     else:
@@ -743,15 +804,16 @@ def header():
             "`docs/data/`; do not edit it by hand. Each section is the physics of one lecture note, "
             "each row one check: what is measured, against which reference, at which resolutions, "
             "the measured error, its observed order of convergence (-d log|error| / d log N between "
-            "successive resolutions), and the CPU seconds of each run on one core. Each section's "
-            "table was measured by the section of the bench named in it; the sections' dates and "
-            "revisions:\n\n" + "".join(f"- {s}\n" for s in stamp) + "\n"
+            "successive resolutions), and the CPU seconds of each run on one core. Each physics section "
+            "names the sections of the bench (`bash tests/bench.sh SECTION`) its rows come from; when "
+            "and where each was measured:\n\n" + "".join(f"- {s}\n" for s in stamp) + "\n"
             "Studies measured once, by hand, and not re-run by the bench (the choices of the gypsum's "
             "flaws, Q*_RD from `make qstar`, the intact basalt, the resolved projectile, ...) are in "
             "[studies.md](studies.md).\n\n")
 
 
 def main():
+    os.chdir(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # the paths are the project's
     os.makedirs(PLOTS, exist_ok=True)
     sections = [hydrodynamics(), solids(), friction(), gravity(), fracture(), porosity(), disruption(),
                 timesteps_and_viscosity(), performance()]

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# tests/times.sh -- `make times`: every problem's build and run time, measured, for the
-# README's table "Every problem's time" (written between its markers, not by hand).
+# tests/times.sh -- `make times`: the quick start's and every problem's build and run time,
+# measured, for the README's table under "Quick start" (written between its markers, not by hand).
 #
 # Usage: bash tests/times.sh [NAME ...]   (default: every problem; about 15 minutes)
 # First the README's quick start in a fresh clone of the last commit, one command after the
@@ -54,4 +54,10 @@ if [ $# -eq 0 ]; then  # the README's table, between its markers
         /<!-- times:end/ {skip = 0} !skip' README.md > README.md.partial && mv README.md.partial README.md
     echo "times: written to $table and README.md"
 fi
-mkdir -p docs/data && cp $table docs/data/times.md && python3 tests/report.py
+if [ $# -eq 0 ]; then  # the report's copy and its stamp (a subset of the problems changes neither)
+    mkdir -p docs/data && cp $table docs/data/times.md
+    stamp="times: $(date -u +%F), revision $(git rev-parse --short HEAD), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))${BENCH_NOTE:+; $BENCH_NOTE}"
+    { grep -v "^times: " docs/data/stamp.txt 2>/dev/null || true; echo "$stamp"; } | sort > docs/data/stamp.new
+    mv docs/data/stamp.new docs/data/stamp.txt
+    python3 tests/report.py
+fi

@@ -26,7 +26,7 @@
 // way the cell size stays set by h however far particles fly, memory is O(N), and the
 // pairs come out in the same order (both sort by cell, z then y then x, then index).
 // Work is O(N) either way for bounded h_max/h_median (sparse: a search per row of cells,
-// short when it starts near; measured 1.3-1.5x the dense grid's time, docs/validation.md).
+// short when it starts near; its cost against the dense grid's is measured in docs/validation.md).
 // Periodic axes use the minimum image, which needs 4 h_max < L on that axis; a larger
 // h is an error (the box is too small for the resolution).
 #pragma once

@@ -48,7 +48,7 @@ public:
         std::snprintf(name, sizeof name, "/snap_%04d", number_++);
         write_snapshot(opt_.out + name + ".dat", p, t, opt_.problem);
         if (opt_.vtk) {
-            write_vtk_snapshot(opt_.out + name + ".vtp", p, t, opt_.problem);
+            write_vtk_snapshot(opt_.out + name + ".vtp", p, t);
             write_vtk_collection(opt_.out, number_);
         }
         state.snapshot_number = number_;

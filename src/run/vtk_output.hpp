@@ -7,7 +7,8 @@
 // vector as a 3-component vector (v, not v_x, v_y, v_z: ParaView draws glyphs from it), the
 // deviatoric stress as a 9-component tensor S with sqrt_J2 beside it. The snapshot's time is
 // its field data TimeValue. ParaView's collection format (.pvd) reads only the XML flavours of
-// VTK, which is why the snapshots are .vtp and not the legacy .vtk.
+// VTK, which is why the snapshots are .vtp and not the legacy .vtk; the data are raw, not
+// base64, so that a file is the doubles themselves, 8 bytes a value.
 #pragma once
 
 #include <bit>
@@ -77,7 +78,7 @@ void append_block(std::string& data, const std::vector<T>& values) {
 }
 
 template <int D>
-void write_vtk_snapshot(const std::string& path, const Particles<D>& p, double time, const std::string& problem) {
+void write_vtk_snapshot(const std::string& path, const Particles<D>& p, double time) {
     const std::size_t n = p.size();
     std::vector<double> points(3 * n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -92,7 +93,7 @@ void write_vtk_snapshot(const std::string& path, const Particles<D>& p, double t
 
     std::string data;  // the appended blocks, in the order the header names them
     char line[512];
-    std::string xml = "<?xml version=\"1.0\"?>\n<!-- shatter snapshot of " + problem + " -->\n";
+    std::string xml = "<?xml version=\"1.0\"?>\n";  // (not the problem's name: "--" may not be in a comment)
     std::snprintf(line, sizeof line,
                   "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\">\n"
                   "<PolyData>\n<FieldData>\n<DataArray type=\"Float64\" Name=\"TimeValue\" "

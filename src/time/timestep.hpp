@@ -52,7 +52,7 @@ void for_each_step_limit(const Particles<D>& p, const StepControl& ctl, const Vi
         // individual steps: the fastest wave of the particle and its neighbours
         const double c = p.c_neighbours.empty() ? p.signal_speed(i) : std::max(p.signal_speed(i), p.c_neighbours[i]);
         // with the viscosity switch (viscosity.hpp H13) alpha is its alpha_max: with the
-        // particle's own alpha the plate is unstable at C_cour = 0.3 (docs/validation.md)
+        // particle's own alpha the plate is unstable at C_cour = 0.3 (docs/studies.md)
         const double signal = c + 1.2 * (visc.alpha * c + visc.beta * p.mu_max[i]);
         take(ctl.courant * p.h[i] / signal, "courant", i);
         // with gravity on its own step (gravity_split.hpp) the rate is the fast part: add a_grav
