@@ -10,17 +10,17 @@ mkdir -p docs/gallery
 # name | caption (what the plot shows; the note that explains it)
 captions=$(cat <<'TABLE'
 sod|The Sod shock tube at t = 0.2: density, velocity, pressure and internal energy of every particle against the exact Riemann solution (lecture notes 01, 03).
-sedov|The Sedov-Taylor blast in 3-D: the particles' density, velocity and pressure against radius, with the similarity solution (lecture notes 01, 03).
-noh|Noh's implosion in 2-D: density against radius, with the exact shocked density 16 behind the converging shock (lecture note 01).
-flyer|A basalt plate hits a basalt plate at 4 km/s: density, pressure, stress and velocity across the shock, with the Rankine-Hugoniot state (lecture note 02).
+sedov|The Sedov-Taylor blast in 3-D at t = 0.05: the particles' density (and its radial mean) and pressure against radius, with the similarity solution (lecture notes 01, 03).
+noh|Noh's implosion in 2-D: the particles' density and radial velocity against radius, with the exact solution (shocked density 16) (lecture note 01).
+flyer|A basalt plate hits a basalt plate at 4 km/s: density and normal stress through both plates, with the Rankine-Hugoniot state (lecture note 02).
 plate|An elastic plate clamped at one end oscillates: the tip's displacement against time, with the period of thin-plate theory (lecture note 04).
-rings|Two rubber rings collide and rebound, with artificial stress (left) and without it (right, they break up): positions, and the energies against time (lecture note 04).
+rings|Two rubber rings collide: with artificial stress they rebound whole (top), without it they break up (bottom), coloured by sqrt(J2); the closest particle pair and the left ring's velocity against time (lecture note 04).
 cliff|Granular columns of aspect ratio 0.5 to 3 collapse under gravity: the deposits, and the runout against the law of Lajeunesse et al. (2005) (lecture note 05).
 gravity|A uniform particle sphere: the tree's acceleration and potential against the analytic ones, and the force error against theta (lecture note 06).
 collapse|The Evrard collapse of a cold gas sphere under its own gravity: kinetic, thermal and potential energy and their sum against time (lecture note 06).
 tension|A basalt bar pulled apart at strain rates 1e2-1e4 1/s: stress against strain, and the peak stress against rate with Grady & Kipp's slope (lecture note 07).
-nakamura|A basalt sphere hit at 3.2 km/s (Nakamura & Fujiwara 1991): the cross-section's damage, the largest fragment against time, and the fragments' mass distribution (lecture note 07).
-compaction|A piston drives a compaction wave into porous aluminium: density, pressure, distention and velocity against the exact two-wave solution (lecture note 08).
+nakamura|A basalt sphere hit at 3.2 km/s and 30 degrees (Nakamura & Fujiwara 1991): damage through the cross-section at 10, 25 and 50 us, and the fragments' mass distribution (lecture note 07).
+compaction|A piston drives a compaction wave into porous aluminium: pressure, density and distention against the exact two-wave solution, an elastic precursor and the compaction wave (lecture note 08).
 gypsum|A porous gypsum sphere hit at 3.3 km/s (Okamoto & Arakawa 2009, run 1): damage and distention in the cross-section, and the fragment masses against the experiment's largest (lecture note 08).
 disruption|Jutzi (2015)'s 100 km porous asteroid (case 4) after the impact: the cross-section's density and damage at 800 s, and the largest remnant against time with the paper's value (lecture note 09).
 TABLE

@@ -731,10 +731,11 @@ def viscosity_plot(vi):
     rows.sort(key=lambda r: (r[0], num(r[1])))
     path = datafile("viscosity", rows)
     gnuplot(f"""set terminal pngcairo size 1000,600 font ',10'; set output '{PLOTS}/report_viscosity.png';
-set logscale x; set grid; set xlabel 'N'; set ylabel 'error [%]'; set key outside right noenhanced;
-set title 'Viscosity switch (solid) against alpha = 1 (dashed)';
+set logscale x; set xrange [20:250]; set grid; set xlabel 'N'; set ylabel 'error [%]'; set key outside right noenhanced;
+set title 'Viscosity switch (solid) against alpha = 1 (dashed): each pair one colour';
 names = system("awk '{{print $1}}' {path} | uniq | tr '\\n' ' '");
-plot for [s in names] '{path}' u (strcol(1) eq s ? $2 : 1/0):3 w lp pt 7 lw 2 dt 2 - (strstrt(s, 'switch') > 0) t s""")
+plot for [i = 1:words(names)] '{path}' u (strcol(1) eq word(names, i) ? $2 : 1/0):3 w lp pt 7 lw 2 \\
+     lc (i + 1) / 2 dt 2 - (strstrt(word(names, i), 'switch') > 0) t word(names, i)""")
 
 
 # --- performance ------------------------------------------------------------------------------
