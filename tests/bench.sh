@@ -27,17 +27,8 @@ cd "$(dirname "$0")/.."
 out=output/bench
 mkdir -p "$out"
 get() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
-# A section's table into docs/data/ (what the report is written from), with its date and
-# revision in docs/data/stamp.txt; then the report, docs/validation.md (tests/report.py).
-publish() {  # section file
-    mkdir -p docs/data docs/plots
-    cp "$out/$2" "docs/data/$2"
-    local stamp
-    stamp="$1: $(date -u +%F), revision $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))${BENCH_NOTE:+; $BENCH_NOTE}"
-    { grep -v "^$1: " docs/data/stamp.txt 2>/dev/null || true; echo "$stamp"; } | sort > docs/data/stamp.new
-    mv docs/data/stamp.new docs/data/stamp.txt
-    python3 tests/report.py
-}
+# A section's table into docs/data/ with its stamp, then the report (tests/publish.sh).
+publish() { bash tests/publish.sh "$1" "$out/$2"; }  # section file
 # The shock tests, normalised against standard gradient: what decides the default.
 shocks() {
     local f=$out/shocks.txt

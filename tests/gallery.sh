@@ -107,6 +107,5 @@ fi
         echo "| \`make $p\` | $what | $reference | $(headline $p) |"
     done
 } > output/gallery-problems.md
-awk -v table=output/gallery-problems.md '/<!-- problems:begin/ {print; while ((getline l < table) > 0) print l; skip = 1; next}
-    /<!-- problems:end/ {skip = 0} !skip' README.md > README.md.partial && mv README.md.partial README.md
+bash tests/readme_table.sh problems output/gallery-problems.md
 echo "gallery: the table of problems in README.md${1:+ (from the runs on disk)}"; [ "${1:-}" = table ] || echo "gallery: docs/gallery.md"

@@ -49,15 +49,8 @@ for name in $problems; do
     echo "$line" | tee -a $table
 done
 rm -f /tmp/times.$$
-if [ $# -eq 0 ]; then  # the README's table, between its markers
-    awk -v table=$table '/<!-- times:begin/ {print; while ((getline l < table) > 0) print l; skip = 1; next}
-        /<!-- times:end/ {skip = 0} !skip' README.md > README.md.partial && mv README.md.partial README.md
+if [ $# -eq 0 ]; then  # the README's table and the report's copy (a subset of the problems changes neither)
+    bash tests/readme_table.sh times $table
     echo "times: written to $table and README.md"
-fi
-if [ $# -eq 0 ]; then  # the report's copy and its stamp (a subset of the problems changes neither)
-    mkdir -p docs/data && cp $table docs/data/times.md
-    stamp="times: $(date -u +%F), revision $(git rev-parse --short HEAD), $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))${BENCH_NOTE:+; $BENCH_NOTE}"
-    { grep -v "^times: " docs/data/stamp.txt 2>/dev/null || true; echo "$stamp"; } | sort > docs/data/stamp.new
-    mv docs/data/stamp.new docs/data/stamp.txt
-    python3 tests/report.py
+    bash tests/publish.sh times $table
 fi

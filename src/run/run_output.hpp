@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "run/diagnostics.hpp"
 #include "core/io.hpp"
@@ -32,6 +33,7 @@ public:
             conserved_text_ = resumed->conserved_text;
             number_ = resumed->snapshot_number;
             initial_ = resumed->initial;
+            if (opt.vtk) vtk_series_ = earlier_vtk_snapshots(opt.out, number_);
         }
     }
     Conserved record(const Particles<D>& p, double t) {
@@ -49,7 +51,8 @@ public:
         write_snapshot(opt_.out + name + ".dat", p, t, opt_.problem);
         if (opt_.vtk) {
             write_vtk_snapshot(opt_.out + name + ".vtp", p, t);
-            write_vtk_collection(opt_.out, number_);
+            vtk_series_.push_back({number_ - 1, t});
+            write_vtk_collection(opt_.out, vtk_series_);
         }
         state.snapshot_number = number_;
         state.initial = initial_;
@@ -67,6 +70,7 @@ private:
     std::string conserved_text_;
     int number_ = 0;
     Conserved initial_;
+    std::vector<VtkEntry> vtk_series_;  // the snapshots of snapshots.pvd (a restart's earlier ones first)
 };
 
 }  // namespace shatter

@@ -135,8 +135,7 @@ void write_vtk_snapshot(const std::string& path, const Particles<D>& p, double t
     file.commit();
 }
 
-// The time written in a snapshot's TimeValue (a restarted run lists its earlier snapshots from
-// their files); NaN if the file has none.
+// The time written in a snapshot's TimeValue; NaN if there is no such file or it has none.
 inline double vtk_snapshot_time(const std::string& path) {
     std::ifstream in(path);
     std::string text(2048, '\0');
@@ -146,17 +145,32 @@ inline double vtk_snapshot_time(const std::string& path) {
     return open == std::string::npos ? std::nan("") : std::strtod(text.c_str() + open + 1, nullptr);
 }
 
-// snapshots.pvd: snap_0000.vtp ... snap_(count-1).vtp with their times, rewritten whole at
-// every snapshot.
-inline void write_vtk_collection(const std::string& dir, int count) {
-    std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-    char line[256];
+// A snapshot of the VTK series: its number and its time.
+struct VtkEntry {
+    int number;
+    double time;
+};
+
+// The series a restarted run continues: the snapshots 0 ... count-1 found in `dir` with their
+// times, read once (a run written without vtk=true has none).
+inline std::vector<VtkEntry> earlier_vtk_snapshots(const std::string& dir, int count) {
+    std::vector<VtkEntry> series;
     for (int k = 0; k < count; ++k) {
         char name[32];
-        std::snprintf(name, sizeof name, "snap_%04d.vtp", k);
-        const double t = vtk_snapshot_time(dir + "/" + name);
-        if (std::isnan(t)) continue;  // a restart from a run written without vtk=true
-        std::snprintf(line, sizeof line, "<DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n", t, name);
+        std::snprintf(name, sizeof name, "/snap_%04d.vtp", k);
+        const double t = vtk_snapshot_time(dir + name);
+        if (!std::isnan(t)) series.push_back({k, t});
+    }
+    return series;
+}
+
+// snapshots.pvd: every snapshot of the series with its time, rewritten whole at every snapshot.
+inline void write_vtk_collection(const std::string& dir, const std::vector<VtkEntry>& series) {
+    std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+    char line[256];
+    for (const VtkEntry& e : series) {
+        std::snprintf(line, sizeof line, "<DataSet timestep=\"%.17g\" part=\"0\" file=\"snap_%04d.vtp\"/>\n", e.time,
+                      e.number);
         xml += line;
     }
     xml += "</Collection>\n</VTKFile>\n";
